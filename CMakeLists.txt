@@ -1,0 +1,52 @@
+cmake_minimum_required(VERSION 3.22)
+project(tie VERSION 0.1.0 LANGUAGES CXX)
+
+# Release by default: every number we publish is measured on an optimised build.
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+
+option(TIE_WERROR "Treat warnings as errors" OFF)
+option(TIE_NATIVE "Compile for the host's vector ISA (-march=native)" ON)
+option(TIE_BUILD_TESTS "Build the GoogleTest suite" ON)
+option(TIE_BUILD_BENCH "Build the Google Benchmark binaries" ON)
+
+add_compile_options(-Wall -Wextra)
+if(TIE_WERROR)
+  add_compile_options(-Werror)
+endif()
+if(TIE_NATIVE)
+  add_compile_options(-march=native)
+  # Eigen 3.4's AVX-512 code paths make GCC 12 report out-of-bounds and uninitialised reads inside
+  # its intrinsics headers (GCC bug 105593 and partial-packet loads on tiny fixed-size matrices),
+  # so the Eigen-based code is built for AVX2 + FMA on such hosts.
+  if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_LESS 13)
+    add_compile_options(-mno-avx512f)
+  endif()
+endif()
+
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+find_package(yaml-cpp REQUIRED)
+find_package(TBB REQUIRED)
+find_package(nlohmann_json 3 REQUIRED)
+find_package(CLI11 REQUIRED)
+
+add_subdirectory(engine)
+add_subdirectory(tools/tie)
+
+if(TIE_BUILD_BENCH)
+  find_package(benchmark REQUIRED)
+  add_subdirectory(bench)
+endif()
+
+if(TIE_BUILD_TESTS)
+  enable_testing()
+  find_package(GTest REQUIRED)
+  add_subdirectory(tests)
+endif()

@@ -1,0 +1,23 @@
+# engine: systems, problem files, ellipsoids, the reachability library and the scalar reference
+# Algorithms 1 and 2. Depends on nothing of ours.
+add_library(tie_engine
+  src/linear_system.cpp
+  src/zero_order_hold.cpp
+  src/problem.cpp
+  src/problem_file.cpp
+  src/ellipsoid.cpp
+  src/reach_set.cpp
+  src/reach_library.cpp
+  src/ellipsoid_recursion.cpp
+  src/random_stream.cpp
+  src/ball_sampler.cpp
+  src/time_informed_sampler.cpp
+  src/vertex_inclusion.cpp
+  src/exact_reach.cpp
+)
+add_library(tie::engine ALIAS tie_engine)
+set_target_properties(tie_engine PROPERTIES EXPORT_NAME engine OUTPUT_NAME tie_engine)
+target_include_directories(tie_engine PUBLIC
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+  $<INSTALL_INTERFACE:include>)
+target_link_libraries(tie_engine PUBLIC Eigen3::Eigen TBB::tbb PRIVATE yaml-cpp)

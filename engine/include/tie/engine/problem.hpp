@@ -1,0 +1,89 @@
+#pragma once
+// A planning problem as the problem files describe it (docs/problem-files.md): the linear model,
+// state bounds, start, goal ball, obstacles and the planner / TIE parameters.
+#include <Eigen/Dense>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "tie/engine/linear_system.hpp"
+
+namespace tie {
+
+// Closed axis-aligned box.
+struct Box {
+  Eigen::VectorXd lower, upper;
+  bool contains(const Eigen::VectorXd& x) const {
+    return (x.array() >= lower.array()).all() && (x.array() <= upper.array()).all();
+  }
+};
+
+struct GoalRegion {
+  Eigen::VectorXd center;
+  double radius = 0.0;  // goal set E(center, radius^2 I)
+  bool contains(const Eigen::VectorXd& x) const {
+    return (x - center).squaredNorm() <= radius * radius;
+  }
+};
+
+struct WorkspaceBox {
+  Eigen::Vector2d center = Eigen::Vector2d::Zero();
+  Eigen::Vector2d size = Eigen::Vector2d::Zero();
+  double angle = 0.0;  // radians, counter-clockwise
+};
+
+// Planar geometry checked by the planner (FCL): a body box at the state's planar position,
+// rotated by the heading state if there is one, against obstacle boxes.
+struct Workspace {
+  int x_index = 0, y_index = 1;
+  std::optional<int> heading;
+  Eigen::Vector2d robot_size = Eigen::Vector2d::Zero();
+  std::vector<WorkspaceBox> boxes;
+};
+
+struct Obstacles {
+  std::vector<Box> state_boxes;
+  std::optional<Workspace> workspace;
+};
+
+struct PlannerParams {
+  double step = 0.05;
+  int min_steps = 1;
+  int max_steps = 20;
+  double selection_radius = 0.2;
+  double pruning_radius = 0.1;
+  double goal_bias = 0.05;
+};
+
+// Extra direction-tight ellipsoids per grid point by default; chosen from the tightness/speed
+// measurements in docs/reachability.md.
+inline constexpr int kDefaultDirections = 8;
+
+struct TieParams {
+  double delta = 0.1;
+  int n_s = 10;
+  double horizon = 30.0;
+  int directions = kDefaultDirections;
+};
+
+inline constexpr int kMaxDimension = 64;
+
+struct Problem {
+  std::string name;
+  std::string description;
+  std::string source;  // the file it was read from ("" if built in code)
+  LinearSystem system;
+  Box state_bounds;
+  Eigen::VectorXd start;
+  GoalRegion goal;
+  Obstacles obstacles;
+  PlannerParams planner;
+  TieParams tie;
+
+  int dimension() const { return system.stateDimension(); }
+  // True iff x lies in one of the closed state-space boxes (obstacles.state_boxes); the state
+  // bounds and the workspace geometry (the planner's, via FCL) are not considered here.
+  bool inStateBoxObstacle(const Eigen::VectorXd& x) const;
+};
+
+}  // namespace tie

@@ -1,0 +1,71 @@
+#pragma once
+// The library of reachable sets on the grid t_k = k delta, k = 0 .. K (K delta = horizon):
+//   forward(k)  ⊇ X_f(t_k)   states reachable from the start at exactly t_k,
+//   backward(k) ⊇ X_b(t_k)   states that reach the (inflated) goal at exactly t_k.
+// Built by the sound discrete ellipsoid recursion of docs/reachability.md (one segment per box
+// input, a ball for the within-step remainder, trace weights plus direction-tight families,
+// intersected), or by the paper's hypersphere bound for comparison.
+#include <Eigen/Dense>
+#include <string>
+#include <vector>
+
+#include "tie/engine/linear_system.hpp"
+#include "tie/engine/problem.hpp"
+#include "tie/engine/reach_set.hpp"
+
+namespace tie {
+
+enum class ReachMethod { ellipsoid, sphere };
+
+std::string toString(ReachMethod method);
+ReachMethod parseReachMethod(const std::string& text);  // throws InputError
+
+struct ReachOptions {
+  ReachMethod method = ReachMethod::ellipsoid;
+  double delta = 0.1;
+  double horizon = 30.0;
+  int directions = kDefaultDirections;  // extra direction-tight ellipsoids per grid point
+  int substeps = 10;                    // recursion steps per grid interval
+  bool inflate_goal = true;             // false: the paper's literal goal (unsound tau grid)
+  double start_radius = 1e-6;           // the start as a tiny ball (paper section VI)
+  double weight_floor = 1e-3;           // direction weights floored at this * trace weight
+
+  static ReachOptions fromProblem(const Problem& problem);
+};
+
+// Gronwall radius of section 5: any admissible motion of duration <= delta from a point of the
+// goal ball stays within this distance of that point.
+double goalInflation(const LinearSystem& system, const GoalRegion& goal, double delta);
+
+class ReachLibrary {
+ public:
+  static ReachLibrary build(const LinearSystem& system, const Eigen::VectorXd& start,
+                            const GoalRegion& goal, const ReachOptions& options);
+  static ReachLibrary build(const Problem& problem, const ReachOptions& options);
+  static ReachLibrary build(const Problem& problem) {
+    return build(problem, ReachOptions::fromProblem(problem));
+  }
+
+  int dimension() const { return dimension_; }
+  double delta() const { return options_.delta; }
+  const ReachOptions& options() const { return options_; }
+  // Number of the last grid point K; forward(k) and backward(k) exist for k = 0 .. K.
+  int lastIndex() const { return static_cast<int>(forward_.size()) - 1; }
+  double horizon() const { return lastIndex() * options_.delta; }
+  double goalInflation() const { return goal_inflation_; }
+  const GoalRegion& inflatedGoal() const { return inflated_goal_; }
+  const ReachSet& forward(int k) const { return forward_[k]; }
+  const ReachSet& backward(int k) const { return backward_[k]; }
+  // Nearest grid index to time t, clamped to [0, K].
+  int nearestIndex(double t) const;
+
+ private:
+  int dimension_ = 0;
+  ReachOptions options_;
+  double goal_inflation_ = 0.0;
+  GoalRegion inflated_goal_;
+  std::vector<ReachSet> forward_;
+  std::vector<ReachSet> backward_;
+};
+
+}  // namespace tie

@@ -1,0 +1,21 @@
+include(GoogleTest)
+
+# One executable per test file, so that each concept's tests build and fail on their own.
+function(tie_add_test name)
+  add_executable(${name} ${name}.cpp ${ARGN})
+  target_link_libraries(${name} PRIVATE tie::engine GTest::gtest GTest::gtest_main)
+  target_compile_definitions(${name} PRIVATE
+    TIE_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+    TIE_BINARY="$<TARGET_FILE:tie>")
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
+endfunction()
+
+tie_add_test(test_problem_file)
+tie_add_test(test_reach_soundness)
+tie_add_test(test_single_integrator)
+tie_add_test(test_vertex_inclusion)
+tie_add_test(test_ball_sampler)
+tie_add_test(test_time_informed_sampler)
+tie_add_test(test_tightness)
+tie_add_test(test_cli)
+add_dependencies(test_cli tie)

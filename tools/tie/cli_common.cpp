@@ -1,0 +1,33 @@
+#include "cli_common.hpp"
+
+#include <iostream>
+
+#include "tie/engine/problem_file.hpp"
+
+namespace tie::cli {
+
+Problem loadProblemArgument(const std::string& path) { return loadProblem(path); }
+
+nlohmann::json toJson(const Eigen::VectorXd& v) {
+  nlohmann::json out = nlohmann::json::array();
+  for (Eigen::Index i = 0; i < v.size(); ++i) out.push_back(v[i]);
+  return out;
+}
+
+nlohmann::json toJson(const Eigen::MatrixXd& m) {
+  nlohmann::json out = nlohmann::json::array();
+  for (Eigen::Index r = 0; r < m.rows(); ++r) out.push_back(toJson(Eigen::VectorXd(m.row(r))));
+  return out;
+}
+
+nlohmann::json toJson(const Ellipsoid& e) {
+  return {{"center", toJson(e.center())}, {"shape", toJson(e.shape())}};
+}
+
+void printJson(const nlohmann::json& document) {
+  const std::string text = document.dump() + "\n";
+  std::cout.write(text.data(), static_cast<std::streamsize>(text.size()));
+  std::cout.flush();
+}
+
+}  // namespace tie::cli

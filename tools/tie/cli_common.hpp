@@ -1,0 +1,29 @@
+#pragma once
+// What every subcommand shares: loading a problem (bad input -> InputError -> exit 2), JSON
+// encodings of vectors, matrices and ellipsoids, and writing the finished document to stdout in
+// one piece (nothing half-written when something fails).
+#include <CLI/CLI.hpp>
+#include <nlohmann/json.hpp>
+#include <string>
+
+#include "tie/engine/ellipsoid.hpp"
+#include "tie/engine/problem.hpp"
+
+namespace tie::cli {
+
+// Registration hooks, one per subcommand file.
+void addReachCommand(CLI::App& app);
+void addSampleCommand(CLI::App& app);
+void addInsideCommand(CLI::App& app);
+void addTightnessCommand(CLI::App& app);
+
+Problem loadProblemArgument(const std::string& path);
+
+nlohmann::json toJson(const Eigen::VectorXd& v);
+nlohmann::json toJson(const Eigen::MatrixXd& m);  // row-major list of rows
+nlohmann::json toJson(const Ellipsoid& e);        // {"center": [...], "shape": [[...]]}
+
+// Serialises and prints the document with a trailing newline, in one write.
+void printJson(const nlohmann::json& document);
+
+}  // namespace tie::cli

@@ -1,0 +1,31 @@
+// tie: the command-line entry point. Exit status: 0 ok, 2 bad input or usage (message on
+// stderr, nothing on stdout), 1 internal failure.
+#include <CLI/CLI.hpp>
+#include <iostream>
+
+#include "cli_common.hpp"
+#include "tie/engine/input_error.hpp"
+
+int main(int argc, char** argv) {
+  CLI::App app{"tie: time-informed exploration for time-optimal kinodynamic planning", "tie"};
+  app.require_subcommand(1, 1);
+  tie::cli::addReachCommand(app);
+  tie::cli::addSampleCommand(app);
+  tie::cli::addInsideCommand(app);
+  tie::cli::addTightnessCommand(app);
+  try {
+    app.parse(argc, argv);  // subcommand callbacks run here
+  } catch (const CLI::Success& e) {
+    return app.exit(e);  // --help
+  } catch (const CLI::ParseError& e) {
+    std::cerr << "tie: " << e.what() << "\n";
+    return 2;
+  } catch (const tie::InputError& e) {
+    std::cerr << "tie: error: " << e.what() << "\n";
+    return 2;
+  } catch (const std::exception& e) {
+    std::cerr << "tie: internal error: " << e.what() << "\n";
+    return 1;
+  }
+  return 0;
+}
