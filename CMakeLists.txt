@@ -36,8 +36,11 @@ find_package(yaml-cpp REQUIRED)
 find_package(TBB REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 find_package(CLI11 REQUIRED)
+find_package(ompl REQUIRED)
+find_package(fcl REQUIRED)
 
 add_subdirectory(engine)
+add_subdirectory(planners)
 add_subdirectory(tools/tie)
 
 if(TIE_BUILD_BENCH)

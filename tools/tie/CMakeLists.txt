@@ -6,5 +6,8 @@ add_executable(tie
   cmd_sample.cpp
   cmd_inside.cpp
   cmd_tightness.cpp
+  cmd_plan.cpp
 )
-target_link_libraries(tie PRIVATE tie::engine CLI11::CLI11 nlohmann_json::nlohmann_json)
+target_link_libraries(tie PRIVATE tie::engine tie::planners CLI11::CLI11 nlohmann_json::nlohmann_json)
+# Where `tie plan --plot` finds its plotting script (TIE_TOOLS_DIR in the environment overrides).
+target_compile_definitions(tie PRIVATE TIE_TOOLS_DIR="${PROJECT_SOURCE_DIR}/tools")

@@ -16,6 +16,7 @@ void addReachCommand(CLI::App& app);
 void addSampleCommand(CLI::App& app);
 void addInsideCommand(CLI::App& app);
 void addTightnessCommand(CLI::App& app);
+void addPlanCommand(CLI::App& app);
 
 Problem loadProblemArgument(const std::string& path);
 

@@ -13,6 +13,7 @@ int main(int argc, char** argv) {
   tie::cli::addSampleCommand(app);
   tie::cli::addInsideCommand(app);
   tie::cli::addTightnessCommand(app);
+  tie::cli::addPlanCommand(app);
   try {
     app.parse(argc, argv);  // subcommand callbacks run here
   } catch (const CLI::Success& e) {

@@ -1,0 +1,28 @@
+#pragma once
+// Planar workspace geometry checked with FCL: the robot body box at the state's planar position,
+// rotated by the heading state if there is one, against the obstacle boxes (with angle), which
+// live in an FCL dynamic-AABB-tree broadphase manager so many obstacles stay cheap. All collision
+// objects are built once; each thread reuses its own robot object.
+#include <Eigen/Dense>
+#include <memory>
+
+#include "tie/engine/problem.hpp"
+
+namespace tie {
+
+class WorkspaceCollision {
+ public:
+  explicit WorkspaceCollision(const Workspace& workspace);
+  ~WorkspaceCollision();
+  WorkspaceCollision(const WorkspaceCollision&) = delete;
+  WorkspaceCollision& operator=(const WorkspaceCollision&) = delete;
+
+  // True if the robot body at state x touches an obstacle box.
+  bool collides(const Eigen::Ref<const Eigen::VectorXd>& x) const;
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace tie

@@ -1,0 +1,317 @@
+#include "tie/planners/batch_sst.hpp"
+
+#include <ompl/datastructures/NearestNeighborsGNAT.h>
+#include <tbb/blocked_range.h>
+#include <tbb/parallel_for.h>
+#include <tbb/task_arena.h>
+
+#include <chrono>
+#include <cmath>
+
+#include "tie/engine/ball_sampler.hpp"
+#include "tie/engine/input_error.hpp"
+
+namespace tie {
+namespace {
+
+// Random-stream domains: slot i of a run draws its sample from (seed_samples, i) and its goal
+// bias, control and duration from (seed_extend, i).
+std::uint64_t domainSeed(std::uint64_t seed, std::uint64_t domain) {
+  std::uint64_t z = seed + 0x9e3779b97f4a7c15ULL * (domain + 1);  // splitmix64 finaliser
+  z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ULL;
+  z = (z ^ (z >> 27)) * 0x94d049bb133111ebULL;
+  return z ^ (z >> 31);
+}
+
+enum class SlotStatus : std::uint8_t { skipped, invalid, candidate };
+
+}  // namespace
+
+struct BatchSST::Impl {
+  const Problem& problem;
+  const StateValidityChecker& validity;
+  ExplorationStrategy& strategy;
+  SstSettings settings;
+  LinearPropagator propagator;
+  int n, m, B;
+  std::uint64_t sample_seed, extend_seed;
+
+  SearchTree tree;
+  // Nearest-neighbour structures hold ids; a negative id -1 - i names query slot i.
+  ompl::NearestNeighborsGNAT<VertexId> active_nn;
+  ompl::NearestNeighborsGNAT<VertexId> witness_nn;
+  std::vector<double> witness_states;
+  std::vector<VertexId> witness_rep;
+
+  // Per-round buffers, allocated once.
+  Eigen::MatrixXd samples, ends, candidate_states, controls;
+  std::vector<VertexId> parents;
+  std::vector<int> steps;
+  std::vector<double> costs, candidate_costs;
+  std::vector<SlotStatus> status;
+  std::vector<VertexId> pre_witness;  // nearest witness before the round's commits
+  std::vector<double> pre_witness_distance;
+  std::vector<std::uint8_t> keep;
+  std::vector<VertexId> round_witnesses;  // witnesses created during this round
+
+  double best = kNoSolution;
+  PlanResult result;
+  std::uint64_t iteration = 0;
+  double elapsed_before = 0.0;
+  std::function<void(const PlanResult&)> on_improvement;
+  std::function<void(std::uint64_t, double, double)> on_round;
+
+  Impl(const Problem& p, const StateValidityChecker& v, ExplorationStrategy& s, SstSettings st)
+      : problem(p), validity(v), strategy(s), settings(st), propagator(p.system, st.planner.step),
+        n(p.dimension()), m(p.system.controlDimension()), B(std::max(1, st.batch)),
+        sample_seed(domainSeed(st.seed, 0)), extend_seed(domainSeed(st.seed, 1)), tree(n, m) {
+    samples.resize(n, B);
+    ends.resize(n, B);
+    candidate_states.resize(n, B);
+    controls.resize(m, B);
+    parents.resize(B);
+    steps.resize(B);
+    costs.resize(B);
+    candidate_costs.resize(B);
+    status.resize(B);
+    pre_witness.resize(B);
+    pre_witness_distance.resize(B);
+    keep.resize(B);
+    active_nn.setDistanceFunction(
+        [this](VertexId a, VertexId b) { return (point(a) - point(b)).norm(); });
+    witness_nn.setDistanceFunction(
+        [this](VertexId a, VertexId b) { return (witnessPoint(a) - witnessPoint(b)).norm(); });
+    const VertexId root = tree.add(kNoVertex, p.start, Eigen::VectorXd::Zero(m), 0, 0.0);
+    active_nn.add(root);
+    addWitness(p.start, root);
+    result.step = st.planner.step;
+  }
+
+  Eigen::Map<const Eigen::VectorXd> point(VertexId id) const {
+    return id >= 0 ? tree.state(id)
+                   : Eigen::Map<const Eigen::VectorXd>(samples.col(-1 - id).data(), n);
+  }
+  Eigen::Map<const Eigen::VectorXd> witnessPoint(VertexId id) const {
+    return id >= 0 ? Eigen::Map<const Eigen::VectorXd>(witness_states.data() + std::size_t(id) * n, n)
+                   : Eigen::Map<const Eigen::VectorXd>(ends.col(-1 - id).data(), n);
+  }
+
+  VertexId addWitness(const Eigen::Ref<const Eigen::VectorXd>& x, VertexId rep) {
+    const auto id = static_cast<VertexId>(witness_rep.size());
+    witness_states.insert(witness_states.end(), x.data(), x.data() + n);
+    witness_rep.push_back(rep);
+    witness_nn.add(id);
+    return id;
+  }
+
+  // BestNear: the cheapest active vertex within the selection radius of sample i, else the
+  // nearest active vertex. Ties in cost go to the lower id, so the choice is deterministic.
+  VertexId select(int i, std::vector<VertexId>& near) const {
+    const VertexId query = -1 - i;
+    active_nn.nearestR(query, settings.planner.selection_radius, near);
+    if (near.empty()) return active_nn.nearest(query);
+    VertexId best_v = near.front();
+    for (VertexId v : near) {
+      if (tree.cost(v) < tree.cost(best_v) || (tree.cost(v) == tree.cost(best_v) && v < best_v))
+        best_v = v;
+    }
+    return best_v;
+  }
+
+  // Selection, control, duration, propagation and validity for slot i (runs in parallel).
+  void extend(int i, std::uint64_t index, std::vector<VertexId>& near, Eigen::VectorXd& a,
+              Eigen::VectorXd& b) {
+    RandomStream rng(extend_seed, index);
+    const auto& pp = settings.planner;
+    if (rng.uniform() < pp.goal_bias) {
+      samples.col(i) = problem.goal.center + problem.goal.radius * sampleUnitBall(rng, n);
+    }
+    const VertexId parent = select(i, near);
+    parents[i] = parent;
+    const double t = tree.cost(parent);
+    const double limit = strategy.propagationLimit(t, best);
+    int max_steps = pp.max_steps;
+    if (std::isfinite(limit)) {
+      max_steps = limit <= 0.0 ? 0
+                               : static_cast<int>(std::min<double>(
+                                     pp.max_steps, std::floor(limit / pp.step + 1e-9)));
+    }
+    if (max_steps < pp.min_steps) {
+      status[i] = SlotStatus::skipped;
+      return;
+    }
+    steps[i] = pp.min_steps + static_cast<int>(rng.nextU64() % std::uint64_t(max_steps - pp.min_steps + 1));
+    propagator.sampleControl(rng, controls.col(i));
+    a = tree.state(parent);
+    for (int s = 0; s < steps[i]; ++s) {
+      propagator.step(a, controls.col(i), b);
+      if (!validity.isValid(b)) {
+        status[i] = SlotStatus::invalid;
+        return;
+      }
+      std::swap(a, b);
+    }
+    ends.col(i) = a;
+    costs[i] = t + steps[i] * pp.step;
+    status[i] = SlotStatus::candidate;
+    // The witness query against the set as it was before this round (read-only here); commit
+    // adds the witnesses created earlier in the same round.
+    if (witness_rep.empty()) {
+      pre_witness[i] = kNoVertex;
+    } else {
+      pre_witness[i] = witness_nn.nearest(-1 - i);
+      pre_witness_distance[i] = (witnessPoint(pre_witness[i]) - ends.col(i)).norm();
+    }
+  }
+
+  void recordSolution(VertexId parent, int slot, double seconds) {
+    std::vector<VertexId> chain;
+    for (VertexId v = parent; v != kNoVertex && tree.parent(v) != kNoVertex; v = tree.parent(v))
+      chain.push_back(v);
+    result.controls.clear();
+    for (auto it = chain.rbegin(); it != chain.rend(); ++it)
+      result.controls.push_back({tree.control(*it), tree.steps(*it)});
+    result.controls.push_back({controls.col(slot), steps[slot]});
+    // Re-simulate from the start with the same arithmetic as the tree.
+    result.states.assign(1, problem.start);
+    Eigen::VectorXd a = problem.start, b(n);
+    for (const auto& c : result.controls) {
+      for (int s = 0; s < c.steps; ++s) {
+        propagator.step(a, c.u, b);
+        std::swap(a, b);
+        result.states.push_back(a);
+      }
+    }
+    best = costs[slot];
+    result.solved = true;
+    result.cost = best;
+    result.progress.emplace_back(seconds, best);
+    if (on_improvement) on_improvement(result);
+  }
+
+  void commit(int i, double seconds) {
+    const VertexId parent = parents[i];
+    if (!tree.alive(parent)) return;  // pruned by an earlier commit of this round
+    const auto x = ends.col(i);
+    if (problem.goal.contains(x) && costs[i] < best) recordSolution(parent, i, seconds);
+    // The nearest witness: the pre-round answer or one created earlier in this round.
+    VertexId w = pre_witness[i];
+    double d = w == kNoVertex ? kNoSolution : pre_witness_distance[i];
+    for (VertexId rw : round_witnesses) {
+      const double dr = (witnessPoint(rw) - x).norm();
+      if (dr < d || (dr == d && rw < w)) {
+        d = dr;
+        w = rw;
+      }
+    }
+    if (w == kNoVertex || d > settings.planner.pruning_radius) {
+      w = addWitness(x, kNoVertex);
+      round_witnesses.push_back(w);
+    }
+    const VertexId old = witness_rep[w];
+    if (old != kNoVertex && tree.cost(old) <= costs[i]) return;  // dominated: not added
+    const VertexId v = tree.add(parent, x, controls.col(i), steps[i], costs[i]);
+    active_nn.add(v);
+    witness_rep[w] = v;
+    if (old == kNoVertex) return;
+    // The old representative is dominated: deactivate it, then remove childless inactive
+    // vertices up the tree.
+    if (tree.active(old)) {
+      tree.markInactive(old);
+      active_nn.remove(old);
+    }
+    VertexId u = old;
+    while (u != kNoVertex && u != 0 && !tree.active(u) && tree.children(u) == 0) {
+      u = tree.remove(u);
+    }
+  }
+
+  PlanResult solve() {
+    using Clock = std::chrono::steady_clock;
+    const auto start = Clock::now();
+    auto seconds = [&] {
+      return elapsed_before + std::chrono::duration<double>(Clock::now() - start).count();
+    };
+    const std::uint64_t budget_end =
+        settings.iterations ? iteration + *settings.iterations : ~std::uint64_t{0};
+    tbb::task_arena arena(std::max(1, settings.threads));
+    while (iteration < budget_end) {
+      if (settings.time_limit && seconds() >= *settings.time_limit) break;
+      const int count = static_cast<int>(std::min<std::uint64_t>(B, budget_end - iteration));
+      auto batch = samples.leftCols(count);
+      strategy.sampleBatch(best, sample_seed, iteration, batch);
+      auto run = [&](int lo, int hi) {
+        std::vector<VertexId> near;
+        Eigen::VectorXd a(n), b(n);
+        for (int i = lo; i < hi; ++i) extend(i, iteration + std::uint64_t(i), near, a, b);
+      };
+      if (settings.threads <= 1 || count == 1) {
+        run(0, count);
+      } else {
+        arena.execute([&] {
+          tbb::parallel_for(tbb::blocked_range<int>(0, count, 4),
+                            [&](const tbb::blocked_range<int>& r) { run(r.begin(), r.end()); });
+        });
+      }
+      // Inclusion for the valid candidates, in one batch.
+      int c = 0;
+      for (int i = 0; i < count; ++i) {
+        if (status[i] != SlotStatus::candidate) continue;
+        candidate_states.col(c) = ends.col(i);
+        candidate_costs[c] = costs[i];
+        ++c;
+      }
+      result.stats.candidates += std::uint64_t(c);
+      strategy.includeBatch(best, candidate_states.leftCols(c),
+                            std::span<const double>(candidate_costs.data(), std::size_t(c)),
+                            std::span<std::uint8_t>(keep.data(), std::size_t(c)));
+      const double now = seconds();
+      round_witnesses.clear();
+      c = 0;
+      for (int i = 0; i < count; ++i) {
+        if (status[i] != SlotStatus::candidate) continue;
+        if (keep[c++]) {
+          commit(i, now);
+        } else {
+          ++result.stats.rejected_by_inclusion;
+        }
+      }
+      tree.recycle();
+      iteration += std::uint64_t(count);
+      if (on_round) on_round(iteration, seconds(), best);
+    }
+    elapsed_before = seconds();
+    result.stats.iterations = iteration;
+    result.stats.vertices = tree.size();
+    result.stats.active_vertices = tree.activeCount();
+    result.stats.witnesses = witness_rep.size();
+    result.stats.sampler_calls = strategy.samplerCalls();
+    result.stats.fallbacks = strategy.fallbacks();
+    result.stats.threads = std::max(1, settings.threads);
+    result.stats.batch = B;
+    return result;
+  }
+};
+
+BatchSST::BatchSST(const Problem& problem, const StateValidityChecker& validity,
+                   ExplorationStrategy& strategy, SstSettings settings) {
+  if (!settings.iterations && !settings.time_limit)
+    throw InputError("planner: give an iteration budget or a time limit");
+  if (settings.batch < 1) throw InputError("--batch: must be >= 1");
+  if (settings.threads < 1) throw InputError("--threads: must be >= 1");
+  if (!validity.isValid(problem.start)) throw InputError("planner: the start state is invalid");
+  impl_ = std::make_unique<Impl>(problem, validity, strategy, settings);
+}
+
+BatchSST::~BatchSST() = default;
+PlanResult BatchSST::solve() { return impl_->solve(); }
+void BatchSST::onImprovement(std::function<void(const PlanResult&)> callback) {
+  impl_->on_improvement = std::move(callback);
+}
+void BatchSST::onRound(std::function<void(std::uint64_t, double, double)> callback) {
+  impl_->on_round = std::move(callback);
+}
+const SearchTree& BatchSST::tree() const { return impl_->tree; }
+double BatchSST::bestCost() const { return impl_->best; }
+
+}  // namespace tie

@@ -1,0 +1,204 @@
+// The batch-aware SST: valid re-simulated paths for every strategy on every shipped problem and
+// on unseen ones, IP's propagation bound, TIE's inclusion, real pruning, and determinism across
+// thread counts.
+#include <gtest/gtest.h>
+
+#include <set>
+
+#include "planner_support.hpp"
+#include "tie/engine/vertex_inclusion.hpp"
+#include "tie/planners/problem_validity_checker.hpp"
+
+namespace tie {
+namespace {
+
+PlanResult plan(const Problem& p, const std::string& strategy_name, std::uint64_t iterations,
+                int threads = 1, int batch = 1, std::uint64_t seed = 1) {
+  std::optional<ReachLibrary> lib;
+  if (strategy_name == "tie") lib = ReachLibrary::build(p);
+  auto strategy = makeStrategy(strategy_name, p, lib ? &*lib : nullptr);
+  const ProblemValidityChecker validity(p);
+  SstSettings s;
+  s.planner = p.planner;
+  s.iterations = iterations;
+  s.threads = threads;
+  s.batch = batch;
+  s.seed = seed;
+  BatchSST sst(p, validity, *strategy, s);
+  return sst.solve();
+}
+
+struct Case {
+  std::string problem, strategy;
+};
+
+class ShippedPlans : public ::testing::TestWithParam<Case> {};
+
+TEST_P(ShippedPlans, SolvesWithAValidResimulatedPath) {
+  const Problem p = test::shippedProblem(GetParam().problem);
+  const PlanResult r = plan(p, GetParam().strategy, 40000, 2, 16);
+  test::expectValidPlan(p, r);
+}
+
+std::vector<Case> allCases() {
+  std::vector<Case> cases;
+  for (const auto& p : test::kShippedProblems)
+    for (const char* s : kStrategyNames) cases.push_back({p, s});
+  return cases;
+}
+
+INSTANTIATE_TEST_SUITE_P(All, ShippedPlans, ::testing::ValuesIn(allCases()),
+                         [](const auto& info) { return info.param.problem + "_" + info.param.strategy; });
+
+// A problem the project has never seen whose goal is reachable: the goal is where a random
+// admissible control takes the start, and two state-space boxes block parts of the space.
+Problem unseenProblem(std::uint64_t seed) {
+  Problem p = test::randomProblem(seed);
+  p.planner = PlannerParams{};
+  RandomStream rng(seed, 77);
+  const auto xs = test::simulateOnGrid(p.system, +1.0, p.start, 0.5, 6, false, rng, 0.7);
+  p.goal.center = xs.back();
+  p.goal.radius = 0.5 + 0.1 * (p.goal.center - p.start).norm();
+  const double reach = (xs.back() - p.start).cwiseAbs().maxCoeff() + 12.0;
+  p.state_bounds.lower = p.start.array().min(xs.back().array()) - reach;
+  p.state_bounds.upper = p.start.array().max(xs.back().array()) + reach;
+  for (int b = 0; b < 2; ++b) {
+    Box box;
+    box.lower = box.upper = p.state_bounds.lower + (p.state_bounds.upper - p.state_bounds.lower) * (0.1 + 0.3 * b);
+    box.upper.array() += 0.8;
+    if (!box.contains(p.start) && !box.contains(p.goal.center)) p.obstacles.state_boxes.push_back(box);
+  }
+  p.tie.horizon = 10.0;
+  return p;
+}
+
+TEST(BatchSST, UnseenProblemsGiveValidPathsForEveryStrategy) {
+  for (std::uint64_t seed = 1; seed <= 4; ++seed) {
+    const Problem p = unseenProblem(seed);
+    for (const char* s : kStrategyNames) {
+      SCOPED_TRACE(p.name + " " + s);
+      test::expectValidPlan(p, plan(p, s, 30000, 2, 8));
+    }
+  }
+}
+
+// Wraps a strategy and checks what the planner does with its answers.
+class Recorder : public ExplorationStrategy {
+ public:
+  Recorder(std::unique_ptr<ExplorationStrategy> inner, const ReachLibrary* lib)
+      : inner_(std::move(inner)), lib_(lib) {}
+  std::string name() const override { return inner_->name(); }
+  void sampleBatch(double T, std::uint64_t seed, std::uint64_t first,
+                   Eigen::Ref<Eigen::MatrixXd> samples) override {
+    inner_->sampleBatch(T, seed, first, samples);
+  }
+  double propagationLimit(double t, double T) const override {
+    return inner_->propagationLimit(t, T);
+  }
+  void includeBatch(double T, const Eigen::Ref<const Eigen::MatrixXd>& states,
+                    std::span<const double> costs, std::span<std::uint8_t> keep) override {
+    inner_->includeBatch(T, states, costs, keep);
+    for (std::size_t i = 0; i < keep.size(); ++i) {
+      if (T == kNoSolution) continue;
+      // IP and TIE: no candidate is propagated beyond the best cost.
+      max_excess = std::max(max_excess, costs[i] - T);
+      if (lib_) {
+        const bool expected = VertexInclusion(*lib_).include(states.col(Eigen::Index(i)), costs[i], T);
+        mismatches += expected != bool(keep[i]);
+        if (!keep[i]) rejected.insert(std::vector<double>(states.col(Eigen::Index(i)).data(),
+                                                          states.col(Eigen::Index(i)).data() + states.rows()));
+      }
+    }
+  }
+  std::unique_ptr<ExplorationStrategy> inner_;
+  const ReachLibrary* lib_;
+  double max_excess = -1e300;
+  int mismatches = 0;
+  std::set<std::vector<double>> rejected;
+};
+
+TEST(BatchSST, InformedPropagationNeverExpandsBeyondTheBestCost) {
+  const Problem p = test::shippedProblem("toy2d");
+  Recorder rec(makeStrategy("ip", p, nullptr), nullptr);
+  const ProblemValidityChecker validity(p);
+  SstSettings s;
+  s.planner = p.planner;
+  s.iterations = 60000;
+  BatchSST sst(p, validity, rec, s);
+  const PlanResult r = sst.solve();
+  ASSERT_TRUE(r.solved);
+  EXPECT_LE(rec.max_excess, 1e-9) << "a candidate's cost-to-come exceeded the best cost";
+}
+
+TEST(BatchSST, TimeInformedExplorationNeverAddsAVertexAlgorithm2Rejects) {
+  const Problem p = test::shippedProblem("quadrotor");
+  const ReachLibrary lib = ReachLibrary::build(p);
+  Recorder rec(makeStrategy("tie", p, &lib), &lib);
+  const ProblemValidityChecker validity(p);
+  SstSettings s;
+  s.planner = p.planner;
+  s.iterations = 30000;
+  s.batch = 8;
+  BatchSST sst(p, validity, rec, s);
+  const PlanResult r = sst.solve();
+  ASSERT_TRUE(r.solved);
+  EXPECT_EQ(rec.mismatches, 0);
+  EXPECT_GT(rec.rejected.size(), 0u) << "TIE should reject some candidates";
+  const SearchTree& tree = sst.tree();
+  for (VertexId v = 0; v < tree.capacity(); ++v) {
+    if (!tree.alive(v)) continue;
+    std::vector<double> x(tree.state(v).data(), tree.state(v).data() + tree.stateDimension());
+    EXPECT_EQ(rec.rejected.count(x), 0u) << "vertex " << v << " was rejected by Alg. 2";
+  }
+}
+
+TEST(BatchSST, PruningKeepsTheTreeSparse) {
+  const Problem p = test::shippedProblem("toy2d");
+  auto strategy = makeStrategy("uniform", p, nullptr);
+  const ProblemValidityChecker validity(p);
+  SstSettings s;
+  s.planner = p.planner;
+  s.iterations = 100000;
+  BatchSST sst(p, validity, *strategy, s);
+  const PlanResult r = sst.solve();
+  const SearchTree& tree = sst.tree();
+  // SST's invariants: at most one active vertex per witness, and no childless inactive vertex.
+  EXPECT_LE(r.stats.active_vertices, r.stats.witnesses);
+  std::size_t live = 0;
+  for (VertexId v = 0; v < tree.capacity(); ++v) {
+    if (!tree.alive(v)) continue;
+    ++live;
+    if (!tree.active(v) && v != 0) {
+      EXPECT_GT(tree.children(v), 0) << "childless inactive vertex";
+    }
+  }
+  EXPECT_EQ(live, r.stats.vertices);
+  // Without pruning every candidate that beat its witness would stay; with it the tree holds a
+  // small fraction of what was ever added.
+  EXPECT_LT(double(r.stats.vertices), 0.1 * double(r.stats.candidates));
+  RecordProperty("vertices", std::to_string(r.stats.vertices));
+}
+
+TEST(BatchSST, IdenticalPlansForOneAndTwoThreads) {
+  for (const std::string name : {"toy2d", "quadrotor"}) {
+    const Problem p = test::shippedProblem(name);
+    for (const char* strategy : kStrategyNames) {
+      for (int batch : {1, 16, 64}) {
+        const PlanResult a = plan(p, strategy, 20000, 1, batch, 7);
+        const PlanResult b = plan(p, strategy, 20000, 2, batch, 7);
+        SCOPED_TRACE(name + " " + strategy + " batch " + std::to_string(batch));
+        EXPECT_EQ(a.solved, b.solved);
+        EXPECT_EQ(a.cost, b.cost);
+        ASSERT_EQ(a.states.size(), b.states.size());
+        for (std::size_t i = 0; i < a.states.size(); ++i) EXPECT_EQ(a.states[i], b.states[i]);
+        EXPECT_EQ(a.stats.vertices, b.stats.vertices);
+        EXPECT_EQ(a.stats.candidates, b.stats.candidates);
+        EXPECT_EQ(a.stats.rejected_by_inclusion, b.stats.rejected_by_inclusion);
+        EXPECT_EQ(a.stats.fallbacks, b.stats.fallbacks);
+      }
+    }
+  }
+}
+
+}  // namespace
+}  // namespace tie

@@ -1,0 +1,165 @@
+// tie plan: batch-aware SST with a chosen exploration strategy on a problem file.
+#include <unistd.h>
+
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+
+#include "cli_common.hpp"
+#include "tie/engine/input_error.hpp"
+#include "tie/planners/batch_sst.hpp"
+#include "tie/planners/problem_validity_checker.hpp"
+
+namespace tie::cli {
+namespace {
+
+struct PlanArgs {
+  std::string problem, strategy, plot;
+  double time = 0.0;
+  std::uint64_t iterations = 0, seed = 1;
+  int threads = 1, batch = 1;
+  int directions = -1;
+};
+
+nlohmann::json resultJson(const Problem& p, const PlanArgs& a, const PlanResult& r) {
+  nlohmann::json controls = nlohmann::json::array(), states = nlohmann::json::array(),
+                 progress = nlohmann::json::array();
+  for (const auto& c : r.controls) controls.push_back({{"u", toJson(c.u)}, {"steps", c.steps}});
+  for (const auto& x : r.states) states.push_back(toJson(x));
+  for (const auto& [s, c] : r.progress) progress.push_back({s, c});
+  const auto& st = r.stats;
+  return {{"problem", p.name},
+          {"strategy", a.strategy},
+          {"seed", a.seed},
+          {"solved", r.solved},
+          {"cost", r.solved ? nlohmann::json(r.cost) : nlohmann::json(nullptr)},
+          {"step", r.step},
+          {"controls", controls},
+          {"states", states},
+          {"progress", progress},
+          {"stats",
+           {{"iterations", st.iterations},
+            {"vertices", st.vertices},
+            {"candidates", st.candidates},
+            {"rejected_by_inclusion", st.rejected_by_inclusion},
+            {"sampler_calls", st.sampler_calls},
+            {"fallbacks", st.fallbacks},
+            {"threads", st.threads},
+            {"batch", st.batch}}}};
+}
+
+// The tree for the plot: every live vertex's edge from its parent as a re-simulated polyline.
+nlohmann::json treeJson(const Problem& p, const BatchSST& sst) {
+  const SearchTree& tree = sst.tree();
+  const LinearPropagator prop(p.system, p.planner.step);
+  nlohmann::json edges = nlohmann::json::array();
+  Eigen::VectorXd a(p.dimension()), b(p.dimension());
+  for (VertexId v = 0; v < tree.capacity(); ++v) {
+    if (!tree.alive(v) || tree.parent(v) == kNoVertex) continue;
+    a = tree.state(tree.parent(v));
+    nlohmann::json line = nlohmann::json::array({toJson(a)});
+    for (int s = 0; s < tree.steps(v); ++s) {
+      prop.step(a, tree.control(v), b);
+      std::swap(a, b);
+      line.push_back(toJson(a));
+    }
+    edges.push_back({{"active", tree.active(v)}, {"points", line}});
+  }
+  return edges;
+}
+
+std::string toolsDir() {
+  if (const char* env = std::getenv("TIE_TOOLS_DIR")) return env;
+  return TIE_TOOLS_DIR;
+}
+
+void writePlot(const Problem& p, const nlohmann::json& plan, const BatchSST& sst,
+               const std::string& out) {
+  nlohmann::json doc = plan;
+  doc["tree"] = treeJson(p, sst);
+  nlohmann::json boxes = nlohmann::json::array();
+  for (const auto& b : p.obstacles.state_boxes) boxes.push_back({toJson(b.lower), toJson(b.upper)});
+  doc["problem_geometry"] = {{"state_bounds", {toJson(p.state_bounds.lower), toJson(p.state_bounds.upper)}},
+                             {"state_boxes", boxes},
+                             {"start", toJson(p.start)},
+                             {"goal", {{"center", toJson(p.goal.center)}, {"radius", p.goal.radius}}}};
+  const auto tmp = std::filesystem::temp_directory_path() /
+                   ("tie-plot-" + std::to_string(::getpid()) + ".json");
+  {
+    std::ofstream f(tmp);
+    f << doc.dump();
+  }
+  const std::string cmd = "/usr/bin/python3 '" + toolsDir() + "/plot_plan.py' '" + tmp.string() +
+                          "' --out '" + out + "'";
+  const int rc = std::system(cmd.c_str());
+  std::filesystem::remove(tmp);
+  if (rc != 0) throw EngineError("--plot: the plotting script failed (" + cmd + ")");
+}
+
+}  // namespace
+
+void addPlanCommand(CLI::App& app) {
+  auto args = std::make_shared<PlanArgs>();
+  CLI::App* cmd = app.add_subcommand("plan", "Plan with batch-aware SST and print the path as JSON");
+  cmd->add_option("problem", args->problem, "Problem file (YAML)")->required();
+  cmd->add_option("--strategy", args->strategy, "Exploration strategy")
+      ->required()
+      ->check(CLI::IsMember({"uniform", "ip", "tie"}));
+  auto* time = cmd->add_option("--time", args->time, "Planning time budget in seconds")
+                   ->check(CLI::PositiveNumber);
+  auto* iters = cmd->add_option("--iterations", args->iterations, "Iteration (sample) budget")
+                    ->check(CLI::PositiveNumber);
+  time->excludes(iters);
+  cmd->add_option("--seed", args->seed, "Random seed (default 1)");
+  cmd->add_option("--threads", args->threads, "Worker threads (default 1)")->check(CLI::Range(1, 256));
+  cmd->add_option("--batch", args->batch, "Samples per round (default 1 = classic SST)")
+      ->check(CLI::Range(1, 1 << 16));
+  cmd->add_option("--directions", args->directions,
+                  "Direction-tight ellipsoids per grid point (tie; default from the problem)")
+      ->check(CLI::NonNegativeNumber);
+  cmd->add_option("--plot", args->plot, "Draw the tree and the path to this PNG (2-D problems)");
+  cmd->callback([args, time, iters] {
+    const Problem problem = loadProblemArgument(args->problem);
+    if (!args->plot.empty() && problem.dimension() != 2) {
+      throw InputError("--plot: only 2-D problems can be drawn; " + problem.name + " is " +
+                       std::to_string(problem.dimension()) + "-D");
+    }
+    SstSettings settings;
+    settings.planner = problem.planner;
+    settings.seed = args->seed;
+    settings.threads = args->threads;
+    settings.batch = args->batch;
+    if (iters->count()) settings.iterations = args->iterations;
+    settings.time_limit = time->count() ? args->time : (iters->count() ? 0.0 : 5.0);
+    if (iters->count()) settings.time_limit.reset();
+
+    std::optional<ReachLibrary> library;
+    if (args->strategy == "tie") {
+      ReachOptions options = ReachOptions::fromProblem(problem);
+      if (args->directions >= 0) options.directions = args->directions;
+      library = ReachLibrary::build(problem, options);
+    }
+    auto strategy = makeStrategy(args->strategy, problem, library ? &*library : nullptr);
+    const ProblemValidityChecker validity(problem);
+    BatchSST sst(problem, validity, *strategy, settings);
+    const bool tty = ::isatty(STDERR_FILENO);
+    double next_report = 1.0;
+    sst.onRound([&](std::uint64_t it, double s, double best) {
+      if (s < next_report) return;
+      next_report = s + 1.0;
+      std::fprintf(stderr, "%splan: %.0f s%s, %llu iterations, best %s%s", tty ? "\r" : "", s,
+                   settings.time_limit ? (" of " + std::to_string(int(*settings.time_limit))).c_str() : "",
+                   static_cast<unsigned long long>(it),
+                   std::isfinite(best) ? std::to_string(best).c_str() : "none", tty ? "" : "\n");
+    });
+    const PlanResult result = sst.solve();
+    if (tty && next_report > 1.0) std::fputc('\n', stderr);
+    const nlohmann::json doc = resultJson(problem, *args, result);
+    if (!args->plot.empty()) writePlot(problem, doc, sst, args->plot);
+    printJson(doc);
+  });
+}
+
+}  // namespace tie::cli
