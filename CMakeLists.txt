@@ -11,6 +11,12 @@ set(CMAKE_CXX_STANDARD_REQUIRED ON)
 set(CMAKE_CXX_EXTENSIONS OFF)
 set(CMAKE_POSITION_INDEPENDENT_CODE ON)
 set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+# Our code is built for the host's ISA, Debian's OMPL and FCL for baseline x86-64, and both
+# instantiate the same Eigen inline templates. Hidden visibility keeps our instantiations out of
+# the dynamic symbol table, so the shared libraries never bind to them (seen: OMPL freeing memory
+# with our AVX build of an Eigen allocator).
+set(CMAKE_CXX_VISIBILITY_PRESET hidden)
+set(CMAKE_VISIBILITY_INLINES_HIDDEN ON)
 
 option(TIE_WERROR "Treat warnings as errors" OFF)
 option(TIE_NATIVE "Compile for the host's vector ISA (-march=native)" ON)
@@ -18,6 +24,12 @@ option(TIE_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(TIE_BUILD_BENCH "Build the Google Benchmark binaries" ON)
 
 add_compile_options(-Wall -Wextra)
+# GCC 12's flow-sensitive warnings misfire on Eigen's vectorised paths for small fixed-size
+# objects (dead 4-wide loads from a Vector2d) and on std::string concatenation (GCC bugs 105329,
+# 105651, 106199); they stay on with newer compilers.
+if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_LESS 13)
+  add_compile_options(-Wno-array-bounds -Wno-restrict -Wno-stringop-overflow)
+endif()
 if(TIE_WERROR)
   add_compile_options(-Werror)
 endif()
@@ -40,7 +52,9 @@ find_package(ompl REQUIRED)
 find_package(fcl REQUIRED)
 
 add_subdirectory(engine)
+add_subdirectory(kernels)
 add_subdirectory(planners)
+add_subdirectory(adapters/ompl)
 add_subdirectory(tools/tie)
 
 if(TIE_BUILD_BENCH)

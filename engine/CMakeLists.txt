@@ -21,3 +21,9 @@ target_include_directories(tie_engine PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
   $<INSTALL_INTERFACE:include>)
 target_link_libraries(tie_engine PUBLIC Eigen3::Eigen TBB::tbb PRIVATE yaml-cpp)
+# Eigen's object layout and heap alignment depend on the vector ISA it is compiled for. Debian's
+# OMPL and FCL are built for baseline x86-64 (16-byte alignment) and take Eigen types across their
+# APIs, so everything that links with us must agree on 16 bytes, whatever -march says (else:
+# mismatched struct layouts and frees of differently aligned blocks). Vector code still uses the
+# host's ISA, with unaligned loads.
+target_compile_definitions(tie_engine PUBLIC EIGEN_MAX_ALIGN_BYTES=16 EIGEN_MAX_STATIC_ALIGN_BYTES=16)

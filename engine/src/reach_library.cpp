@@ -104,7 +104,9 @@ std::vector<Eigen::VectorXd> initialDirections(int n, int count) {
   if (n == 2) {
     for (int i = 0; i < count; ++i) {
       const double angle = std::numbers::pi * i / count;
-      dirs.push_back(Eigen::Vector2d(std::cos(angle), std::sin(angle)));
+      Eigen::VectorXd l(2);
+      l << std::cos(angle), std::sin(angle);
+      dirs.push_back(std::move(l));
     }
     return dirs;
   }

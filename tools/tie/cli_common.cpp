@@ -8,23 +8,23 @@ namespace tie::cli {
 
 Problem loadProblemArgument(const std::string& path) { return loadProblem(path); }
 
-nlohmann::json toJson(const Eigen::VectorXd& v) {
-  nlohmann::json out = nlohmann::json::array();
+nlohmann::ordered_json toJson(const Eigen::VectorXd& v) {
+  nlohmann::ordered_json out = nlohmann::ordered_json::array();
   for (Eigen::Index i = 0; i < v.size(); ++i) out.push_back(v[i]);
   return out;
 }
 
-nlohmann::json toJson(const Eigen::MatrixXd& m) {
-  nlohmann::json out = nlohmann::json::array();
+nlohmann::ordered_json toJson(const Eigen::MatrixXd& m) {
+  nlohmann::ordered_json out = nlohmann::ordered_json::array();
   for (Eigen::Index r = 0; r < m.rows(); ++r) out.push_back(toJson(Eigen::VectorXd(m.row(r))));
   return out;
 }
 
-nlohmann::json toJson(const Ellipsoid& e) {
+nlohmann::ordered_json toJson(const Ellipsoid& e) {
   return {{"center", toJson(e.center())}, {"shape", toJson(e.shape())}};
 }
 
-void printJson(const nlohmann::json& document) {
+void printJson(const nlohmann::ordered_json& document) {
   const std::string text = document.dump() + "\n";
   std::cout.write(text.data(), static_cast<std::streamsize>(text.size()));
   std::cout.flush();

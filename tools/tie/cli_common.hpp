@@ -20,11 +20,11 @@ void addPlanCommand(CLI::App& app);
 
 Problem loadProblemArgument(const std::string& path);
 
-nlohmann::json toJson(const Eigen::VectorXd& v);
-nlohmann::json toJson(const Eigen::MatrixXd& m);  // row-major list of rows
-nlohmann::json toJson(const Ellipsoid& e);        // {"center": [...], "shape": [[...]]}
+nlohmann::ordered_json toJson(const Eigen::VectorXd& v);
+nlohmann::ordered_json toJson(const Eigen::MatrixXd& m);  // row-major list of rows
+nlohmann::ordered_json toJson(const Ellipsoid& e);        // {"center": [...], "shape": [[...]]}
 
 // Serialises and prints the document with a trailing newline, in one write.
-void printJson(const nlohmann::json& document);
+void printJson(const nlohmann::ordered_json& document);
 
 }  // namespace tie::cli

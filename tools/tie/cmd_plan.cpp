@@ -16,16 +16,16 @@ namespace tie::cli {
 namespace {
 
 struct PlanArgs {
-  std::string problem, strategy, plot;
+  std::string problem, strategy, plot, save_tree;
   double time = 0.0;
   std::uint64_t iterations = 0, seed = 1;
   int threads = 1, batch = 1;
   int directions = -1;
 };
 
-nlohmann::json resultJson(const Problem& p, const PlanArgs& a, const PlanResult& r) {
-  nlohmann::json controls = nlohmann::json::array(), states = nlohmann::json::array(),
-                 progress = nlohmann::json::array();
+nlohmann::ordered_json resultJson(const Problem& p, const PlanArgs& a, const PlanResult& r) {
+  nlohmann::ordered_json controls = nlohmann::ordered_json::array(), states = nlohmann::ordered_json::array(),
+                 progress = nlohmann::ordered_json::array();
   for (const auto& c : r.controls) controls.push_back({{"u", toJson(c.u)}, {"steps", c.steps}});
   for (const auto& x : r.states) states.push_back(toJson(x));
   for (const auto& [s, c] : r.progress) progress.push_back({s, c});
@@ -34,7 +34,7 @@ nlohmann::json resultJson(const Problem& p, const PlanArgs& a, const PlanResult&
           {"strategy", a.strategy},
           {"seed", a.seed},
           {"solved", r.solved},
-          {"cost", r.solved ? nlohmann::json(r.cost) : nlohmann::json(nullptr)},
+          {"cost", r.solved ? nlohmann::ordered_json(r.cost) : nlohmann::ordered_json(nullptr)},
           {"step", r.step},
           {"controls", controls},
           {"states", states},
@@ -51,15 +51,15 @@ nlohmann::json resultJson(const Problem& p, const PlanArgs& a, const PlanResult&
 }
 
 // The tree for the plot: every live vertex's edge from its parent as a re-simulated polyline.
-nlohmann::json treeJson(const Problem& p, const BatchSST& sst) {
+nlohmann::ordered_json treeJson(const Problem& p, const BatchSST& sst) {
   const SearchTree& tree = sst.tree();
   const LinearPropagator prop(p.system, p.planner.step);
-  nlohmann::json edges = nlohmann::json::array();
+  nlohmann::ordered_json edges = nlohmann::ordered_json::array();
   Eigen::VectorXd a(p.dimension()), b(p.dimension());
   for (VertexId v = 0; v < tree.capacity(); ++v) {
     if (!tree.alive(v) || tree.parent(v) == kNoVertex) continue;
     a = tree.state(tree.parent(v));
-    nlohmann::json line = nlohmann::json::array({toJson(a)});
+    nlohmann::ordered_json line = nlohmann::ordered_json::array({toJson(a)});
     for (int s = 0; s < tree.steps(v); ++s) {
       prop.step(a, tree.control(v), b);
       std::swap(a, b);
@@ -75,22 +75,34 @@ std::string toolsDir() {
   return TIE_TOOLS_DIR;
 }
 
-void writePlot(const Problem& p, const nlohmann::json& plan, const BatchSST& sst,
-               const std::string& out) {
-  nlohmann::json doc = plan;
+nlohmann::ordered_json plotDocument(const Problem& p, const nlohmann::ordered_json& plan, const BatchSST& sst) {
+  nlohmann::ordered_json doc = plan;
   doc["tree"] = treeJson(p, sst);
-  nlohmann::json boxes = nlohmann::json::array();
+  nlohmann::ordered_json boxes = nlohmann::ordered_json::array();
   for (const auto& b : p.obstacles.state_boxes) boxes.push_back({toJson(b.lower), toJson(b.upper)});
   doc["problem_geometry"] = {{"state_bounds", {toJson(p.state_bounds.lower), toJson(p.state_bounds.upper)}},
                              {"state_boxes", boxes},
                              {"start", toJson(p.start)},
                              {"goal", {{"center", toJson(p.goal.center)}, {"radius", p.goal.radius}}}};
-  const auto tmp = std::filesystem::temp_directory_path() /
-                   ("tie-plot-" + std::to_string(::getpid()) + ".json");
+  return doc;
+}
+
+// Writes `doc` to `path` atomically (a temporary file renamed over it).
+void writeFileAtomically(const std::filesystem::path& path, const std::string& text) {
+  const auto tmp = path.string() + ".tmp" + std::to_string(::getpid());
   {
     std::ofstream f(tmp);
-    f << doc.dump();
+    if (!f) throw InputError(path.string() + ": cannot write");
+    f << text;
+    if (!f.flush()) throw InputError(path.string() + ": cannot write");
   }
+  std::filesystem::rename(tmp, path);
+}
+
+void writePlot(const nlohmann::ordered_json& doc, const std::string& out) {
+  const auto tmp = std::filesystem::temp_directory_path() /
+                   ("tie-plot-" + std::to_string(::getpid()) + ".json");
+  writeFileAtomically(tmp, doc.dump());
   const std::string cmd = "/usr/bin/python3 '" + toolsDir() + "/plot_plan.py' '" + tmp.string() +
                           "' --out '" + out + "'";
   const int rc = std::system(cmd.c_str());
@@ -120,6 +132,8 @@ void addPlanCommand(CLI::App& app) {
                   "Direction-tight ellipsoids per grid point (tie; default from the problem)")
       ->check(CLI::NonNegativeNumber);
   cmd->add_option("--plot", args->plot, "Draw the tree and the path to this PNG (2-D problems)");
+  cmd->add_option("--save-tree", args->save_tree,
+                  "Write the plan with its tree (the plot document, for tools/plot_plan.py) here");
   cmd->callback([args, time, iters] {
     const Problem problem = loadProblemArgument(args->problem);
     if (!args->plot.empty() && problem.dimension() != 2) {
@@ -156,8 +170,12 @@ void addPlanCommand(CLI::App& app) {
     });
     const PlanResult result = sst.solve();
     if (tty && next_report > 1.0) std::fputc('\n', stderr);
-    const nlohmann::json doc = resultJson(problem, *args, result);
-    if (!args->plot.empty()) writePlot(problem, doc, sst, args->plot);
+    const nlohmann::ordered_json doc = resultJson(problem, *args, result);
+    if (!args->plot.empty() || !args->save_tree.empty()) {
+      const nlohmann::ordered_json plot_doc = plotDocument(problem, doc, sst);
+      if (!args->save_tree.empty()) writeFileAtomically(args->save_tree, plot_doc.dump());
+      if (!args->plot.empty()) writePlot(plot_doc, args->plot);
+    }
     printJson(doc);
   });
 }

@@ -121,15 +121,15 @@ void runTightness(const TightnessArgs& args, bool method_given, bool directions_
     std::cout.flush();
     return;
   }
-  nlohmann::json rows = nlohmann::json::array();
+  nlohmann::ordered_json rows = nlohmann::ordered_json::array();
   for (std::size_t r = 0; r < specs.size(); ++r) {
-    nlohmann::json ratios = nlohmann::json::array();
+    nlohmann::ordered_json ratios = nlohmann::ordered_json::array();
     for (const TightnessRow& row : results[r]) ratios.push_back(row.ratio);
     rows.push_back({{"method", toString(specs[r].method)},
                     {"directions", specs[r].directions},
                     {"ratios", ratios}});
   }
-  nlohmann::json document;
+  nlohmann::ordered_json document;
   document["problem"] = problem.name.empty() ? args.problem : problem.name;
   document["times"] = grid_times;
   document["rows"] = rows;

@@ -14,6 +14,19 @@ int main(int argc, char** argv) {
   tie::cli::addInsideCommand(app);
   tie::cli::addTightnessCommand(app);
   tie::cli::addPlanCommand(app);
+  if (argc > 1 && argv[1][0] != '-') {
+    bool known = false;
+    std::string names;
+    for (const CLI::App* sub : app.get_subcommands([](const CLI::App*) { return true; })) {
+      known = known || sub->get_name() == argv[1];
+      names += (names.empty() ? "" : ", ") + sub->get_name();
+    }
+    if (!known) {
+      std::cerr << "tie: unknown subcommand '" << argv[1] << "' (expected one of " << names
+                << "; see tie --help)\n";
+      return 2;
+    }
+  }
   try {
     app.parse(argc, argv);  // subcommand callbacks run here
   } catch (const CLI::Success& e) {

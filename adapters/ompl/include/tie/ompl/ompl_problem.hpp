@@ -1,0 +1,33 @@
+#pragma once
+// A tie Problem as an OMPL control problem, so that OMPL's own planners (control::SST above all)
+// run on exactly our propagation, validity checking and time cost:
+//   * states: RealVectorStateSpace of dimension n + 1, the last coordinate carrying elapsed time;
+//     the distance ignores it (L2 on the n model coordinates, as our planner);
+//   * controls: RealVectorControlSpace with the control box (an ellipsoidal U is sampled
+//     uniformly by its own control sampler);
+//   * propagation: the exact zero-order hold of the linear model for OMPL's step (and time += step);
+//   * validity: tie::ProblemValidityChecker (bounds, state boxes, FCL workspace);
+//   * goal: a GoalSampleableRegion, distance ||x - x_g|| with threshold = radius, goal samples
+//     uniform in the ball (for SST's goal bias);
+//   * cost: an objective whose motion cost is the time difference.
+#include <ompl/control/SimpleSetup.h>
+
+#include <memory>
+
+#include "tie/engine/problem.hpp"
+
+namespace tie::ompl {
+
+// Builds the SimpleSetup (start, goal, propagation step and control durations from the
+// problem's planner parameters). The problem must outlive the setup.
+std::shared_ptr<::ompl::control::SimpleSetup> makeSimpleSetup(const Problem& problem);
+
+// OMPL's control::SST configured with the problem's selection radius, pruning radius and goal
+// bias.
+::ompl::base::PlannerPtr makeOmplSst(const std::shared_ptr<::ompl::control::SimpleSetup>& setup,
+                                     const Problem& problem);
+
+// The model coordinates of an OMPL state of the setup's space (drops the time coordinate).
+Eigen::VectorXd modelState(const ::ompl::base::State* state, int dimension);
+
+}  // namespace tie::ompl

@@ -1,0 +1,436 @@
+// The `tie` executable end to end: run it as a child process, capture stdout, stderr and the exit
+// status separately, and check the documented JSON shapes, determinism, the meaning of the
+// numbers (samples inside the printed sets) and the error contract (exit 2, nothing on stdout,
+// one exact message on stderr).
+#include <fcntl.h>
+#include <gtest/gtest.h>
+#include <poll.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <Eigen/Dense>
+#include <algorithm>
+#include <cerrno>
+#include <cmath>
+#include <csignal>
+#include <cstdio>
+#include <cstring>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <set>
+#include <string>
+#include <vector>
+
+#include "tie/engine/problem_file.hpp"
+
+namespace {
+
+using nlohmann::json;
+
+struct Result {
+  int status = -1;  // exit status, or 128 + signal
+  std::string out, err;
+};
+
+// Runs TIE_BINARY with `args`, feeding `input` on stdin; reads stdout and stderr concurrently so
+// that a large document cannot block the child.
+Result runTie(const std::vector<std::string>& args, const std::string& input = "") {
+  std::signal(SIGPIPE, SIG_IGN);  // the child may exit before reading all of stdin
+  int in_pipe[2], out_pipe[2], err_pipe[2];
+  if (pipe(in_pipe) != 0 || pipe(out_pipe) != 0 || pipe(err_pipe) != 0) {
+    ADD_FAILURE() << "pipe: " << std::strerror(errno);
+    return {};
+  }
+  const pid_t pid = fork();
+  if (pid < 0) {
+    ADD_FAILURE() << "fork: " << std::strerror(errno);
+    return {};
+  }
+  if (pid == 0) {
+    dup2(in_pipe[0], STDIN_FILENO);
+    dup2(out_pipe[1], STDOUT_FILENO);
+    dup2(err_pipe[1], STDERR_FILENO);
+    for (int fd : {in_pipe[0], in_pipe[1], out_pipe[0], out_pipe[1], err_pipe[0], err_pipe[1]}) {
+      close(fd);
+    }
+    std::vector<char*> argv;
+    std::string binary = TIE_BINARY;
+    argv.push_back(binary.data());
+    std::vector<std::string> copies = args;
+    for (std::string& a : copies) argv.push_back(a.data());
+    argv.push_back(nullptr);
+    execv(binary.c_str(), argv.data());
+    _exit(127);
+  }
+  close(in_pipe[0]);
+  close(out_pipe[1]);
+  close(err_pipe[1]);
+  fcntl(in_pipe[1], F_SETFL, O_NONBLOCK);
+
+  Result r;
+  std::size_t written = 0;
+  int in_fd = in_pipe[1];
+  if (input.empty()) {
+    close(in_fd);
+    in_fd = -1;
+  }
+  int out_fd = out_pipe[0], err_fd = err_pipe[0];
+  char buf[1 << 16];
+  while (out_fd >= 0 || err_fd >= 0) {
+    std::vector<pollfd> fds;
+    if (in_fd >= 0) fds.push_back({in_fd, POLLOUT, 0});
+    if (out_fd >= 0) fds.push_back({out_fd, POLLIN, 0});
+    if (err_fd >= 0) fds.push_back({err_fd, POLLIN, 0});
+    if (poll(fds.data(), fds.size(), -1) < 0) {
+      if (errno == EINTR) continue;
+      ADD_FAILURE() << "poll: " << std::strerror(errno);
+      break;
+    }
+    for (const pollfd& p : fds) {
+      if (p.revents == 0) continue;
+      if (p.fd == in_fd) {
+        const ssize_t n = write(in_fd, input.data() + written, input.size() - written);
+        if (n > 0) written += static_cast<std::size_t>(n);
+        if (n < 0 && errno != EAGAIN && errno != EINTR) written = input.size();  // EPIPE
+        if (written == input.size()) {
+          close(in_fd);
+          in_fd = -1;
+        }
+        continue;
+      }
+      const ssize_t n = read(p.fd, buf, sizeof buf);
+      if (n > 0) {
+        (p.fd == out_fd ? r.out : r.err).append(buf, static_cast<std::size_t>(n));
+      } else if (n == 0 || (errno != EAGAIN && errno != EINTR)) {
+        close(p.fd);
+        (p.fd == out_fd ? out_fd : err_fd) = -1;
+      }
+    }
+  }
+  if (in_fd >= 0) close(in_fd);
+  int wstatus = 0;
+  while (waitpid(pid, &wstatus, 0) < 0 && errno == EINTR) {
+  }
+  r.status = WIFEXITED(wstatus) ? WEXITSTATUS(wstatus) : 128 + WTERMSIG(wstatus);
+  return r;
+}
+
+std::string problemPath(const std::string& name) {
+  return std::string(TIE_SOURCE_DIR) + "/problems/" + name + ".yaml";
+}
+
+// A file in the test's temporary directory, unique per process and name.
+std::string writeTemp(const std::string& name, const std::string& text) {
+  const std::string path =
+      ::testing::TempDir() + "tie_test_cli_" + std::to_string(getpid()) + "_" + name;
+  std::ofstream(path, std::ios::binary) << text;
+  return path;
+}
+
+json parseStdout(const Result& r) {
+  EXPECT_EQ(r.status, 0) << r.err;
+  EXPECT_TRUE(r.err.empty()) << r.err;
+  EXPECT_FALSE(r.out.empty());
+  EXPECT_EQ(r.out.back(), '\n');
+  return json::parse(r.out);  // throws (test failure) if not valid JSON
+}
+
+std::set<std::string> keysOf(const json& object) {
+  std::set<std::string> keys;
+  for (const auto& [key, value] : object.items()) keys.insert(key);
+  return keys;
+}
+
+Eigen::VectorXd toVector(const json& j) {
+  Eigen::VectorXd v(static_cast<Eigen::Index>(j.size()));
+  for (std::size_t i = 0; i < j.size(); ++i) v[static_cast<Eigen::Index>(i)] = j[i].get<double>();
+  return v;
+}
+
+Eigen::MatrixXd toMatrix(const json& j) {
+  const auto rows = static_cast<Eigen::Index>(j.size());
+  const auto cols = rows > 0 ? static_cast<Eigen::Index>(j[0].size()) : 0;
+  Eigen::MatrixXd m(rows, cols);
+  for (Eigen::Index r = 0; r < rows; ++r) {
+    EXPECT_EQ(static_cast<Eigen::Index>(j[r].size()), cols);
+    for (Eigen::Index c = 0; c < cols; ++c) m(r, c) = j[r][c].get<double>();
+  }
+  return m;
+}
+
+// (x - q)^T Q^-1 (x - q) for one printed ellipsoid.
+double normalizedDistance2(const json& ellipsoid, const Eigen::VectorXd& x) {
+  const Eigen::VectorXd d = x - toVector(ellipsoid["center"]);
+  const Eigen::MatrixXd Q = toMatrix(ellipsoid["shape"]);
+  return d.dot(Q.ldlt().solve(d));
+}
+
+// Checks one "forward" / "backward" list: length, grid times, keys, dimensions, symmetry and the
+// number of members per set.
+void checkSetList(const json& list, const char* time_key, int grid_points, double delta, int n,
+                  std::size_t members) {
+  ASSERT_TRUE(list.is_array());
+  ASSERT_EQ(static_cast<int>(list.size()), grid_points);
+  for (int k = 0; k < grid_points; ++k) {
+    const json& entry = list[k];
+    ASSERT_EQ(keysOf(entry), (std::set<std::string>{time_key, "ellipsoids"})) << "entry " << k;
+    EXPECT_NEAR(entry[time_key].get<double>(), k * delta, 1e-9) << time_key << " " << k;
+    ASSERT_EQ(entry["ellipsoids"].size(), members) << time_key << " entry " << k;
+    for (const json& e : entry["ellipsoids"]) {
+      ASSERT_EQ(keysOf(e), (std::set<std::string>{"center", "shape"}));
+      ASSERT_EQ(static_cast<int>(e["center"].size()), n);
+      const Eigen::MatrixXd Q = toMatrix(e["shape"]);
+      ASSERT_EQ(Q.rows(), n);
+      ASSERT_EQ(Q.cols(), n);
+      EXPECT_TRUE(Q == Q.transpose()) << time_key << " entry " << k << " shape not symmetric";
+      EXPECT_TRUE(Q.allFinite());
+      EXPECT_GT(Q.diagonal().minCoeff(), 0.0);
+    }
+  }
+}
+
+std::string expectedError(const std::string& message) {
+  return "tie: error: " + message + "\n";
+}
+
+// Bad input: exit 2, nothing on stdout, something on stderr.
+void expectUsageError(const Result& r) {
+  EXPECT_EQ(r.status, 2) << r.err;
+  EXPECT_TRUE(r.out.empty()) << r.out.substr(0, 200);
+  EXPECT_FALSE(r.err.empty());
+}
+
+// ---------------------------------------------------------------------------------------------
+// tie reach
+
+TEST(CliReach, Toy2dDocumentShape) {
+  const tie::Problem problem = tie::loadProblem(problemPath("toy2d"));
+  const json doc = parseStdout(runTie({"reach", problemPath("toy2d")}));
+  EXPECT_EQ(keysOf(doc), (std::set<std::string>{"problem", "dimension", "delta", "method",
+                                                "goal_inflation", "forward", "backward"}));
+  EXPECT_EQ(doc["problem"], problem.name);
+  EXPECT_EQ(doc["dimension"], 2);
+  EXPECT_EQ(doc["delta"].get<double>(), problem.tie.delta);
+  EXPECT_EQ(doc["method"], "ellipsoid");
+  EXPECT_GT(doc["goal_inflation"].get<double>(), 0.0);
+
+  const int grid_points =
+      static_cast<int>(std::lround(problem.tie.horizon / problem.tie.delta)) + 1;
+  const std::size_t members = 1 + static_cast<std::size_t>(problem.tie.directions);
+  checkSetList(doc["forward"], "t", grid_points, problem.tie.delta, 2, members);
+  checkSetList(doc["backward"], "h", grid_points, problem.tie.delta, 2, members);
+
+  // F(0) is about the start and B(0) about the goal centre, whose radius is inflated.
+  EXPECT_TRUE(toVector(doc["forward"][0]["ellipsoids"][0]["center"]).isApprox(problem.start));
+  const json& goal_set = doc["backward"][0]["ellipsoids"][0];
+  EXPECT_TRUE(toVector(goal_set["center"]).isApprox(problem.goal.center));
+  const double inflated = problem.goal.radius + doc["goal_inflation"].get<double>();
+  EXPECT_NEAR(toMatrix(goal_set["shape"])(0, 0), inflated * inflated, 1e-9);
+}
+
+TEST(CliReach, DirectionsOptionSetsMemberCount) {
+  const tie::Problem problem = tie::loadProblem(problemPath("toy2d"));
+  const int grid_points =
+      static_cast<int>(std::lround(problem.tie.horizon / problem.tie.delta)) + 1;
+  for (int directions : {0, 3}) {
+    const json doc = parseStdout(
+        runTie({"reach", problemPath("toy2d"), "--directions", std::to_string(directions)}));
+    checkSetList(doc["forward"], "t", grid_points, problem.tie.delta, 2, 1 + directions);
+    checkSetList(doc["backward"], "h", grid_points, problem.tie.delta, 2, 1 + directions);
+  }
+}
+
+TEST(CliReach, SphereHasOneBallPerGridPoint) {
+  const tie::Problem problem = tie::loadProblem(problemPath("toy2d"));
+  const json doc = parseStdout(runTie({"reach", problemPath("toy2d"), "--method", "sphere"}));
+  EXPECT_EQ(doc["method"], "sphere");
+  const int grid_points =
+      static_cast<int>(std::lround(problem.tie.horizon / problem.tie.delta)) + 1;
+  checkSetList(doc["forward"], "t", grid_points, problem.tie.delta, 2, 1);
+  checkSetList(doc["backward"], "h", grid_points, problem.tie.delta, 2, 1);
+  const Eigen::MatrixXd Q = toMatrix(doc["forward"][10]["ellipsoids"][0]["shape"]);
+  EXPECT_EQ(Q(0, 1), 0.0);
+  EXPECT_EQ(Q(0, 0), Q(1, 1));
+}
+
+TEST(CliReach, BadOptionsExitTwo) {
+  const std::string toy = problemPath("toy2d");
+  Result r = runTie({"reach", toy, "--directions", "-1"});
+  expectUsageError(r);
+  EXPECT_EQ(r.err, expectedError("--directions: must be a non-negative integer, got '-1'"));
+  r = runTie({"reach", toy, "--directions", "two"});
+  expectUsageError(r);
+  EXPECT_EQ(r.err, expectedError("--directions: must be a non-negative integer, got 'two'"));
+  r = runTie({"reach", toy, "--method", "foo"});
+  expectUsageError(r);
+  EXPECT_EQ(r.err, expectedError("--method: unknown method 'foo' (expected ellipsoid or sphere)"));
+  expectUsageError(runTie({"reach", toy, "--substeps", "0"}));
+  expectUsageError(runTie({"reach"}));  // no problem file
+}
+
+TEST(CliReach, MissingProblemFile) {
+  const std::string path = std::string(TIE_SOURCE_DIR) + "/problems/no_such_problem.yaml";
+  const Result r = runTie({"reach", path});
+  expectUsageError(r);
+  EXPECT_EQ(r.err, expectedError(path + ": cannot open: No such file or directory"));
+}
+
+// ---------------------------------------------------------------------------------------------
+// tie sample
+
+TEST(CliSample, SeededRunsAreIdenticalAndInsideTheSets) {
+  const tie::Problem problem = tie::loadProblem(problemPath("toy2d"));
+  const std::vector<std::string> args = {
+      "sample", problemPath("toy2d"), "--cost", "10", "--count", "50", "--seed", "3"};
+  const Result first = runTie(args), second = runTie(args);
+  EXPECT_EQ(first.out, second.out);
+  const json doc = parseStdout(first);
+  EXPECT_EQ(keysOf(doc),
+            (std::set<std::string>{"problem", "cost", "calls", "fallbacks", "samples"}));
+  EXPECT_EQ(doc["problem"], problem.name);
+  EXPECT_EQ(doc["cost"].get<double>(), 10.0);
+  EXPECT_EQ(doc["calls"], 50);
+  ASSERT_EQ(doc["samples"].size(), 50u);
+
+  // A different seed gives different samples.
+  std::vector<std::string> other = args;
+  other.back() = "4";
+  EXPECT_NE(runTie(other).out, first.out);
+
+  const json reach = parseStdout(runTie({"reach", problemPath("toy2d")}));
+  const double delta = reach["delta"].get<double>();
+  const int last = static_cast<int>(reach["forward"].size()) - 1;
+  const auto nearest = [&](double t) {
+    return std::clamp(static_cast<int>(std::lround(t / delta)), 0, last);
+  };
+  int fallbacks = 0, checked = 0;
+  for (const json& s : doc["samples"]) {
+    ASSERT_EQ(keysOf(s), (std::set<std::string>{"x", "t", "fallback"}));
+    const double t = s["t"].get<double>();
+    const Eigen::VectorXd x = toVector(s["x"]);
+    ASSERT_EQ(x.size(), 2);
+    EXPECT_GE(t, 0.0);
+    EXPECT_LE(t, 10.0);
+    EXPECT_TRUE(problem.state_bounds.contains(x)) << x.transpose();
+    if (s["fallback"].get<bool>()) {
+      ++fallbacks;
+      continue;
+    }
+    ++checked;
+    for (const json& e : reach["forward"][nearest(t)]["ellipsoids"]) {
+      EXPECT_LE(normalizedDistance2(e, x), 1.0 + 1e-6) << "F(" << t << ") misses " << x.transpose();
+    }
+    for (const json& e : reach["backward"][nearest(10.0 - t)]["ellipsoids"]) {
+      EXPECT_LE(normalizedDistance2(e, x), 1.0 + 1e-6)
+          << "B(" << 10.0 - t << ") misses " << x.transpose();
+    }
+  }
+  EXPECT_EQ(doc["fallbacks"], fallbacks);
+  EXPECT_GT(checked, 25) << "too few informed samples to check anything";
+}
+
+TEST(CliSample, BadOptionsExitTwo) {
+  const std::string toy = problemPath("toy2d");
+  expectUsageError(runTie({"sample", toy, "--count", "5"}));  // missing --cost
+  expectUsageError(runTie({"sample", toy, "--cost", "10"}));  // missing --count
+  Result r = runTie({"sample", toy, "--cost", "10", "--count", "0"});
+  expectUsageError(r);
+  EXPECT_NE(r.err.find("--count"), std::string::npos) << r.err;
+  for (const char* cost : {"0", "-1", "inf", "nan", "ten"}) {
+    r = runTie({"sample", toy, "--cost", cost, "--count", "5"});
+    expectUsageError(r);
+    EXPECT_NE(r.err.find("--cost"), std::string::npos) << r.err;
+  }
+  expectUsageError(runTie({"sample", toy, "--cost", "10", "--count", "5", "--n-s", "0"}));
+  expectUsageError(runTie({"sample", toy, "--cost", "10", "--count", "5", "--seed", "x"}));
+}
+
+// ---------------------------------------------------------------------------------------------
+// tie inside
+
+TEST(CliInside, GoalCentreInsideFarLatePointOutside) {
+  const tie::Problem problem = tie::loadProblem(problemPath("toy2d"));
+  const std::string g0 = std::to_string(problem.goal.center[0]);
+  const std::string g1 = std::to_string(problem.goal.center[1]);
+  const std::string goal_row = "0," + g0 + "," + g1 + "\n";
+
+  const std::string goal_file = writeTemp("goal.csv", "# t,x,xdot\n\n" + goal_row);
+  json doc =
+      parseStdout(runTie({"inside", problemPath("toy2d"), "--cost", "5", "--points", goal_file}));
+  EXPECT_EQ(keysOf(doc), (std::set<std::string>{"problem", "cost", "inside"}));
+  EXPECT_EQ(doc["problem"], problem.name);
+  EXPECT_EQ(doc["cost"].get<double>(), 5.0);
+  EXPECT_EQ(doc["inside"], json::parse("[true]"));
+
+  const std::string far_file = writeTemp("far.csv", "5.000001,-4.5,2.5\n");
+  doc = parseStdout(runTie({"inside", problemPath("toy2d"), "--cost", "5", "--points", far_file}));
+  EXPECT_EQ(doc["inside"], json::parse("[false]"));
+
+  // stdin, several rows, CRLF line ends.
+  doc = parseStdout(runTie({"inside", problemPath("toy2d"), "--cost", "5", "--points", "-"},
+                           goal_row + "5.000001,-4.5,2.5\r\n" + goal_row));
+  EXPECT_EQ(doc["inside"], json::parse("[true, false, true]"));
+
+  std::remove(goal_file.c_str());
+  std::remove(far_file.c_str());
+}
+
+TEST(CliInside, BadRowsNameFileAndLine) {
+  const std::string toy = problemPath("toy2d");
+  struct Case {
+    std::string row, message;
+  };
+  const std::vector<Case> cases = {
+      {"1,2,3,4", "expected 1 + 2 = 3 comma-separated numbers (t, x1..x2), got 4"},
+      {"1,2", "expected 1 + 2 = 3 comma-separated numbers (t, x1..x2), got 2"},
+      {"1,abc,0", "column 2: 'abc' is not a number"},
+      {"t,x,xdot", "column 1: 't' is not a number"},
+      {"1,,0", "column 2: '' is not a number"},
+      {"1,0,inf", "column 3: 'inf' is not a finite number"},
+      {"nan,0,0", "column 1: 'nan' is not a finite number"},
+      {"1,1e999,0", "column 2: '1e999' is not a finite number"},
+      {"-0.5,0,0", "column 1: the cost-to-come t must be >= 0, got '-0.5'"},
+  };
+  for (const Case& c : cases) {
+    // Line 3: a comment and a good row come first.
+    const std::string path = writeTemp("bad.csv", "# t,x,xdot\n0,3,0\n" + c.row + "\n0,3,0\n");
+    const Result r = runTie({"inside", toy, "--cost", "5", "--points", path});
+    expectUsageError(r);
+    EXPECT_EQ(r.err, expectedError(path + ":3: " + c.message)) << c.row;
+    std::remove(path.c_str());
+  }
+  const Result r = runTie({"inside", toy, "--cost", "5", "--points", "-"}, "0,3,0\n1,2,x\n");
+  expectUsageError(r);
+  EXPECT_EQ(r.err, expectedError("<stdin>:2: column 3: 'x' is not a number"));
+}
+
+TEST(CliInside, MissingPointsFileAndOptions) {
+  const std::string toy = problemPath("toy2d");
+  const std::string path = ::testing::TempDir() + "tie_test_cli_no_such_points.csv";
+  Result r = runTie({"inside", toy, "--cost", "5", "--points", path});
+  expectUsageError(r);
+  EXPECT_EQ(r.err, expectedError(path + ": cannot open: No such file or directory"));
+  expectUsageError(runTie({"inside", toy, "--points", "-"}, "0,3,0\n"));  // missing --cost
+  expectUsageError(runTie({"inside", toy, "--cost", "5"}));               // missing --points
+}
+
+// ---------------------------------------------------------------------------------------------
+// The top level
+
+TEST(CliTopLevel, UnknownSubcommandAndNoSubcommand) {
+  expectUsageError(runTie({"frobnicate", problemPath("toy2d")}));
+  expectUsageError(runTie({}));
+}
+
+TEST(CliTopLevel, HelpExitsZero) {
+  Result r = runTie({"--help"});
+  EXPECT_EQ(r.status, 0);
+  for (const char* sub : {"reach", "sample", "inside"}) {
+    EXPECT_NE(r.out.find(sub), std::string::npos) << r.out;
+  }
+  r = runTie({"reach", "--help"});
+  EXPECT_EQ(r.status, 0);
+  EXPECT_NE(r.out.find("--directions"), std::string::npos) << r.out;
+}
+
+}  // namespace
