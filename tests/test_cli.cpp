@@ -415,6 +415,75 @@ TEST(CliInside, MissingPointsFileAndOptions) {
 }
 
 // ---------------------------------------------------------------------------------------------
+// tie plan
+
+TEST(CliPlan, DocumentHasExactlyTheDocumentedKeysAndAReplayablePath) {
+  const Result r = runTie({"plan", problemPath("toy2d"), "--strategy", "tie", "--iterations",
+                           "30000", "--seed", "3", "--batch", "8", "--threads", "2"});
+  ASSERT_EQ(r.status, 0) << r.err;
+  const json d = parseStdout(r);
+  EXPECT_EQ(keysOf(d), (std::set<std::string>{"problem", "strategy", "seed", "solved", "cost",
+                                              "step", "controls", "states", "progress", "stats"}));
+  EXPECT_EQ(keysOf(d["stats"]),
+            (std::set<std::string>{"iterations", "vertices", "candidates", "rejected_by_inclusion",
+                                   "sampler_calls", "fallbacks", "threads", "batch"}));
+  EXPECT_EQ(d["problem"], "toy2d");
+  EXPECT_EQ(d["strategy"], "tie");
+  EXPECT_EQ(d["seed"], 3);
+  EXPECT_EQ(d["stats"]["iterations"], 30000);
+  EXPECT_EQ(d["stats"]["threads"], 2);
+  EXPECT_EQ(d["stats"]["batch"], 8);
+  ASSERT_TRUE(d["solved"].get<bool>());
+  // states = the start, then one state per step of every control.
+  std::size_t steps = 0;
+  double duration = 0.0;
+  for (const auto& c : d["controls"]) {
+    steps += c["steps"].get<std::size_t>();
+    duration += c["steps"].get<double>() * d["step"].get<double>();
+  }
+  EXPECT_EQ(d["states"].size(), steps + 1);
+  EXPECT_NEAR(d["cost"].get<double>(), duration, 1e-9);
+  EXPECT_DOUBLE_EQ(d["progress"].back()[1].get<double>(), d["cost"].get<double>());
+  // The same seed and budget with one thread prints the same plan.
+  const Result again = runTie({"plan", problemPath("toy2d"), "--strategy", "tie", "--iterations",
+                               "30000", "--seed", "3", "--batch", "8", "--threads", "1"});
+  ASSERT_EQ(again.status, 0);
+  json a = parseStdout(again), b = d;
+  a["progress"] = b["progress"] = nullptr;  // wall-clock times differ
+  a["stats"]["threads"] = b["stats"]["threads"] = nullptr;
+  EXPECT_EQ(a, b);
+}
+
+TEST(CliPlan, UnsolvedRunsExitZeroWithNullCost) {
+  const Result r = runTie({"plan", problemPath("toy2d"), "--strategy", "uniform", "--iterations", "3"});
+  ASSERT_EQ(r.status, 0) << r.err;
+  const json d = parseStdout(r);
+  EXPECT_FALSE(d["solved"].get<bool>());
+  EXPECT_TRUE(d["cost"].is_null());
+  EXPECT_TRUE(d["controls"].empty());
+}
+
+TEST(CliPlan, BadArgumentsExitTwo) {
+  const std::string p = problemPath("toy2d");
+  expectUsageError(runTie({"plan", p}));                                   // no strategy
+  expectUsageError(runTie({"plan", p, "--strategy", "rrt"}));
+  expectUsageError(runTie({"plan", p, "--strategy", "tie", "--time", "1", "--iterations", "5"}));
+  expectUsageError(runTie({"plan", p, "--strategy", "tie", "--time", "-1"}));
+  expectUsageError(runTie({"plan", p, "--strategy", "tie", "--iterations", "0"}));
+  expectUsageError(runTie({"plan", p, "--strategy", "tie", "--threads", "0"}));
+  expectUsageError(runTie({"plan", p, "--strategy", "tie", "--batch", "0"}));
+  expectUsageError(runTie({"plan", p, "--strategy", "tie", "--seed", "x"}));
+  expectUsageError(runTie({"plan", p, "--strategy", "tie", "--directions", "-2"}));
+  const Result missing = runTie({"plan", "no/such.yaml", "--strategy", "ip"});
+  expectUsageError(missing);
+  EXPECT_EQ(missing.err, expectedError("no/such.yaml: cannot open: No such file or directory"));
+  const Result plot = runTie({"plan", problemPath("quadrotor"), "--strategy", "ip", "--iterations",
+                              "10", "--plot", "/tmp/tie-never-written.png"});
+  expectUsageError(plot);
+  EXPECT_EQ(plot.err, expectedError("--plot: only 2-D problems can be drawn; quadrotor is 6-D"));
+}
+
+// ---------------------------------------------------------------------------------------------
 // The top level
 
 TEST(CliTopLevel, UnknownSubcommandAndNoSubcommand) {

@@ -1,12 +1,29 @@
 #include "cli_common.hpp"
 
+#include <charconv>
+#include <cmath>
 #include <iostream>
 
+#include "tie/engine/input_error.hpp"
 #include "tie/engine/problem_file.hpp"
 
 namespace tie::cli {
 
 Problem loadProblemArgument(const std::string& path) { return loadProblem(path); }
+
+double parseCost(const std::string& text) {
+  double value = 0.0;
+  const char* first = text.data();
+  const char* last = first + text.size();
+  const auto [ptr, ec] = std::from_chars(first, last, value);
+  if (text.empty() || ec != std::errc() || ptr != last) {
+    throw InputError("--cost: '" + text + "' is not a number");
+  }
+  if (!std::isfinite(value) || !(value > 0.0)) {
+    throw InputError("--cost: must be > 0 and finite, got '" + text + "'");
+  }
+  return value;
+}
 
 nlohmann::ordered_json toJson(const Eigen::VectorXd& v) {
   nlohmann::ordered_json out = nlohmann::ordered_json::array();

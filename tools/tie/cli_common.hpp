@@ -20,6 +20,9 @@ void addPlanCommand(CLI::App& app);
 
 Problem loadProblemArgument(const std::string& path);
 
+// --cost: a finite number > 0 (InputError otherwise).
+double parseCost(const std::string& text);
+
 nlohmann::ordered_json toJson(const Eigen::VectorXd& v);
 nlohmann::ordered_json toJson(const Eigen::MatrixXd& m);  // row-major list of rows
 nlohmann::ordered_json toJson(const Ellipsoid& e);        // {"center": [...], "shape": [[...]]}

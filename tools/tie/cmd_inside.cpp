@@ -68,20 +68,6 @@ std::string_view trim(std::string_view s) {
   return s;
 }
 
-double parseCost(const std::string& text) {
-  double value = 0.0;
-  const char* first = text.data();
-  const char* last = first + text.size();
-  const auto [ptr, ec] = std::from_chars(first, last, value);
-  if (text.empty() || ec != std::errc() || ptr != last) {
-    throw InputError("--cost: '" + text + "' is not a number");
-  }
-  if (!std::isfinite(value) || !(value > 0.0)) {
-    throw InputError("--cost: must be > 0 and finite, got '" + text + "'");
-  }
-  return value;
-}
-
 // The whole file (or stdin for "-"); `name` is how messages refer to it.
 std::string readAll(const std::string& path, const std::string& name) {
   const auto fail = [&](const char* what, int err) {

@@ -45,20 +45,6 @@ T parseInteger(const std::string& option, const std::string& text, const char* e
   return value;
 }
 
-double parseCost(const std::string& text) {
-  double value = 0.0;
-  const char* first = text.data();
-  const char* last = first + text.size();
-  const auto [ptr, ec] = std::from_chars(first, last, value);
-  if (text.empty() || ec != std::errc() || ptr != last) {
-    throw InputError("--cost: '" + text + "' is not a number");
-  }
-  if (!std::isfinite(value) || !(value > 0.0)) {
-    throw InputError("--cost: must be > 0 and finite, got '" + text + "'");
-  }
-  return value;
-}
-
 void runSample(const SampleArgs& args, bool n_s_given) {
   const double cost = parseCost(args.cost);
   const auto count = parseInteger<std::int64_t>("--count", args.count, "an integer >= 1");
