@@ -14,4 +14,4 @@ target_include_directories(tie_planners PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
   $<INSTALL_INTERFACE:include>
   ${OMPL_INCLUDE_DIRS})
-target_link_libraries(tie_planners PUBLIC tie::engine TBB::tbb PRIVATE fcl ${OMPL_LIBRARIES})
+target_link_libraries(tie_planners PUBLIC tie::engine tie::kernels TBB::tbb PRIVATE fcl ${OMPL_LIBRARIES})

@@ -3,6 +3,7 @@
 #include <ompl/datastructures/NearestNeighborsGNAT.h>
 #include <tbb/blocked_range.h>
 #include <tbb/parallel_for.h>
+#include <tbb/parallel_invoke.h>
 #include <tbb/task_arena.h>
 
 #include <chrono>
@@ -53,6 +54,10 @@ struct BatchSST::Impl {
   std::vector<double> pre_witness_distance;
   std::vector<std::uint8_t> keep;
   std::vector<VertexId> round_witnesses;  // witnesses created during this round
+  // Nearest-neighbour updates of the round, applied after the commits (the structures are only
+  // read by the next round's selection): the two structures are updated concurrently.
+  std::vector<VertexId> nn_add, nn_remove;
+  std::vector<std::uint8_t> in_nn;  // per vertex id: currently in active_nn
 
   double best = kNoSolution;
   PlanResult result;
@@ -83,7 +88,8 @@ struct BatchSST::Impl {
         [this](VertexId a, VertexId b) { return (witnessPoint(a) - witnessPoint(b)).norm(); });
     const VertexId root = tree.add(kNoVertex, p.start, Eigen::VectorXd::Zero(m), 0, 0.0);
     active_nn.add(root);
-    addWitness(p.start, root);
+    markInNn(root, true);
+    addWitness(p.start, root, true);
     result.step = st.planner.step;
   }
 
@@ -96,12 +102,48 @@ struct BatchSST::Impl {
                    : Eigen::Map<const Eigen::VectorXd>(ends.col(-1 - id).data(), n);
   }
 
-  VertexId addWitness(const Eigen::Ref<const Eigen::VectorXd>& x, VertexId rep) {
+  // A new witness; it joins witness_nn now (`index` true) or with the round's updates.
+  VertexId addWitness(const Eigen::Ref<const Eigen::VectorXd>& x, VertexId rep, bool index) {
     const auto id = static_cast<VertexId>(witness_rep.size());
     witness_states.insert(witness_states.end(), x.data(), x.data() + n);
     witness_rep.push_back(rep);
-    witness_nn.add(id);
+    if (index) witness_nn.add(id);
     return id;
+  }
+
+  void markInNn(VertexId v, bool value) {
+    if (in_nn.size() <= std::size_t(v)) in_nn.resize(std::size_t(v) + 1, 0);
+    in_nn[v] = value;
+  }
+
+  // Applies the round's updates: new witnesses to witness_nn, and new / deactivated vertices to
+  // active_nn, the two at once on two threads (each structure in a fixed order).
+  void applyNearestNeighbourUpdates(tbb::task_arena& arena) {
+    auto witnesses = [&] {
+      for (VertexId w : round_witnesses) witness_nn.add(w);
+    };
+    auto vertices = [&] {
+      for (VertexId v : nn_remove) {
+        if (std::size_t(v) < in_nn.size() && in_nn[v]) {
+          active_nn.remove(v);
+          in_nn[v] = 0;
+        }
+      }
+      for (VertexId v : nn_add) {
+        if (tree.alive(v) && tree.active(v)) {
+          active_nn.add(v);
+          markInNn(v, true);
+        }
+      }
+    };
+    if (settings.threads > 1 && !round_witnesses.empty() && !(nn_add.empty() && nn_remove.empty())) {
+      arena.execute([&] { tbb::parallel_invoke(witnesses, vertices); });
+    } else {
+      witnesses();
+      vertices();
+    }
+    nn_add.clear();
+    nn_remove.clear();
   }
 
   // BestNear: the cheapest active vertex within the selection radius of sample i, else the
@@ -205,20 +247,20 @@ struct BatchSST::Impl {
       }
     }
     if (w == kNoVertex || d > settings.planner.pruning_radius) {
-      w = addWitness(x, kNoVertex);
+      w = addWitness(x, kNoVertex, false);
       round_witnesses.push_back(w);
     }
     const VertexId old = witness_rep[w];
     if (old != kNoVertex && tree.cost(old) <= costs[i]) return;  // dominated: not added
     const VertexId v = tree.add(parent, x, controls.col(i), steps[i], costs[i]);
-    active_nn.add(v);
+    nn_add.push_back(v);
     witness_rep[w] = v;
     if (old == kNoVertex) return;
     // The old representative is dominated: deactivate it, then remove childless inactive
     // vertices up the tree.
     if (tree.active(old)) {
       tree.markInactive(old);
-      active_nn.remove(old);
+      nn_remove.push_back(old);
     }
     VertexId u = old;
     while (u != kNoVertex && u != 0 && !tree.active(u) && tree.children(u) == 0) {
@@ -239,7 +281,8 @@ struct BatchSST::Impl {
       if (settings.time_limit && seconds() >= *settings.time_limit) break;
       const int count = static_cast<int>(std::min<std::uint64_t>(B, budget_end - iteration));
       auto batch = samples.leftCols(count);
-      strategy.sampleBatch(best, sample_seed, iteration, batch);
+      // Strategy calls run inside the planner's arena, so batched kernels use its threads.
+      arena.execute([&] { strategy.sampleBatch(best, sample_seed, iteration, batch); });
       auto run = [&](int lo, int hi) {
         std::vector<VertexId> near;
         Eigen::VectorXd a(n), b(n);
@@ -262,9 +305,11 @@ struct BatchSST::Impl {
         ++c;
       }
       result.stats.candidates += std::uint64_t(c);
-      strategy.includeBatch(best, candidate_states.leftCols(c),
-                            std::span<const double>(candidate_costs.data(), std::size_t(c)),
-                            std::span<std::uint8_t>(keep.data(), std::size_t(c)));
+      arena.execute([&] {
+        strategy.includeBatch(best, candidate_states.leftCols(c),
+                              std::span<const double>(candidate_costs.data(), std::size_t(c)),
+                              std::span<std::uint8_t>(keep.data(), std::size_t(c)));
+      });
       const double now = seconds();
       round_witnesses.clear();
       c = 0;
@@ -276,6 +321,7 @@ struct BatchSST::Impl {
           ++result.stats.rejected_by_inclusion;
         }
       }
+      applyNearestNeighbourUpdates(arena);
       tree.recycle();
       iteration += std::uint64_t(count);
       if (on_round) on_round(iteration, seconds(), best);

@@ -20,8 +20,9 @@ void UniformExploration::sampleBatch(double, std::uint64_t seed, std::uint64_t f
 TimeInformedExploration::TimeInformedExploration(const Problem& problem,
                                                  const ReachLibrary& library)
     : InformedPropagation(problem),
-      sampler_(library, problem.state_bounds, problem.tie.n_s),
-      inclusion_(library) {}
+      packed_(library),
+      sampler_(packed_, problem.state_bounds, problem.tie.n_s),
+      inclusion_(packed_) {}
 
 void TimeInformedExploration::sampleBatch(double best_cost, std::uint64_t seed,
                                           std::uint64_t first_index,
@@ -30,19 +31,30 @@ void TimeInformedExploration::sampleBatch(double best_cost, std::uint64_t seed,
     UniformExploration::sampleBatch(best_cost, seed, first_index, samples);
     return;
   }
-  for (Eigen::Index i = 0; i < samples.cols(); ++i) {
-    samples.col(i) = sampler_.sample(best_cost, seed, first_index + std::uint64_t(i)).x;
+  const auto count = static_cast<std::size_t>(samples.cols());
+  if (t_.size() < count) {
+    t_.resize(count);
+    fallback_.resize(count);
+    attempts_.resize(count);
   }
+  // Column j of the (column-major, contiguous) sample matrix is sample first_index + j.
+  const kernels::SampleBatchView out{samples.data(), t_.data(), fallback_.data(), attempts_.data(),
+                                     count};
+  fallbacks_ += sampler_.sampleParallel(best_cost, seed, first_index, out);
+  calls_ += count;
 }
 
 void TimeInformedExploration::includeBatch(double best_cost,
                                            const Eigen::Ref<const Eigen::MatrixXd>& states,
                                            std::span<const double> costs,
                                            std::span<std::uint8_t> keep) {
-  for (std::size_t i = 0; i < keep.size(); ++i) {
-    keep[i] = best_cost == kNoSolution ||
-              inclusion_.include(states.col(Eigen::Index(i)), costs[i], best_cost);
+  if (best_cost == kNoSolution) {
+    std::fill(keep.begin(), keep.end(), std::uint8_t{1});
+    return;
   }
+  inclusion_.includeParallel(
+      std::span<const double>(states.data(), std::size_t(states.rows() * states.cols())), costs,
+      best_cost, keep);
 }
 
 std::unique_ptr<ExplorationStrategy> makeStrategy(const std::string& name, const Problem& problem,

@@ -2,8 +2,14 @@
 // TIE: once a solution of cost T exists, samples come from Algorithm 1 (the time-informed
 // sampler), every candidate vertex is decided by Algorithm 2 (sound tau grid), and propagation is
 // bounded as in IP. Before the first solution it is uniform exploration.
-#include "tie/engine/time_informed_sampler.hpp"
-#include "tie/engine/vertex_inclusion.hpp"
+// Both algorithms run through the batched kernels (kernels/), which give exactly the answers of
+// the engine's scalar TimeInformedSampler and VertexInclusion, in parallel over the batch (in the
+// caller's oneTBB arena).
+#include <vector>
+
+#include "tie/kernels/batched_inclusion.hpp"
+#include "tie/kernels/batched_sampler.hpp"
+#include "tie/kernels/packed_library.hpp"
 #include "tie/planners/informed_propagation.hpp"
 
 namespace tie {
@@ -16,12 +22,18 @@ class TimeInformedExploration : public InformedPropagation {
                    Eigen::Ref<Eigen::MatrixXd> samples) override;
   void includeBatch(double best_cost, const Eigen::Ref<const Eigen::MatrixXd>& states,
                     std::span<const double> costs, std::span<std::uint8_t> keep) override;
-  std::uint64_t samplerCalls() const override { return sampler_.calls(); }
-  std::uint64_t fallbacks() const override { return sampler_.fallbacks(); }
+  std::uint64_t samplerCalls() const override { return calls_; }
+  std::uint64_t fallbacks() const override { return fallbacks_; }
 
  private:
-  TimeInformedSampler sampler_;
-  VertexInclusion inclusion_;
+  kernels::PackedLibrary packed_;
+  kernels::BatchedSampler sampler_;
+  kernels::BatchedInclusion inclusion_;
+  std::uint64_t calls_ = 0, fallbacks_ = 0;
+  // Per-batch outputs of the sampler, grown once to the batch size.
+  std::vector<double> t_;
+  std::vector<std::uint8_t> fallback_;
+  std::vector<std::int32_t> attempts_;
 };
 
 }  // namespace tie
