@@ -21,3 +21,11 @@ tie_add_test(test_cli)
 tie_add_test(test_planner)
 target_link_libraries(test_planner PRIVATE tie::planners)
 add_dependencies(test_cli tie)
+target_link_libraries(test_cli PRIVATE nlohmann_json::nlohmann_json)
+
+# Batched kernels (kernels/): same answers as the engine's scalar reference, deterministic.
+foreach(_tie_kernel_test test_kernels_inclusion test_kernels_sampler test_kernels_membership
+        test_kernels_determinism)
+  tie_add_test(${_tie_kernel_test})
+  target_link_libraries(${_tie_kernel_test} PRIVATE tie::kernels)
+endforeach()

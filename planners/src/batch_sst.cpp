@@ -26,6 +26,7 @@ std::uint64_t domainSeed(std::uint64_t seed, std::uint64_t domain) {
 
 enum class SlotStatus : std::uint8_t { skipped, invalid, candidate };
 
+
 }  // namespace
 
 struct BatchSST::Impl {
@@ -57,7 +58,7 @@ struct BatchSST::Impl {
   // Nearest-neighbour updates of the round, applied after the commits (the structures are only
   // read by the next round's selection): the two structures are updated concurrently.
   std::vector<VertexId> nn_add, nn_remove;
-  std::vector<std::uint8_t> in_nn;  // per vertex id: currently in active_nn
+  std::size_t stale_in_nn = 0;  // deactivated vertices still in active_nn
 
   double best = kNoSolution;
   PlanResult result;
@@ -88,7 +89,6 @@ struct BatchSST::Impl {
         [this](VertexId a, VertexId b) { return (witnessPoint(a) - witnessPoint(b)).norm(); });
     const VertexId root = tree.add(kNoVertex, p.start, Eigen::VectorXd::Zero(m), 0, 0.0);
     active_nn.add(root);
-    markInNn(root, true);
     addWitness(p.start, root, true);
     result.step = st.planner.step;
   }
@@ -111,32 +111,31 @@ struct BatchSST::Impl {
     return id;
   }
 
-  void markInNn(VertexId v, bool value) {
-    if (in_nn.size() <= std::size_t(v)) in_nn.resize(std::size_t(v) + 1, 0);
-    in_nn[v] = value;
-  }
-
-  // Applies the round's updates: new witnesses to witness_nn, and new / deactivated vertices to
-  // active_nn, the two at once on two threads (each structure in a fixed order).
+  // Applies the round's updates: new witnesses to witness_nn; new vertices to active_nn, whose
+  // deactivated entries are not removed one by one (a GNAT removal costs a query, and removing a
+  // pivot rebuilds the whole structure) but left in place, skipped by select(), and dropped by a
+  // rebuild once they reach a quarter of the active ones. The two structures are updated at once.
   void applyNearestNeighbourUpdates(tbb::task_arena& arena) {
     auto witnesses = [&] {
       for (VertexId w : round_witnesses) witness_nn.add(w);
     };
     auto vertices = [&] {
-      for (VertexId v : nn_remove) {
-        if (std::size_t(v) < in_nn.size() && in_nn[v]) {
-          active_nn.remove(v);
-          in_nn[v] = 0;
-        }
-      }
-      for (VertexId v : nn_add) {
-        if (tree.alive(v) && tree.active(v)) {
-          active_nn.add(v);
-          markInNn(v, true);
-        }
+      stale_in_nn += nn_remove.size();
+      if (stale_in_nn > std::max<std::size_t>(256, tree.activeCount() / 4)) {
+        std::vector<VertexId> live;
+        live.reserve(tree.activeCount());
+        for (VertexId v = 0; v < tree.capacity(); ++v)
+          if (selectable(v)) live.push_back(v);
+        active_nn.clear();
+        active_nn.add(live);
+        stale_in_nn = 0;
+        tree.recycle();  // ids pruned before the rebuild are no longer in any structure
+      } else {
+        for (VertexId v : nn_add)
+          if (selectable(v)) active_nn.add(v);
       }
     };
-    if (settings.threads > 1 && !round_witnesses.empty() && !(nn_add.empty() && nn_remove.empty())) {
+    if (settings.threads > 1 && !round_witnesses.empty()) {
       arena.execute([&] { tbb::parallel_invoke(witnesses, vertices); });
     } else {
       witnesses();
@@ -148,16 +147,28 @@ struct BatchSST::Impl {
 
   // BestNear: the cheapest active vertex within the selection radius of sample i, else the
   // nearest active vertex. Ties in cost go to the lower id, so the choice is deterministic.
+  // active_nn may still hold vertices deactivated (or pruned) since its last rebuild; they are
+  // skipped here, as OMPL's SST skips inactive motions.
+  bool selectable(VertexId v) const { return tree.alive(v) && tree.active(v); }
+
   VertexId select(int i, std::vector<VertexId>& near) const {
     const VertexId query = -1 - i;
     active_nn.nearestR(query, settings.planner.selection_radius, near);
-    if (near.empty()) return active_nn.nearest(query);
-    VertexId best_v = near.front();
+    VertexId best_v = kNoVertex;
     for (VertexId v : near) {
-      if (tree.cost(v) < tree.cost(best_v) || (tree.cost(v) == tree.cost(best_v) && v < best_v))
+      if (!selectable(v)) continue;
+      if (best_v == kNoVertex || tree.cost(v) < tree.cost(best_v) ||
+          (tree.cost(v) == tree.cost(best_v) && v < best_v))
         best_v = v;
     }
-    return best_v;
+    if (best_v != kNoVertex) return best_v;
+    // The nearest selectable vertex: widen k until one turns up (the root never leaves).
+    for (std::size_t k = 1;; k = 2 * k + 4) {
+      active_nn.nearestK(query, k, near);
+      for (VertexId v : near)
+        if (selectable(v)) return v;
+      if (near.size() < k) return 0;
+    }
   }
 
   // Selection, control, duration, propagation and validity for slot i (runs in parallel).
@@ -277,12 +288,20 @@ struct BatchSST::Impl {
     const std::uint64_t budget_end =
         settings.iterations ? iteration + *settings.iterations : ~std::uint64_t{0};
     tbb::task_arena arena(std::max(1, settings.threads));
+    // With one thread the arena adds only overhead (several calls per iteration at B = 1).
+    auto inArena = [&](auto&& f) {
+      if (settings.threads > 1) {
+        arena.execute(f);
+      } else {
+        f();
+      }
+    };
     while (iteration < budget_end) {
       if (settings.time_limit && seconds() >= *settings.time_limit) break;
       const int count = static_cast<int>(std::min<std::uint64_t>(B, budget_end - iteration));
       auto batch = samples.leftCols(count);
       // Strategy calls run inside the planner's arena, so batched kernels use its threads.
-      arena.execute([&] { strategy.sampleBatch(best, sample_seed, iteration, batch); });
+      inArena([&] { strategy.sampleBatch(best, sample_seed, iteration, batch); });
       auto run = [&](int lo, int hi) {
         std::vector<VertexId> near;
         Eigen::VectorXd a(n), b(n);
@@ -305,7 +324,7 @@ struct BatchSST::Impl {
         ++c;
       }
       result.stats.candidates += std::uint64_t(c);
-      arena.execute([&] {
+      inArena([&] {
         strategy.includeBatch(best, candidate_states.leftCols(c),
                               std::span<const double>(candidate_costs.data(), std::size_t(c)),
                               std::span<std::uint8_t>(keep.data(), std::size_t(c)));
@@ -321,8 +340,8 @@ struct BatchSST::Impl {
           ++result.stats.rejected_by_inclusion;
         }
       }
+      // Pruned ids are recycled only at a rebuild of active_nn (which may still hold them).
       applyNearestNeighbourUpdates(arena);
-      tree.recycle();
       iteration += std::uint64_t(count);
       if (on_round) on_round(iteration, seconds(), best);
     }

@@ -1,0 +1,61 @@
+#pragma once
+// Entry points between the Eigen translation units (construction, exact engine fallbacks) and the
+// Eigen-free hot-loop translation units (simd_*.cpp, possibly compiled for AVX-512).
+#include <cstddef>
+#include <atomic>
+#include <cstdint>
+
+#include "tie/kernels/batched_sampler.hpp"
+#include "tie/kernels/membership.hpp"
+#include "tie/kernels/packed_library.hpp"
+
+namespace tie::kernels::detail {
+
+// ---- exact_fallback.cpp (Eigen, the engine's own code) ----
+// Ellipsoid::contains of member m of forward/backward set k at x (n values). Used only for points
+// whose kernel d2 is within exactWindow() of the threshold.
+bool engineContains(const ReachLibrary& lib, bool forward, int k, int member, const double* x);
+// q + L z of the least-volume member of forward/backward set k, through the same Eigen
+// expression as Ellipsoid::fromUnitBall (used for odd dimensions, where Eigen's remainder row has
+// its own summation order).
+void engineAffine(const ReachLibrary& lib, bool forward, int k, const double* z, double* x);
+// The whole sample from the scalar oracle (TimeInformedSampler::sample): used only when a normal
+// vector is exactly zero (probability ~2^-106), where RandomStream redraws.
+void oracleSample(const ReachLibrary& lib, const double* lower, const double* upper, int n_s,
+                  double T, std::uint64_t seed, std::uint64_t index, double* x, double* t,
+                  std::uint8_t* fallback, std::int32_t* attempts);
+
+// ---- exact_math.cpp (no FMA contraction; the engine's rounding, operation by operation) ----
+void exactPairs(const double* u1, const double* u2, int count, double* c, double* s);
+double eigenSquaredNorm(const double* z, int n);
+double scaleToBall(double w, double inv_n, double norm2);  // pow(w, 1/n) / sqrt(norm2)
+void exactAffineEven(const double* q, const double* L, int n, int P, const double* z, double* x);
+
+// ---- simd_*.cpp ----
+int simdWidth();  // doubles per vector register in the hot loops (1 = scalar build)
+void membershipRange(const PackedLibrary& lib, const SoaPoints& points, std::size_t begin,
+                     std::size_t end, const EllipsoidRef* ids, std::size_t nids, std::uint8_t* out,
+                     std::size_t out_ld);
+void inclusionRange(const PackedLibrary& lib, const double* states, const double* t, double T,
+                    std::size_t begin, std::size_t end, std::uint8_t* keep);
+struct SamplerParams {
+  const PackedLibrary* lib;
+  const double* lower;
+  const double* upper;
+  int n_s;
+  // Per (kf, kb) pair, (K+1)^2 entries: 0 = not yet known, 1 = the sampled member is provably
+  // disjoint from a member of the other set or from the state bounds (every attempt fails, the
+  // sample is a fallback), 2 = not provably. A pure function of the pair, filled lazily; racing
+  // threads write the same value.
+  std::atomic<std::uint8_t>* doomed;
+};
+// Samples [begin, end) of the batch (global stream index first + j); returns the fallback count.
+std::size_t samplerRange(const SamplerParams& p, double T, std::uint64_t seed, std::uint64_t first,
+                         std::size_t begin, std::size_t end, const SampleBatchView& out);
+
+// Approximations used by the sampler's prefilter, exposed for the accuracy test:
+// log(u) for u in (0, 1]; (rho cos, rho sin) of 2 pi u2 with rho = sqrt(-2 log u1); w^(1/n).
+void approxBoxMuller(const double* u1, const double* u2, double* c, double* s, std::size_t count);
+void approxRoot(const double* w, double inv_n, double* r, std::size_t count);
+
+}  // namespace tie::kernels::detail
