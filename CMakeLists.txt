@@ -51,6 +51,9 @@ find_package(CLI11 REQUIRED)
 find_package(ompl REQUIRED)
 find_package(fcl REQUIRED)
 
+list(APPEND CMAKE_MODULE_PATH ${PROJECT_SOURCE_DIR}/cmake)
+include(TieLibrary)
+
 add_subdirectory(engine)
 add_subdirectory(kernels)
 add_subdirectory(planners)

@@ -1,6 +1,6 @@
 # engine: systems, problem files, ellipsoids, the reachability library and the scalar reference
 # Algorithms 1 and 2. Depends on nothing of ours.
-add_library(tie_engine
+tie_add_library(engine
   src/linear_system.cpp
   src/zero_order_hold.cpp
   src/problem.cpp
@@ -14,12 +14,8 @@ add_library(tie_engine
   src/time_informed_sampler.cpp
   src/vertex_inclusion.cpp
   src/exact_reach.cpp
+  src/text_file.cpp
 )
-add_library(tie::engine ALIAS tie_engine)
-set_target_properties(tie_engine PROPERTIES EXPORT_NAME engine OUTPUT_NAME tie_engine)
-target_include_directories(tie_engine PUBLIC
-  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
-  $<INSTALL_INTERFACE:include>)
 target_link_libraries(tie_engine PUBLIC Eigen3::Eigen TBB::tbb PRIVATE yaml-cpp)
 # Eigen's object layout and heap alignment depend on the vector ISA it is compiled for. Debian's
 # OMPL and FCL are built for baseline x86-64 (16-byte alignment) and take Eigen types across their

@@ -26,7 +26,7 @@ if(NOT DEFINED TIE_KERNELS_AVX512)
   option(TIE_KERNELS_AVX512 "Build the Eigen-free kernel sources for AVX-512" ${_tie_avx512_default})
 endif()
 
-add_library(tie_kernels
+tie_add_library(kernels
   src/packed_library.cpp
   src/exact_fallback.cpp
   src/exact_math.cpp
@@ -39,11 +39,6 @@ add_library(tie_kernels
   src/simd_peak.cpp
   src/workload.cpp
 )
-add_library(tie::kernels ALIAS tie_kernels)
-set_target_properties(tie_kernels PROPERTIES EXPORT_NAME kernels OUTPUT_NAME tie_kernels)
-target_include_directories(tie_kernels PUBLIC
-  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
-  $<INSTALL_INTERFACE:include>)
 target_link_libraries(tie_kernels PUBLIC tie::engine TBB::tbb)
 if(TIE_KERNELS_SIMD)
   target_compile_definitions(tie_kernels PRIVATE TIE_KERNELS_SIMD=1)

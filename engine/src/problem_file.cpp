@@ -8,6 +8,7 @@
 //      in range. Stage 3 is validateProblem's check, shared with problems built in code; during
 //      parsing it finds the line of each field in a table filled by stage 2.
 #include "tie/engine/problem_file.hpp"
+#include "tie/engine/text_file.hpp"
 
 #include <yaml-cpp/eventhandler.h>
 #include <yaml-cpp/yaml.h>
@@ -890,28 +891,14 @@ Problem loadProblem(const std::string& path) {
   }
   std::FILE* file = std::fopen(path.c_str(), "rb");
   if (file == nullptr) r.failAt(0, "", std::string("cannot open: ") + std::strerror(errno));
-  std::string text;
-  char buf[1 << 16];
-  bool too_large = false;
-  int read_errno = 0;
-  for (;;) {
-    const std::size_t got = std::fread(buf, 1, sizeof buf, file);
-    text.append(buf, got);
-    if (text.size() > kMaxFileBytes) {
-      too_large = true;
-      break;
-    }
-    if (got < sizeof buf) {
-      if (std::ferror(file)) read_errno = errno != 0 ? errno : EIO;
-      break;
-    }
-  }
+  const FileText in = readAll(file, kMaxFileBytes);
   std::fclose(file);
-  if (read_errno != 0) r.failAt(0, "", std::string("cannot read: ") + std::strerror(read_errno));
-  if (too_large) {
+  if (in.read_errno != 0) r.failAt(0, "", std::string("cannot read: ") + std::strerror(in.read_errno));
+  if (in.too_large) {
     r.failAt(0, "",
              "is larger than " + std::to_string(kMaxFileBytes >> 20) + " MiB; not a problem file");
   }
+  const std::string& text = in.text;
   return parseProblem(text, path);
 }
 

@@ -21,6 +21,7 @@
 
 #include "cli_common.hpp"
 #include "tie/engine/input_error.hpp"
+#include "tie/engine/text_file.hpp"
 #include "tie/engine/reach_library.hpp"
 #include "tie/engine/vertex_inclusion.hpp"
 
@@ -80,25 +81,11 @@ std::string readAll(const std::string& path, const std::string& name) {
     file = std::fopen(path.c_str(), "rb");
     if (file == nullptr) fail("cannot open", errno);
   }
-  std::string text;
-  char buf[1 << 16];
-  int read_errno = 0;
-  bool too_large = false;
-  for (;;) {
-    const std::size_t got = std::fread(buf, 1, sizeof buf, file);
-    text.append(buf, got);
-    if (text.size() > kMaxFileBytes) {
-      too_large = true;
-      break;
-    }
-    if (got < sizeof buf) {
-      if (std::ferror(file)) read_errno = errno != 0 ? errno : EIO;
-      break;
-    }
-  }
+  const FileText in = tie::readAll(file, kMaxFileBytes);
   if (file != stdin) std::fclose(file);
-  if (read_errno != 0) fail("cannot read", read_errno);
-  if (too_large) throw InputError(name + ": larger than 1 GiB; not a points file");
+  if (in.read_errno != 0) fail("cannot read", in.read_errno);
+  if (in.too_large) throw InputError(name + ": larger than 1 GiB; not a points file");
+  std::string text = in.text;
   return text;
 }
 
