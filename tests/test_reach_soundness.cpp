@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include "test_support.hpp"
+#include "tie/engine/input_error.hpp"
 #include "tie/engine/reach_library.hpp"
 
 namespace tie {
@@ -120,6 +121,38 @@ TEST(ReachLibrary, InflatedGoalContainsEveryShortMotionFromTheGoal) {
       const auto xs = test::simulateOnGrid(p.system, +1.0, y, p.tie.delta / 7, 7, true, rng, 0.03);
       for (const auto& x : xs) EXPECT_LE((x - p.goal.center).norm(), p.goal.radius + rho) << name;
     }
+  }
+}
+
+}  // namespace
+}  // namespace tie
+
+namespace tie {
+namespace {
+
+TEST(ReachLibrary, AFailedBuildNamesTheSetTheTimeAndTheMember) {
+  // x' = 40 x overflows double within a few seconds: the build must stop with a message naming
+  // where, not return sets with infinities in them.
+  Problem p;
+  p.system.A = Eigen::MatrixXd::Identity(1, 1) * 40.0;
+  p.system.B = Eigen::MatrixXd::Ones(1, 1);
+  p.system.c = Eigen::VectorXd::Zero(1);
+  p.system.controls = ControlSet::makeBox(Eigen::VectorXd::Constant(1, -1), Eigen::VectorXd::Constant(1, 1));
+  p.start = Eigen::VectorXd::Zero(1);
+  p.goal = {Eigen::VectorXd::Constant(1, 1.0), 0.1};
+  ReachOptions opt;
+  opt.horizon = 30.0;
+  opt.directions = 0;
+  try {
+    (void)ReachLibrary::build(p, opt);
+    FAIL() << "the build should have failed";
+  } catch (const EngineError& e) {
+    const std::string what = e.what();
+    EXPECT_TRUE(what.rfind("forward set at t = ", 0) == 0 || what.rfind("backward set at h = ", 0) == 0)
+        << what;
+    EXPECT_NE(what.find("ellipsoid 0 (trace weights): shape is not positive definite or not finite"),
+              std::string::npos)
+        << what;
   }
 }
 
