@@ -144,6 +144,24 @@ std::string integrator(int n, int m) {
 // ---------------------------------------------------------------------------------------------
 // The shipped problems
 
+namespace {
+// docs/problems.md: every shipped problem uses step 0.05 s, 1 to 20 steps, selection radius 0.2,
+// pruning radius 0.1, goal bias 0.05, n_s 10, delta 0.1 and the default directions.
+void expectSharedParameters(const Problem& p, double horizon) {
+  EXPECT_EQ(p.planner.step, 0.05);
+  EXPECT_EQ(p.planner.min_steps, 1);
+  EXPECT_EQ(p.planner.max_steps, 20);
+  EXPECT_EQ(p.planner.selection_radius, 0.2);
+  EXPECT_EQ(p.planner.pruning_radius, 0.1);
+  EXPECT_EQ(p.planner.goal_bias, 0.05);
+  EXPECT_EQ(p.tie.delta, 0.1);
+  EXPECT_EQ(p.tie.n_s, 10);
+  EXPECT_EQ(p.tie.horizon, horizon);
+  EXPECT_EQ(p.tie.directions, tie::kDefaultDirections);
+}
+
+}  // namespace
+
 TEST(ShippedProblems, Toy2d) {
   const Problem p = tie::loadProblem(problemPath("toy2d"));
   EXPECT_EQ(p.name, "toy2d");
@@ -168,16 +186,7 @@ TEST(ShippedProblems, Toy2d) {
   EXPECT_EQ(p.obstacles.state_boxes[0].lower, Eigen::Vector2d(-1, 0.5));
   EXPECT_EQ(p.obstacles.state_boxes[0].upper, Eigen::Vector2d(1, 2.5));
   EXPECT_FALSE(p.obstacles.workspace.has_value());
-  EXPECT_EQ(p.planner.step, 0.05);
-  EXPECT_EQ(p.planner.min_steps, 1);
-  EXPECT_EQ(p.planner.max_steps, 20);
-  EXPECT_EQ(p.planner.selection_radius, 0.2);
-  EXPECT_EQ(p.planner.pruning_radius, 0.1);
-  EXPECT_EQ(p.planner.goal_bias, 0.05);
-  EXPECT_EQ(p.tie.delta, 0.1);
-  EXPECT_EQ(p.tie.n_s, 10);
-  EXPECT_EQ(p.tie.horizon, 30.0);
-  EXPECT_EQ(p.tie.directions, tie::kDefaultDirections);
+  expectSharedParameters(p, 30.0);
 }
 
 TEST(ShippedProblems, Eightd) {
@@ -213,12 +222,7 @@ TEST(ShippedProblems, Eightd) {
   EXPECT_EQ(p.obstacles.state_boxes[0].lower, olo);
   EXPECT_EQ(p.obstacles.state_boxes[0].upper, ohi);
   EXPECT_FALSE(p.obstacles.workspace.has_value());
-  EXPECT_EQ(p.planner.step, 0.05);
-  EXPECT_EQ(p.planner.max_steps, 20);
-  EXPECT_EQ(p.tie.n_s, 10);
-  EXPECT_EQ(p.tie.delta, 0.1);
-  EXPECT_EQ(p.tie.horizon, 30.0);
-  EXPECT_EQ(p.tie.directions, tie::kDefaultDirections);
+  expectSharedParameters(p, 30.0);
 }
 
 TEST(ShippedProblems, Moonlander) {
@@ -255,12 +259,7 @@ TEST(ShippedProblems, Moonlander) {
   EXPECT_EQ(w.boxes[0].angle, 0.0);
   EXPECT_EQ(w.boxes[1].center, Eigen::Vector2d(2.0, -3.0));
   EXPECT_EQ(w.boxes[1].size, Eigen::Vector2d(1.0, 2.0));
-  EXPECT_EQ(p.planner.step, 0.05);
-  EXPECT_EQ(p.planner.min_steps, 1);
-  EXPECT_EQ(p.planner.selection_radius, 0.2);
-  EXPECT_EQ(p.tie.horizon, 20.0);
-  EXPECT_EQ(p.tie.n_s, 10);
-  EXPECT_EQ(p.tie.directions, tie::kDefaultDirections);
+  expectSharedParameters(p, 20.0);
 }
 
 namespace {
@@ -290,14 +289,7 @@ void expectQuadrotorDynamics(const Problem& p) {
   EXPECT_EQ(p.goal.center, goal);
   EXPECT_EQ(p.goal.radius, 1.0);
   EXPECT_TRUE(p.obstacles.state_boxes.empty());
-  EXPECT_EQ(p.planner.step, 0.05);
-  EXPECT_EQ(p.planner.max_steps, 20);
-  EXPECT_EQ(p.planner.pruning_radius, 0.1);
-  EXPECT_EQ(p.planner.goal_bias, 0.05);
-  EXPECT_EQ(p.tie.delta, 0.1);
-  EXPECT_EQ(p.tie.n_s, 10);
-  EXPECT_EQ(p.tie.horizon, 20.0);
-  EXPECT_EQ(p.tie.directions, tie::kDefaultDirections);
+  expectSharedParameters(p, 20.0);
 }
 }  // namespace
 

@@ -39,16 +39,19 @@ INSTANTIATE_TEST_SUITE_P(Problems, ShippedSampler, ::testing::ValuesIn(test::kSh
 TEST(TimeInformedSampler, SeededRunsAreReproducibleSampleBySample) {
   const Problem p = test::shippedProblem("quadrotor_free");
   const ReachLibrary lib = ReachLibrary::build(p);
+  // Sampler a draws indices in order; b draws them in reverse, after other samples: sample i
+  // depends on (seed, i) only.
   TimeInformedSampler a(lib, p.state_bounds, 10), b(lib, p.state_bounds, 10);
-  for (std::uint64_t i = 0; i < 200; ++i) {
-    const auto sa = a.sample(6.0, 5, i);
-    const auto sb = b.sample(6.0, 5, 199 - i);  // order of evaluation does not matter
-    (void)sb;
-    const auto sa2 = b.sample(6.0, 5, i);
-    EXPECT_EQ(sa.x, sa2.x);
-    EXPECT_EQ(sa.t, sa2.t);
-    EXPECT_EQ(sa.fallback, sa2.fallback);
+  std::vector<InformedSample> forward, backward(200);
+  for (std::uint64_t i = 0; i < 200; ++i) forward.push_back(a.sample(6.0, 5, i));
+  for (std::uint64_t i = 200; i-- > 0;) backward[i] = b.sample(6.0, 5, i);
+  for (std::size_t i = 0; i < 200; ++i) {
+    EXPECT_EQ(forward[i].x, backward[i].x);
+    EXPECT_EQ(forward[i].t, backward[i].t);
+    EXPECT_EQ(forward[i].fallback, backward[i].fallback);
   }
+  // and a different seed gives different samples.
+  EXPECT_NE(a.sample(6.0, 6, 0).x, forward[0].x);
 }
 
 TEST(TimeInformedSampler, FallsBackWhenTheSetsDoNotMeet) {

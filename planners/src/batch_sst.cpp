@@ -2,6 +2,7 @@
 
 #include <ompl/datastructures/NearestNeighborsGNAT.h>
 #include <tbb/blocked_range.h>
+#include <tbb/enumerable_thread_specific.h>
 #include <tbb/parallel_for.h>
 #include <tbb/parallel_invoke.h>
 #include <tbb/task_arena.h>
@@ -60,6 +61,13 @@ struct BatchSST::Impl {
   std::vector<VertexId> nn_add, nn_remove;
   std::size_t stale_in_nn = 0;  // deactivated vertices still in active_nn
 
+  // Per-thread work buffers of extend(), kept across rounds (no allocation per iteration).
+  struct Scratch {
+    std::vector<VertexId> near;
+    Eigen::VectorXd a, b;
+  };
+  tbb::enumerable_thread_specific<Scratch> scratch;
+
   double best = kNoSolution;
   PlanResult result;
   std::uint64_t iteration = 0;
@@ -70,7 +78,8 @@ struct BatchSST::Impl {
   Impl(const Problem& p, const StateValidityChecker& v, ExplorationStrategy& s, SstSettings st)
       : problem(p), validity(v), strategy(s), settings(st), propagator(p.system, st.planner.step),
         n(p.dimension()), m(p.system.controlDimension()), B(std::max(1, st.batch)),
-        sample_seed(domainSeed(st.seed, 0)), extend_seed(domainSeed(st.seed, 1)), tree(n, m) {
+        sample_seed(domainSeed(st.seed, 0)), extend_seed(domainSeed(st.seed, 1)), tree(n, m),
+        scratch([dim = p.dimension()] { return Scratch{{}, Eigen::VectorXd(dim), Eigen::VectorXd(dim)}; }) {
     samples.resize(n, B);
     ends.resize(n, B);
     candidate_states.resize(n, B);
@@ -303,9 +312,8 @@ struct BatchSST::Impl {
       // Strategy calls run inside the planner's arena, so batched kernels use its threads.
       inArena([&] { strategy.sampleBatch(best, sample_seed, iteration, batch); });
       auto run = [&](int lo, int hi) {
-        std::vector<VertexId> near;
-        Eigen::VectorXd a(n), b(n);
-        for (int i = lo; i < hi; ++i) extend(i, iteration + std::uint64_t(i), near, a, b);
+        Scratch& sc = scratch.local();
+        for (int i = lo; i < hi; ++i) extend(i, iteration + std::uint64_t(i), sc.near, sc.a, sc.b);
       };
       if (settings.threads <= 1 || count == 1) {
         run(0, count);

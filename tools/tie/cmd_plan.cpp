@@ -145,9 +145,12 @@ void addPlanCommand(CLI::App& app) {
     settings.seed = args->seed;
     settings.threads = args->threads;
     settings.batch = args->batch;
-    if (iters->count()) settings.iterations = args->iterations;
-    settings.time_limit = time->count() ? args->time : (iters->count() ? 0.0 : 5.0);
-    if (iters->count()) settings.time_limit.reset();
+    // --iterations or --time (exclusive); neither: 5 seconds.
+    if (iters->count()) {
+      settings.iterations = args->iterations;
+    } else {
+      settings.time_limit = time->count() ? args->time : 5.0;
+    }
 
     std::optional<ReachLibrary> library;
     if (args->strategy == "tie") {

@@ -23,7 +23,6 @@ class RandomStream {
   double uniform(double lo, double hi) { return lo + (hi - lo) * uniform(); }
   // Standard normal by Box-Muller (both values of a pair are used).
   double normal();
-  std::uint64_t position() const { return counter_ * 4 - (4 - used_); }
 
  private:
   void refill() {
