@@ -7,6 +7,7 @@ tie_add_library(planners
   src/problem_validity_checker.cpp
   src/strategies.cpp
   src/batch_sst.cpp
+  src/plan_clock.cpp
 )
 # OMPL (its GNAT nearest-neighbour structure) is used in sources only: our headers do not need it.
 target_include_directories(tie_planners PRIVATE ${OMPL_INCLUDE_DIRS})

@@ -29,3 +29,8 @@ foreach(_tie_kernel_test test_kernels_inclusion test_kernels_sampler test_kernel
   tie_add_test(${_tie_kernel_test})
   target_link_libraries(${_tie_kernel_test} PRIVATE tie::kernels)
 endforeach()
+
+# tie study end to end (child processes, OMPL logs through ompl_benchmark_statistics, resume).
+tie_add_test(test_study)
+add_dependencies(test_study tie)
+target_link_libraries(test_study PRIVATE nlohmann_json::nlohmann_json)

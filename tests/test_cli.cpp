@@ -21,99 +21,14 @@
 #include <string>
 #include <vector>
 
+#include "cli_runner.hpp"
 #include "tie/engine/problem_file.hpp"
 
 namespace {
 
 using nlohmann::json;
-
-struct Result {
-  int status = -1;  // exit status, or 128 + signal
-  std::string out, err;
-};
-
-// Runs TIE_BINARY with `args`, feeding `input` on stdin; reads stdout and stderr concurrently so
-// that a large document cannot block the child.
-Result runTie(const std::vector<std::string>& args, const std::string& input = "") {
-  std::signal(SIGPIPE, SIG_IGN);  // the child may exit before reading all of stdin
-  int in_pipe[2], out_pipe[2], err_pipe[2];
-  if (pipe(in_pipe) != 0 || pipe(out_pipe) != 0 || pipe(err_pipe) != 0) {
-    ADD_FAILURE() << "pipe: " << std::strerror(errno);
-    return {};
-  }
-  const pid_t pid = fork();
-  if (pid < 0) {
-    ADD_FAILURE() << "fork: " << std::strerror(errno);
-    return {};
-  }
-  if (pid == 0) {
-    dup2(in_pipe[0], STDIN_FILENO);
-    dup2(out_pipe[1], STDOUT_FILENO);
-    dup2(err_pipe[1], STDERR_FILENO);
-    for (int fd : {in_pipe[0], in_pipe[1], out_pipe[0], out_pipe[1], err_pipe[0], err_pipe[1]}) {
-      close(fd);
-    }
-    std::vector<char*> argv;
-    std::string binary = TIE_BINARY;
-    argv.push_back(binary.data());
-    std::vector<std::string> copies = args;
-    for (std::string& a : copies) argv.push_back(a.data());
-    argv.push_back(nullptr);
-    execv(binary.c_str(), argv.data());
-    _exit(127);
-  }
-  close(in_pipe[0]);
-  close(out_pipe[1]);
-  close(err_pipe[1]);
-  fcntl(in_pipe[1], F_SETFL, O_NONBLOCK);
-
-  Result r;
-  std::size_t written = 0;
-  int in_fd = in_pipe[1];
-  if (input.empty()) {
-    close(in_fd);
-    in_fd = -1;
-  }
-  int out_fd = out_pipe[0], err_fd = err_pipe[0];
-  char buf[1 << 16];
-  while (out_fd >= 0 || err_fd >= 0) {
-    std::vector<pollfd> fds;
-    if (in_fd >= 0) fds.push_back({in_fd, POLLOUT, 0});
-    if (out_fd >= 0) fds.push_back({out_fd, POLLIN, 0});
-    if (err_fd >= 0) fds.push_back({err_fd, POLLIN, 0});
-    if (poll(fds.data(), fds.size(), -1) < 0) {
-      if (errno == EINTR) continue;
-      ADD_FAILURE() << "poll: " << std::strerror(errno);
-      break;
-    }
-    for (const pollfd& p : fds) {
-      if (p.revents == 0) continue;
-      if (p.fd == in_fd) {
-        const ssize_t n = write(in_fd, input.data() + written, input.size() - written);
-        if (n > 0) written += static_cast<std::size_t>(n);
-        if (n < 0 && errno != EAGAIN && errno != EINTR) written = input.size();  // EPIPE
-        if (written == input.size()) {
-          close(in_fd);
-          in_fd = -1;
-        }
-        continue;
-      }
-      const ssize_t n = read(p.fd, buf, sizeof buf);
-      if (n > 0) {
-        (p.fd == out_fd ? r.out : r.err).append(buf, static_cast<std::size_t>(n));
-      } else if (n == 0 || (errno != EAGAIN && errno != EINTR)) {
-        close(p.fd);
-        (p.fd == out_fd ? out_fd : err_fd) = -1;
-      }
-    }
-  }
-  if (in_fd >= 0) close(in_fd);
-  int wstatus = 0;
-  while (waitpid(pid, &wstatus, 0) < 0 && errno == EINTR) {
-  }
-  r.status = WIFEXITED(wstatus) ? WEXITSTATUS(wstatus) : 128 + WTERMSIG(wstatus);
-  return r;
-}
+using tie_test::Result;
+using tie_test::runTie;
 
 std::string problemPath(const std::string& name) {
   return std::string(TIE_SOURCE_DIR) + "/problems/" + name + ".yaml";

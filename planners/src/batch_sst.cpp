@@ -7,7 +7,6 @@
 #include <tbb/parallel_invoke.h>
 #include <tbb/task_arena.h>
 
-#include <chrono>
 #include <cmath>
 
 #include "tie/engine/ball_sampler.hpp"
@@ -289,11 +288,8 @@ struct BatchSST::Impl {
   }
 
   PlanResult solve() {
-    using Clock = std::chrono::steady_clock;
-    const auto start = Clock::now();
-    auto seconds = [&] {
-      return elapsed_before + std::chrono::duration<double>(Clock::now() - start).count();
-    };
+    PlanClock clock(settings.clock);
+    auto seconds = [&] { return elapsed_before + clock.seconds(); };
     const std::uint64_t budget_end =
         settings.iterations ? iteration + *settings.iterations : ~std::uint64_t{0};
     tbb::task_arena arena(std::max(1, settings.threads));
@@ -307,6 +303,7 @@ struct BatchSST::Impl {
     };
     while (iteration < budget_end) {
       if (settings.time_limit && seconds() >= *settings.time_limit) break;
+      if (settings.stop && settings.stop()) break;
       const int count = static_cast<int>(std::min<std::uint64_t>(B, budget_end - iteration));
       auto batch = samples.leftCols(count);
       // Strategy calls run inside the planner's arena, so batched kernels use its threads.
@@ -354,22 +351,28 @@ struct BatchSST::Impl {
       if (on_round) on_round(iteration, seconds(), best);
     }
     elapsed_before = seconds();
-    result.stats.iterations = iteration;
-    result.stats.vertices = tree.size();
-    result.stats.active_vertices = tree.activeCount();
-    result.stats.witnesses = witness_rep.size();
-    result.stats.sampler_calls = strategy.samplerCalls();
-    result.stats.fallbacks = strategy.fallbacks();
-    result.stats.threads = std::max(1, settings.threads);
-    result.stats.batch = B;
+    result.stats = stats();
     return result;
+  }
+
+  PlanStats stats() const {
+    PlanStats s = result.stats;
+    s.iterations = iteration;
+    s.vertices = tree.size();
+    s.active_vertices = tree.activeCount();
+    s.witnesses = witness_rep.size();
+    s.sampler_calls = strategy.samplerCalls();
+    s.fallbacks = strategy.fallbacks();
+    s.threads = std::max(1, settings.threads);
+    s.batch = B;
+    return s;
   }
 };
 
 BatchSST::BatchSST(const Problem& problem, const StateValidityChecker& validity,
                    ExplorationStrategy& strategy, SstSettings settings) {
-  if (!settings.iterations && !settings.time_limit)
-    throw InputError("planner: give an iteration budget or a time limit");
+  if (!settings.iterations && !settings.time_limit && !settings.stop)
+    throw InputError("planner: give an iteration budget, a time limit or a stop predicate");
   if (settings.batch < 1) throw InputError("--batch: must be >= 1");
   if (settings.threads < 1) throw InputError("--threads: must be >= 1");
   if (!validity.isValid(problem.start)) throw InputError("planner: the start state is invalid");
@@ -386,5 +389,6 @@ void BatchSST::onRound(std::function<void(std::uint64_t, double, double)> callba
 }
 const SearchTree& BatchSST::tree() const { return impl_->tree; }
 double BatchSST::bestCost() const { return impl_->best; }
+PlanStats BatchSST::stats() const { return impl_->stats(); }
 
 }  // namespace tie

@@ -18,11 +18,13 @@ void UniformExploration::sampleBatch(double, std::uint64_t seed, std::uint64_t f
 }
 
 TimeInformedExploration::TimeInformedExploration(const Problem& problem,
-                                                 const ReachLibrary& library)
+                                                 const ReachLibrary& library, TauGrid grid)
     : InformedPropagation(problem),
       packed_(library),
       sampler_(packed_, problem.state_bounds, problem.tie.n_s),
-      inclusion_(packed_) {}
+      inclusion_(packed_) {
+  if (grid == TauGrid::paper) paper_grid_.emplace(library, TauGrid::paper);
+}
 
 void TimeInformedExploration::sampleBatch(double best_cost, std::uint64_t seed,
                                           std::uint64_t first_index,
@@ -50,6 +52,12 @@ void TimeInformedExploration::includeBatch(double best_cost,
                                            std::span<std::uint8_t> keep) {
   if (best_cost == kNoSolution) {
     std::fill(keep.begin(), keep.end(), std::uint8_t{1});
+    return;
+  }
+  if (paper_grid_) {
+    for (std::size_t i = 0; i < costs.size(); ++i) {
+      keep[i] = paper_grid_->include(states.col(Eigen::Index(i)), costs[i], best_cost);
+    }
     return;
   }
   inclusion_.includeParallel(

@@ -7,7 +7,16 @@ add_executable(tie
   cmd_inside.cpp
   cmd_tightness.cpp
   cmd_plan.cpp
+  cmd_study.cpp
+  atomic_file.cpp
+  study/study_config.cpp
+  study/trial_record.cpp
+  study/run_trial.cpp
+  study/study_outputs.cpp
+  study/study_store.cpp
 )
-target_link_libraries(tie PRIVATE tie::engine tie::planners CLI11::CLI11 nlohmann_json::nlohmann_json)
+target_link_libraries(tie PRIVATE tie::engine tie::planners tie::ompl CLI11::CLI11 nlohmann_json::nlohmann_json)
 # Where `tie plan --plot` finds its plotting script (TIE_TOOLS_DIR in the environment overrides).
 target_compile_definitions(tie PRIVATE TIE_TOOLS_DIR="${PROJECT_SOURCE_DIR}/tools")
+# Where `tie study --problems NAME` finds the shipped problems (TIE_PROBLEMS_DIR overrides).
+target_compile_definitions(tie PRIVATE TIE_PROBLEMS_DIR="${PROJECT_SOURCE_DIR}/problems")

@@ -17,6 +17,7 @@ void addSampleCommand(CLI::App& app);
 void addInsideCommand(CLI::App& app);
 void addTightnessCommand(CLI::App& app);
 void addPlanCommand(CLI::App& app);
+void addStudyCommand(CLI::App& app);
 
 Problem loadProblemArgument(const std::string& path);
 

@@ -7,6 +7,7 @@
 #include <fstream>
 #include <iostream>
 
+#include "atomic_file.hpp"
 #include "cli_common.hpp"
 #include "tie/engine/input_error.hpp"
 #include "tie/planners/batch_sst.hpp"
@@ -70,8 +71,20 @@ nlohmann::ordered_json treeJson(const Problem& p, const BatchSST& sst) {
   return edges;
 }
 
+// $TIE_TOOLS_DIR, else the installed scripts relative to this executable (<prefix>/bin/tie ->
+// <prefix>/share/tie/tools, so that a moved prefix still works), else the source tree the binary
+// was built from (a build-tree binary has no installed scripts next to it).
 std::string toolsDir() {
   if (const char* env = std::getenv("TIE_TOOLS_DIR")) return env;
+#ifdef TIE_INSTALLED_TOOLS_DIR
+  std::error_code ec;
+  const std::filesystem::path exe = std::filesystem::read_symlink("/proc/self/exe", ec);
+  if (!ec) {
+    const std::filesystem::path installed =
+        (exe.parent_path() / TIE_INSTALLED_TOOLS_DIR).lexically_normal();
+    if (std::filesystem::exists(installed / "plot_plan.py", ec)) return installed.string();
+  }
+#endif
   return TIE_TOOLS_DIR;
 }
 
@@ -85,18 +98,6 @@ nlohmann::ordered_json plotDocument(const Problem& p, const nlohmann::ordered_js
                              {"start", toJson(p.start)},
                              {"goal", {{"center", toJson(p.goal.center)}, {"radius", p.goal.radius}}}};
   return doc;
-}
-
-// Writes `doc` to `path` atomically (a temporary file renamed over it).
-void writeFileAtomically(const std::filesystem::path& path, const std::string& text) {
-  const auto tmp = path.string() + ".tmp" + std::to_string(::getpid());
-  {
-    std::ofstream f(tmp);
-    if (!f) throw InputError(path.string() + ": cannot write");
-    f << text;
-    if (!f.flush()) throw InputError(path.string() + ": cannot write");
-  }
-  std::filesystem::rename(tmp, path);
 }
 
 void writePlot(const nlohmann::ordered_json& doc, const std::string& out) {

@@ -14,6 +14,7 @@ int main(int argc, char** argv) {
   tie::cli::addInsideCommand(app);
   tie::cli::addTightnessCommand(app);
   tie::cli::addPlanCommand(app);
+  tie::cli::addStudyCommand(app);
   if (argc > 1 && argv[1][0] != '-') {
     bool known = false;
     std::string names;

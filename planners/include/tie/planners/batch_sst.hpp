@@ -16,6 +16,7 @@
 
 #include "tie/engine/problem.hpp"
 #include "tie/planners/exploration_strategy.hpp"
+#include "tie/planners/plan_clock.hpp"
 #include "tie/planners/propagator.hpp"
 #include "tie/planners/search_tree.hpp"
 #include "tie/planners/state_validity_checker.hpp"
@@ -27,8 +28,12 @@ struct SstSettings {
   int batch = 1;
   int threads = 1;
   std::uint64_t seed = 1;
-  std::optional<std::uint64_t> iterations;  // budget in samples; at least one of the two is set
-  std::optional<double> time_limit;         // seconds of wall-clock time
+  std::optional<std::uint64_t> iterations;  // budget in samples; at least one budget is set
+  std::optional<double> time_limit;         // seconds on `clock`
+  ClockKind clock = ClockKind::wall;        // what time_limit and the progress times measure
+  // Checked once per round, before it: the run stops when it returns true (e.g. an OMPL
+  // PlannerTerminationCondition). It counts as a budget: with it, the other two may be unset.
+  std::function<bool()> stop;
 };
 
 struct PlanControl {
@@ -67,7 +72,7 @@ class BatchSST {
   BatchSST(const BatchSST&) = delete;
   BatchSST& operator=(const BatchSST&) = delete;
 
-  // Runs until the iteration budget or the time limit; may be called again to continue.
+  // Runs until the iteration budget, the time limit or `stop`; may be called again to continue.
   PlanResult solve();
 
   // Called after every improvement of the best cost (e.g. OMPL's intermediate-solution callback).
@@ -78,6 +83,8 @@ class BatchSST {
 
   const SearchTree& tree() const;
   double bestCost() const;
+  // The counters so far (as solve() returns them), e.g. for a study's snapshots from onRound.
+  PlanStats stats() const;
 
  private:
   struct Impl;

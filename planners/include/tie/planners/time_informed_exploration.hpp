@@ -5,7 +5,12 @@
 // Both algorithms run through the batched kernels (kernels/), which give exactly the answers of
 // the engine's scalar TimeInformedSampler and VertexInclusion, in parallel over the batch (in the
 // caller's oneTBB arena).
+// TauGrid::paper swaps Alg. 2 for the paper's literal tau grid (scalar reference, for the study
+// that measures what the sound grid changes); it may reject improving vertices.
+#include <optional>
 #include <vector>
+
+#include "tie/engine/vertex_inclusion.hpp"
 
 #include "tie/kernels/batched_inclusion.hpp"
 #include "tie/kernels/batched_sampler.hpp"
@@ -16,7 +21,8 @@ namespace tie {
 
 class TimeInformedExploration : public InformedPropagation {
  public:
-  TimeInformedExploration(const Problem& problem, const ReachLibrary& library);
+  TimeInformedExploration(const Problem& problem, const ReachLibrary& library,
+                          TauGrid grid = TauGrid::sound);
   std::string name() const override { return "tie"; }
   void sampleBatch(double best_cost, std::uint64_t seed, std::uint64_t first_index,
                    Eigen::Ref<Eigen::MatrixXd> samples) override;
@@ -29,6 +35,7 @@ class TimeInformedExploration : public InformedPropagation {
   kernels::PackedLibrary packed_;
   kernels::BatchedSampler sampler_;
   kernels::BatchedInclusion inclusion_;
+  std::optional<VertexInclusion> paper_grid_;  // set for TauGrid::paper only
   std::uint64_t calls_ = 0, fallbacks_ = 0;
   // Per-batch outputs of the sampler, grown once to the batch size.
   std::vector<double> t_;

@@ -1,0 +1,242 @@
+// `tie study` end to end: the quick study's CSV has every trial at every recorded time, its OMPL
+// log converts with ompl_benchmark_statistics into a database holding every run, a study killed
+// with SIGKILL and rerun ends with exactly the trials of an uninterrupted one, and bad input
+// leaves nothing behind.
+#include <gtest/gtest.h>
+#include <signal.h>
+#include <sys/wait.h>
+
+#include <chrono>
+#include <cmath>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <nlohmann/json.hpp>
+#include <set>
+#include <sstream>
+#include <string>
+#include <thread>
+#include <tuple>
+#include <vector>
+
+#include "cli_runner.hpp"
+
+namespace {
+
+namespace fs = std::filesystem;
+using nlohmann::json;
+using tie_test::Result;
+using tie_test::runTie;
+
+const char* kHeader =
+    "problem,strategy,trial,seed,time,best_cost,iterations,vertices,candidates,"
+    "rejected_by_inclusion,sampler_calls,fallbacks";
+
+fs::path freshDir(const std::string& name) {
+  const fs::path d = fs::path(::testing::TempDir()) / ("tie_test_study_" + std::to_string(getpid()) + "_" + name);
+  fs::remove_all(d);
+  return d;
+}
+
+std::string readFile(const fs::path& p) {
+  std::ifstream f(p, std::ios::binary);
+  std::ostringstream o;
+  o << f.rdbuf();
+  return o.str();
+}
+
+std::vector<std::string> split(const std::string& line, char sep) {
+  std::vector<std::string> out;
+  std::string cell;
+  std::istringstream in(line);
+  while (std::getline(in, cell, sep)) out.push_back(cell);
+  if (!line.empty() && line.back() == sep) out.push_back("");
+  return out;
+}
+
+struct Csv {
+  std::string header;
+  std::vector<std::vector<std::string>> rows;
+};
+
+Csv readCsv(const fs::path& p) {
+  Csv csv;
+  std::istringstream in(readFile(p));
+  std::getline(in, csv.header);
+  for (std::string line; std::getline(in, line);) csv.rows.push_back(split(line, ','));
+  return csv;
+}
+
+// (problem, strategy, trial, seed, time) of every row.
+using RowKey = std::tuple<std::string, std::string, std::string, std::string, std::string>;
+std::multiset<RowKey> rowKeys(const Csv& csv) {
+  std::multiset<RowKey> keys;
+  for (const auto& r : csv.rows) keys.emplace(r[0], r[1], r[2], r[3], r[4]);
+  return keys;
+}
+
+std::vector<std::string> studyArgs(const fs::path& out, const std::string& planners, int trials,
+                                   int jobs) {
+  return {"study", "--quick", "--problems", "toy2d", "--strategies", planners, "--trials",
+          std::to_string(trials), "--jobs", std::to_string(jobs), "--out", out.string()};
+}
+
+TEST(Study, QuickStudyRecordsEveryTrialAndItsLogConvertsForPlannerArena) {
+  const fs::path out = freshDir("quick");
+  const std::string planners = "uniform,ip,tie,ompl-sst,ompl-sst+tie-sampler";
+  const Result r = runTie(studyArgs(out, planners, 2, 2));
+  ASSERT_EQ(r.status, 0) << r.err;
+  const json summary = json::parse(r.out);
+  EXPECT_EQ(summary["trials"], 10);
+  EXPECT_EQ(summary["ran"], 10);
+  EXPECT_EQ(summary["failed"], 0);
+  EXPECT_NE(r.err.find("study: 10/10 trials done"), std::string::npos) << r.err;
+
+  // CSV: exactly the documented header; every planner x trial at t = 0.5 and 1.0 (the end).
+  const Csv csv = readCsv(out / "results.csv");
+  EXPECT_EQ(csv.header, kHeader);
+  std::map<std::pair<std::string, std::string>, std::vector<std::vector<std::string>>> runs;
+  for (const auto& row : csv.rows) {
+    ASSERT_EQ(row.size(), 12u);
+    EXPECT_EQ(row[0], "toy2d");
+    runs[{row[1], row[2]}].push_back(row);
+  }
+  ASSERT_EQ(runs.size(), 10u);
+  for (const auto& [key, rows] : runs) {
+    SCOPED_TRACE(key.first + " trial " + key.second);
+    ASSERT_EQ(rows.size(), 2u);
+    EXPECT_EQ(rows[0][4], "0.5");
+    EXPECT_EQ(rows[1][4], "1");
+    EXPECT_EQ(rows[0][3], key.second);  // seed = 1 + trial - 1
+    // Best cost never increases; iterations grow; empty best cost only before a solution.
+    const double b0 = rows[0][5].empty() ? INFINITY : std::stod(rows[0][5]);
+    const double b1 = rows[1][5].empty() ? INFINITY : std::stod(rows[1][5]);
+    EXPECT_LE(b1, b0);
+    EXPECT_LT(std::stoull(rows[0][6]), std::stoull(rows[1][6]));
+    const bool ompl = key.first.rfind("ompl-", 0) == 0;
+    EXPECT_EQ(rows[1][8].empty(), ompl);  // OMPL's SST reports no candidate vertices
+    if (key.first == "tie" || key.first == "ompl-sst+tie-sampler") {
+      ASSERT_FALSE(rows[1][10].empty());
+      EXPECT_LE(std::stoull(rows[1][11]), std::stoull(rows[1][10]));
+    }
+  }
+
+  // The log converts; the database has every run of every planner, with our properties.
+  const fs::path db = out / "toy2d.db";
+  const std::string convert = "/usr/bin/ompl_benchmark_statistics '" + (out / "toy2d.log").string() +
+                              "' -d '" + db.string() + "' > /dev/null";
+  ASSERT_EQ(std::system(convert.c_str()), 0) << convert;
+  const fs::path query = out / "query.py";
+  std::ofstream(query) << "import sqlite3, json, sys\n"
+                          "c = sqlite3.connect(sys.argv[1])\n"
+                          "runs = dict(c.execute('SELECT p.name, COUNT(*) FROM runs r JOIN plannerConfigs p "
+                          "ON r.plannerid = p.id GROUP BY p.name').fetchall())\n"
+                          "cols = [r[1] for r in c.execute('PRAGMA table_info(runs)')]\n"
+                          "prog = [r[1] for r in c.execute('PRAGMA table_info(progress)')]\n"
+                          "n = c.execute('SELECT COUNT(*) FROM progress').fetchone()[0]\n"
+                          "print(json.dumps({'runs': runs, 'cols': cols, 'prog': prog, 'progress': n}))\n";
+  const fs::path answer = out / "answer.json";
+  const std::string ask = "/usr/bin/python3 '" + query.string() + "' '" + db.string() + "' > '" +
+                          answer.string() + "'";
+  ASSERT_EQ(std::system(ask.c_str()), 0);
+  const json a = json::parse(readFile(answer));
+  for (const std::string p : {"uniform", "ip", "tie", "ompl-sst", "ompl-sst+tie-sampler"}) {
+    EXPECT_EQ(a["runs"][p], 2) << p;
+  }
+  std::set<std::string> cols(a["cols"].begin(), a["cols"].end()), prog(a["prog"].begin(), a["prog"].end());
+  for (const std::string c : {"best_cost", "fallback_ratio", "iterations", "graph_states", "candidates",
+                              "rejected_by_inclusion", "sampler_calls", "fallbacks", "status", "solved"}) {
+    EXPECT_TRUE(cols.count(c)) << c;
+  }
+  EXPECT_TRUE(prog.count("time") && prog.count("best_cost"));
+  EXPECT_EQ(a["progress"], 20);  // 10 runs x 2 time points
+}
+
+TEST(Study, KilledStudyResumesWithoutLossOrDuplicates) {
+  const fs::path whole = freshDir("whole"), cut = freshDir("cut");
+  const std::string planners = "uniform,tie";
+  const Result full = runTie(studyArgs(whole, planners, 3, 1));
+  ASSERT_EQ(full.status, 0) << full.err;
+
+  // Kill the study (SIGKILL, no clean-up) once its first trial is stored.
+  const pid_t pid = tie_test::spawnTie(studyArgs(cut, planners, 3, 1));
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(60);
+  auto stored = [&] {
+    int n = 0;
+    if (fs::exists(cut / "trials"))
+      for (const auto& e : fs::recursive_directory_iterator(cut / "trials"))
+        n += e.is_regular_file() && e.path().extension() == ".json";
+    return n;
+  };
+  while (stored() < 1 && std::chrono::steady_clock::now() < deadline)
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  ::kill(pid, SIGKILL);
+  int status = 0;
+  ::waitpid(pid, &status, 0);
+  const int before = stored();
+  ASSERT_GE(before, 1);
+  ASSERT_LT(before, 6) << "the study finished before it could be interrupted";
+
+  const Result resumed = runTie(studyArgs(cut, planners, 3, 1));
+  ASSERT_EQ(resumed.status, 0) << resumed.err;
+  const json summary = json::parse(resumed.out);
+  EXPECT_EQ(summary["skipped"].get<int>(), before);
+  EXPECT_EQ(summary["ran"].get<int>(), 6 - before);
+
+  const std::multiset<RowKey> a = rowKeys(readCsv(whole / "results.csv"));
+  const std::multiset<RowKey> b = rowKeys(readCsv(cut / "results.csv"));
+  EXPECT_EQ(a, b);
+  EXPECT_EQ(std::set<RowKey>(b.begin(), b.end()).size(), b.size());  // no duplicates
+  for (const auto& e : fs::recursive_directory_iterator(cut))
+    EXPECT_EQ(e.path().filename().string().find(".tmp."), std::string::npos) << e.path();
+
+  // A third run finds everything done and changes nothing.
+  const std::string csv = readFile(cut / "results.csv");
+  const Result again = runTie(studyArgs(cut, planners, 3, 1));
+  ASSERT_EQ(again.status, 0) << again.err;
+  EXPECT_EQ(json::parse(again.out)["ran"], 0);
+  EXPECT_EQ(readFile(cut / "results.csv"), csv);
+}
+
+TEST(Study, StudyAxesBecomeLabels) {
+  const fs::path out = freshDir("axes");
+  const Result r = runTie({"study", "--problems", "toy2d", "--strategies", "tie,uniform", "--n-s", "1,5",
+                           "--trials", "1", "--time", "0.5", "--out", out.string()});
+  ASSERT_EQ(r.status, 0) << r.err;
+  std::set<std::string> labels;
+  for (const auto& row : readCsv(out / "results.csv").rows) labels.insert(row[1]);
+  EXPECT_EQ(labels, (std::set<std::string>{"tie n_s=1", "tie n_s=5", "uniform"}));
+  const json record = json::parse(readFile(out / "trials" / "toy2d" / "tie_n_s=5" / "trial-1.json"));
+  bool found = false;
+  for (const auto& kv : record["settings"]) found = found || (kv[0] == "n_s" && kv[1] == "5");
+  EXPECT_TRUE(found) << record["settings"].dump();
+}
+
+TEST(Study, ADifferentBudgetInTheSameFolderIsRefusedAndChangesNothing) {
+  const fs::path out = freshDir("budget");
+  ASSERT_EQ(runTie(studyArgs(out, "uniform", 1, 1)).status, 0);
+  const std::string csv = readFile(out / "results.csv");
+  std::vector<std::string> args = studyArgs(out, "uniform", 1, 1);
+  args.insert(args.end(), {"--time", "2"});
+  const Result r = runTie(args);
+  EXPECT_EQ(r.status, 2);
+  EXPECT_TRUE(r.out.empty());
+  EXPECT_EQ(r.err, "tie: error: " + (out / "study.json").string() +
+                       ": time_limit: this folder holds a study run with --time 1, not --time 2 (use "
+                       "another --out, or the same options)\n");
+  EXPECT_EQ(readFile(out / "results.csv"), csv);
+}
+
+TEST(Study, AnUnknownProblemExitsTwoAndCreatesNothing) {
+  const fs::path out = freshDir("unknown");
+  const Result r = runTie({"study", "--problems", "toy2d,nosuch", "--out", out.string()});
+  EXPECT_EQ(r.status, 2);
+  EXPECT_TRUE(r.out.empty());
+  EXPECT_EQ(r.err,
+            "tie: error: --problems: 'nosuch' is neither a problem file nor a shipped problem "
+            "(eightd, moonlander, quadrotor, quadrotor_free, toy2d)\n");
+  EXPECT_FALSE(fs::exists(out));
+}
+
+}  // namespace

@@ -1,0 +1,236 @@
+#include "run_trial.hpp"
+
+#include <ompl/base/PlannerTerminationCondition.h>
+#include <ompl/control/planners/sst/SST.h>
+#include <ompl/util/Console.h>
+#include <ompl/util/RandomNumbers.h>
+
+#include <chrono>
+#include <cmath>
+#include <functional>
+#include <memory>
+#include <sstream>
+
+#include "tie/engine/problem_file.hpp"
+#include "tie/engine/reach_library.hpp"
+#include "tie/ompl/ompl_problem.hpp"
+#include "tie/ompl/time_informed_state_sampler.hpp"
+#include "tie/planners/batch_sst.hpp"
+#include "tie/planners/problem_validity_checker.hpp"
+#include "tie/planners/time_informed_exploration.hpp"
+
+namespace tie::cli::study {
+namespace {
+
+namespace ob = ::ompl::base;
+namespace oc = ::ompl::control;
+
+// Records a snapshot at every multiple of `every` up to the limit, and at the limit itself.
+class SnapshotRecorder {
+ public:
+  SnapshotRecorder(double every, double limit) : every_(every), limit_(limit) {}
+  double nextTime() const {
+    return k_ * every_ < limit_ - 1e-9 ? double(k_) * every_ : limit_;
+  }
+  bool done() const { return done_; }
+  // Called with the current time; `make` builds the snapshot of now (only when one is due).
+  template <class Make>
+  void observe(double t, Make&& make) {
+    while (!done_ && t >= nextTime()) push(make());
+  }
+  // The run has ended: the remaining points all see the final counters.
+  void finish(const Snapshot& final) {
+    while (!done_) push(final);
+  }
+  std::vector<Snapshot> take() { return std::move(snapshots_); }
+
+ private:
+  void push(Snapshot s) {
+    s.time = nextTime();
+    snapshots_.push_back(s);
+    if (s.time >= limit_) done_ = true;
+    ++k_;
+  }
+  double every_, limit_;
+  int k_ = 1;
+  bool done_ = false;
+  std::vector<Snapshot> snapshots_;
+};
+
+Snapshot snapshotOf(const PlanStats& s, double best) {
+  Snapshot out;
+  out.best_cost = best;
+  out.iterations = s.iterations;
+  out.vertices = s.vertices;
+  out.candidates = s.candidates;
+  out.rejected_by_inclusion = s.rejected_by_inclusion;
+  out.sampler_calls = s.sampler_calls;
+  out.fallbacks = s.fallbacks;
+  return out;
+}
+
+std::string str(double x) {
+  std::ostringstream o;
+  o << x;
+  return o.str();
+}
+
+void commonSettings(const Problem& p, TrialRecord& r) {
+  r.settings = {{"selection_radius", str(p.planner.selection_radius)},
+                {"pruning_radius", str(p.planner.pruning_radius)},
+                {"goal_bias", str(p.planner.goal_bias)},
+                {"step", str(p.planner.step)},
+                {"min_steps", std::to_string(p.planner.min_steps)},
+                {"max_steps", std::to_string(p.planner.max_steps)}};
+}
+
+void reachSettings(const Problem& p, const ReachOptions& o, TrialRecord& r) {
+  r.settings.emplace_back("n_s", std::to_string(p.tie.n_s));
+  r.settings.emplace_back("delta", str(o.delta));
+  r.settings.emplace_back("directions", std::to_string(o.directions));
+}
+
+void runOurs(const Problem& p, const std::optional<ReachLibrary>& library, const TrialSpec& spec,
+             const TrialSettings& settings, TrialRecord& r) {
+  const PlannerConfig& c = spec.planner;
+  std::unique_ptr<ExplorationStrategy> strategy;
+  if (c.base == "tie" && c.tau_grid == "paper") {
+    strategy = std::make_unique<TimeInformedExploration>(p, *library, TauGrid::paper);
+  } else {
+    strategy = makeStrategy(c.base, p, library ? &*library : nullptr);
+  }
+  SstSettings s;
+  s.planner = p.planner;
+  s.batch = c.batch.value_or(1);
+  s.threads = c.threads.value_or(1);
+  s.seed = spec.seed;
+  s.time_limit = settings.time_limit;
+  s.clock = settings.clock;
+  r.settings.emplace_back("strategy", c.base);
+  r.settings.emplace_back("batch", std::to_string(s.batch));
+  r.settings.emplace_back("threads", std::to_string(s.threads));
+  if (c.base == "tie") r.settings.emplace_back("tau_grid", c.tau_grid.value_or("sound"));
+
+  const ProblemValidityChecker validity(p);
+  BatchSST sst(p, validity, *strategy, s);
+  SnapshotRecorder recorder(settings.record_every, settings.time_limit);
+  sst.onRound([&](std::uint64_t, double t, double best) {
+    r.planning_seconds = t;
+    recorder.observe(t, [&] { return snapshotOf(sst.stats(), best); });
+  });
+  const PlanResult result = sst.solve();
+  r.final = snapshotOf(result.stats, result.cost);
+  r.final.time = settings.time_limit;
+  recorder.finish(r.final);
+  r.snapshots = recorder.take();
+  r.improvements = result.progress;
+  r.solved = result.solved;
+  r.best_cost = result.solved ? result.cost : kNoSolution;
+  r.first_solution = result.progress.empty() ? kNoSolution : result.progress.front().first;
+}
+
+// OMPL's control::SST with read access to what a study records (its tree size).
+class ObservedSst : public oc::SST {
+ public:
+  using oc::SST::SST;
+  std::uint64_t vertexCount() const { return nn_ ? nn_->size() : 0; }
+};
+
+void runOmpl(const Problem& p, const std::optional<ReachLibrary>& library, const TrialSpec& spec,
+             const TrialSettings& settings, TrialRecord& r) {
+  // OMPL draws every seed from one global generator: seeded before the first OMPL object exists.
+  ::ompl::RNG::setSeed(spec.seed);
+  ::ompl::msg::setLogLevel(::ompl::msg::LOG_WARN);
+  auto setup = tie::ompl::makeSimpleSetup(p);
+  const oc::SpaceInformationPtr& si = setup->getSpaceInformation();
+  double best = kNoSolution;
+  std::shared_ptr<tie::ompl::SamplerCounters> counters;
+  if (spec.planner.base == "ompl-sst+tie-sampler") {
+    counters = std::make_shared<tie::ompl::SamplerCounters>();
+    auto shared = std::make_shared<const ReachLibrary>(*library);
+    si->getStateSpace()->setStateSamplerAllocator(tie::ompl::timeInformedSamplerAllocator(
+        shared, p.state_bounds, p.tie.n_s, [&best] { return best; }, spec.seed, counters));
+  }
+  auto sst = std::make_shared<ObservedSst>(si);
+  sst->setSelectionRadius(p.planner.selection_radius);
+  sst->setPruningRadius(p.planner.pruning_radius);
+  sst->setGoalBias(p.planner.goal_bias);
+  setup->setPlanner(sst);
+  setup->setup();
+
+  PlanClock clock(settings.clock);
+  std::uint64_t iterations = 0;
+  setup->getProblemDefinition()->setIntermediateSolutionCallback(
+      [&](const ob::Planner*, const std::vector<const ob::State*>&, const ob::Cost cost) {
+        best = cost.value();
+        r.improvements.emplace_back(clock.seconds(), best);
+      });
+  SnapshotRecorder recorder(settings.record_every, settings.time_limit);
+  auto snapshot = [&] {
+    Snapshot s;
+    s.best_cost = best;
+    s.iterations = iterations;
+    s.vertices = sst->vertexCount();
+    if (counters) {
+      s.sampler_calls = counters->calls.load();
+      s.fallbacks = counters->fallbacks.load();
+    }
+    return s;
+  };
+  // SST evaluates the condition once per iteration, in its own thread: the snapshots are taken
+  // there, between iterations.
+  const ob::PlannerTerminationCondition ptc([&] {
+    const double t = clock.seconds();
+    recorder.observe(t, snapshot);
+    if (t >= settings.time_limit) return true;
+    ++iterations;
+    return false;
+  });
+  sst->solve(ptc);
+  r.planning_seconds = clock.seconds();
+  r.final = snapshot();
+  r.final.time = settings.time_limit;
+  recorder.finish(r.final);
+  r.snapshots = recorder.take();
+  r.solved = std::isfinite(best);
+  r.best_cost = best;
+  r.first_solution = r.improvements.empty() ? kNoSolution : r.improvements.front().first;
+  r.settings.emplace_back("strategy", spec.planner.base == "ompl-sst" ? "uniform" : "tie-sampler");
+}
+
+}  // namespace
+
+TrialRecord runTrial(const TrialSpec& spec, const TrialSettings& settings) {
+  using Wall = std::chrono::steady_clock;
+  const auto start = Wall::now();
+  TrialRecord r;
+  r.problem_file = spec.problem_file;
+  r.planner = spec.planner.base;
+  r.label = spec.planner.label();
+  r.trial = spec.trial;
+  r.seed = spec.seed;
+  r.time_limit = settings.time_limit;
+  r.clock = settings.clock == ClockKind::process_cpu ? "cpu" : "wall";
+
+  Problem p = loadProblem(spec.problem_file);
+  r.problem = p.name;
+  if (spec.planner.n_s) p.tie.n_s = *spec.planner.n_s;
+  commonSettings(p, r);
+  std::optional<ReachLibrary> library;
+  if (spec.planner.usesReachLibrary()) {
+    ReachOptions options = ReachOptions::fromProblem(p);
+    if (spec.planner.directions) options.directions = *spec.planner.directions;
+    library = ReachLibrary::build(p, options);
+    reachSettings(p, options, r);
+  }
+  r.setup_seconds = std::chrono::duration<double>(Wall::now() - start).count();
+  if (spec.planner.isOmpl()) {
+    runOmpl(p, library, spec, settings, r);
+  } else {
+    runOurs(p, library, spec, settings, r);
+  }
+  r.wall_seconds = std::chrono::duration<double>(Wall::now() - start).count();
+  return r;
+}
+
+}  // namespace tie::cli::study
