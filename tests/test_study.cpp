@@ -199,6 +199,29 @@ TEST(Study, KilledStudyResumesWithoutLossOrDuplicates) {
   EXPECT_EQ(readFile(cut / "results.csv"), csv);
 }
 
+// OMPL 1.5.2's SST reports no intermediate solutions; the study must still see its best cost
+// over time (an easy problem, which it solves well inside the budget).
+TEST(Study, OmplPlannersReportTheirBestCostOverTime) {
+  const fs::path out = freshDir("ompl");
+  const Result r = runTie({"study", "--problems", "quadrotor_free", "--strategies",
+                           "ompl-sst,ompl-sst+tie-sampler", "--trials", "1", "--time", "2",
+                           "--out", out.string()});
+  ASSERT_EQ(r.status, 0) << r.err;
+  for (const std::string label : {"ompl-sst", "ompl-sst+tie-sampler"}) {
+    const json rec = json::parse(readFile(out / "trials" / "quadrotor_free" / label / "trial-1.json"));
+    ASSERT_TRUE(rec["solved"].get<bool>()) << label;
+    ASSERT_FALSE(rec["improvements"].empty()) << label;
+    // The improvements decrease, the last is the final best cost, and the snapshots agree.
+    double prev = INFINITY;
+    for (const auto& tc : rec["improvements"]) {
+      EXPECT_LT(tc[1].get<double>(), prev);
+      prev = tc[1].get<double>();
+    }
+    EXPECT_EQ(prev, rec["best_cost"].get<double>());
+    EXPECT_EQ(rec["snapshots"].back()[1].get<double>(), prev);
+  }
+}
+
 TEST(Study, StudyAxesBecomeLabels) {
   const fs::path out = freshDir("axes");
   const Result r = runTie({"study", "--problems", "toy2d", "--strategies", "tie,uniform", "--n-s", "1,5",

@@ -129,11 +129,17 @@ void runOurs(const Problem& p, const std::optional<ReachLibrary>& library, const
   r.first_solution = result.progress.empty() ? kNoSolution : result.progress.front().first;
 }
 
-// OMPL's control::SST with read access to what a study records (its tree size).
+// OMPL's control::SST with read access to what a study records. OMPL 1.5.2's SST does not call
+// the problem definition's intermediate-solution callback (later versions do), so the best cost
+// is read from its own record of the last exact solution.
 class ObservedSst : public oc::SST {
  public:
   using oc::SST::SST;
   std::uint64_t vertexCount() const { return nn_ ? nn_->size() : 0; }
+  double bestCost() const {
+    const double c = prevSolutionCost_.value();
+    return !prevSolution_.empty() && std::isfinite(c) ? c : kNoSolution;
+  }
 };
 
 void runOmpl(const Problem& p, const std::optional<ReachLibrary>& library, const TrialSpec& spec,
@@ -160,11 +166,6 @@ void runOmpl(const Problem& p, const std::optional<ReachLibrary>& library, const
 
   PlanClock clock(settings.clock);
   std::uint64_t iterations = 0;
-  setup->getProblemDefinition()->setIntermediateSolutionCallback(
-      [&](const ob::Planner*, const std::vector<const ob::State*>&, const ob::Cost cost) {
-        best = cost.value();
-        r.improvements.emplace_back(clock.seconds(), best);
-      });
   SnapshotRecorder recorder(settings.record_every, settings.time_limit);
   auto snapshot = [&] {
     Snapshot s;
@@ -181,6 +182,10 @@ void runOmpl(const Problem& p, const std::optional<ReachLibrary>& library, const
   // there, between iterations.
   const ob::PlannerTerminationCondition ptc([&] {
     const double t = clock.seconds();
+    if (const double c = sst->bestCost(); c < best) {
+      best = c;
+      r.improvements.emplace_back(t, best);
+    }
     recorder.observe(t, snapshot);
     if (t >= settings.time_limit) return true;
     ++iterations;
@@ -188,6 +193,10 @@ void runOmpl(const Problem& p, const std::optional<ReachLibrary>& library, const
   });
   sst->solve(ptc);
   r.planning_seconds = clock.seconds();
+  if (const double c = sst->bestCost(); c < best) {  // found in the last iteration
+    best = c;
+    r.improvements.emplace_back(r.planning_seconds, best);
+  }
   r.final = snapshot();
   r.final.time = settings.time_limit;
   recorder.finish(r.final);
