@@ -113,6 +113,7 @@ def fallback(study, out):
         ax.errorbar(xs, med, yerr=[lo, hi], marker="o", capsize=3, label=p)
     ax.set_xscale("log")
     ax.set_yscale("symlog", linthresh=1e-4)
+    ax.set_ylim(0, 1.5)  # ratios live in [0, 1]; symlog shows 0 and the decades above 1e-4
     ax.set_xlabel("n_s (Alg. 1 attempts before the uniform fallback)")
     ax.set_ylabel("fallback ratio (median, IQR)")
     ax.grid(alpha=0.3, which="both")

@@ -26,6 +26,31 @@ def med_iqr(values):
     return med, f"{fmt(med)} [{fmt(q1)}, {fmt(q3)}]"
 
 
+def rank_sum_p(a, b):
+    """Two-sided p-value of the Mann-Whitney U test (normal approximation with tie correction);
+    unsolved trials count as +infinity, the worst rank."""
+    a = [INF if math.isnan(x) else x for x in a]
+    b = [INF if math.isnan(x) else x for x in b]
+    values = sorted(a + b)
+    ranks = {}
+    i = 0
+    while i < len(values):
+        j = i
+        while j + 1 < len(values) and values[j + 1] == values[i]:
+            j += 1
+        ranks[values[i]] = (i + j) / 2 + 1
+        i = j + 1
+    n1, n2 = len(a), len(b)
+    u = sum(ranks[x] for x in a) - n1 * (n1 + 1) / 2
+    n = n1 + n2
+    ties = sum(c ** 3 - c for c in (values.count(v) for v in set(values)))
+    var = n1 * n2 / 12 * ((n + 1) - ties / (n * (n - 1)))
+    if var <= 0:
+        return 1.0
+    z = (abs(u - n1 * n2 / 2) - 0.5) / math.sqrt(var)
+    return max(0.0, min(1.0, math.erfc(max(z, 0) / math.sqrt(2))))
+
+
 def time_within(run, target):
     hit = np.where(run.best <= target)[0]
     return run.times[hit[0]] if len(hit) else INF
@@ -45,7 +70,7 @@ def convergence(path, out):
         out.append("| strategy | " + " | ".join(f"best cost at {t} s" for t in times) +
                    " | solved | median time to within 5% of the best |")
         out.append("|---" * (len(times) + 3) + "|")
-        at10 = {}
+        at10, samples10 = {}, {}
         for s in study_data.strategy_order(by):
             runs = by[s]
             cells = []
@@ -54,6 +79,7 @@ def convergence(path, out):
                 cells.append(text)
                 if t == 10:
                     at10[s] = m
+                    samples10[s] = [r.best_at(t) for r in runs]
             solved = sum(1 for r in runs if not math.isnan(r.best[-1]))
             within = [time_within(r, 1.05 * best_any) for r in runs]
             w = float(np.median(within))
@@ -61,13 +87,16 @@ def convergence(path, out):
                        (f"> {end:g} s" if math.isinf(w) else f"{w:.1f} s") + " |")
         if all(k in at10 for k in ("tie", "ip", "uniform")):
             ok = at10["tie"] < at10["ip"] < at10["uniform"]
-            verdicts.append((p, at10["tie"], at10["ip"], at10["uniform"], ok))
+            verdicts.append((p, at10["tie"], at10["ip"], at10["uniform"], ok,
+                             rank_sum_p(samples10["tie"], samples10["ip"]),
+                             rank_sum_p(samples10["ip"], samples10["uniform"])))
     if verdicts:
         out.append("\nMedian best cost at 10 s, the paper's order tie < ip < uniform:\n")
-        out.append("| problem | tie | ip | uniform | tie < ip < uniform |")
-        out.append("|---|---|---|---|---|")
-        for p, t, i, u, ok in verdicts:
-            out.append(f"| {p} | {t:.2f} | {i:.2f} | {u:.2f} | {'yes' if ok else 'no'} |")
+        out.append("p: two-sided Mann-Whitney U test of the two strategies' best costs at 10 s.\n")
+        out.append("| problem | tie | ip | uniform | tie < ip < uniform | p (tie vs ip) | p (ip vs uniform) |")
+        out.append("|---|---|---|---|---|---|---|")
+        for p, t, i, u, ok, p1, p2 in verdicts:
+            out.append(f"| {p} | {t:.2f} | {i:.2f} | {u:.2f} | {'yes' if ok else 'no'} | {p1:.3f} | {p2:.3f} |")
 
 
 def candidates(path, out):
