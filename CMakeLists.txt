@@ -22,6 +22,7 @@ option(TIE_WERROR "Treat warnings as errors" OFF)
 option(TIE_NATIVE "Compile for the host's vector ISA (-march=native)" ON)
 option(TIE_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(TIE_BUILD_BENCH "Build the Google Benchmark binaries" ON)
+option(TIE_BUILD_EXAMPLES "Build the examples (examples/; the docs/api.md snippets)" ON)
 
 add_compile_options(-Wall -Wextra)
 # GCC 12's flow-sensitive warnings misfire on Eigen's vectorised paths for small fixed-size
@@ -59,6 +60,7 @@ add_subdirectory(kernels)
 add_subdirectory(planners)
 add_subdirectory(adapters/ompl)
 add_subdirectory(tools/tie)
+include(TieInstall)
 
 if(TIE_BUILD_BENCH)
   find_package(benchmark REQUIRED)
@@ -69,4 +71,9 @@ if(TIE_BUILD_TESTS)
   enable_testing()
   find_package(GTest REQUIRED)
   add_subdirectory(tests)
+endif()
+
+# After the tests block: the examples register CTest tests (they run the docs/api.md snippets).
+if(TIE_BUILD_EXAMPLES)
+  add_subdirectory(examples)
 endif()

@@ -23,3 +23,12 @@ target_link_libraries(tie_engine PUBLIC Eigen3::Eigen TBB::tbb PRIVATE yaml-cpp)
 # mismatched struct layouts and frees of differently aligned blocks). Vector code still uses the
 # host's ISA, with unaligned loads.
 target_compile_definitions(tie_engine PUBLIC EIGEN_MAX_ALIGN_BYTES=16 EIGEN_MAX_STATIC_ALIGN_BYTES=16)
+# Eigen's heap allocator still follows the ISA: built for AVX it over-aligns every block by hand
+# (the original pointer stored in front of it), built for SSE it calls malloc/free directly, and
+# the two free each other's blocks wrongly (seen: a baseline-ISA program linking our installed
+# libraries aborts with "double free or corruption" on a vector the library allocated). 16 bytes
+# is all EIGEN_MAX_ALIGN_BYTES=16 asks of the heap and what 64-bit glibc's malloc gives, so every
+# ISA, Debian's OMPL and FCL included, uses plain malloc/free.
+if(CMAKE_SIZEOF_VOID_P EQUAL 8 AND CMAKE_SYSTEM_NAME STREQUAL "Linux")
+  target_compile_definitions(tie_engine PUBLIC EIGEN_MALLOC_ALREADY_ALIGNED=1)
+endif()

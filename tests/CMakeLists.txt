@@ -34,3 +34,21 @@ endforeach()
 tie_add_test(test_study)
 add_dependencies(test_study tie)
 target_link_libraries(test_study PRIVATE nlohmann_json::nlohmann_json)
+
+# The batched kernels make no heap allocation per call (docs/api.md): malloc calls counted.
+tie_add_test(test_kernels_allocation)
+target_link_libraries(test_kernels_allocation PRIVATE tie::kernels)
+
+# The installed package: cmake --install into a fresh prefix, examples/consumer configured, built
+# and run against it, and the installed `tie` with its problems and scripts (tools/test_consumer.sh).
+add_test(NAME install_consumer
+         COMMAND bash ${PROJECT_SOURCE_DIR}/tools/test_consumer.sh ${PROJECT_BINARY_DIR})
+set_tests_properties(install_consumer PROPERTIES TIMEOUT 900)
+# docs/api.md quotes compiled sources only: every code block equals its doc:begin/doc:end region.
+add_test(NAME docs_api_snippets
+         COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/tools/check_api_doc.py
+                 ${PROJECT_SOURCE_DIR}/docs/api.md)
+
+# OMPL adapters (adapters/ompl/): TimeInformedSST on a user's own OMPL control problem.
+tie_add_test(test_ompl_adapters)
+target_link_libraries(test_ompl_adapters PRIVATE tie::ompl)

@@ -2,6 +2,7 @@
 # so that users of the core libraries need no OMPL headers. Depends on engine, planners, OMPL.
 tie_add_library(ompl
   src/ompl_problem.cpp
+  src/time_informed_sst.cpp
   src/time_informed_state_sampler.cpp
 )
 target_include_directories(tie_ompl PUBLIC ${OMPL_INCLUDE_DIRS})

@@ -21,6 +21,12 @@ void addStudyCommand(CLI::App& app);
 
 Problem loadProblemArgument(const std::string& path);
 
+// Where the executable's data lives (plotting scripts, shipped problems): the environment
+// variable `env` if set, else `installed` (relative to this executable, e.g.
+// "../share/tie/tools", so that a moved prefix still works) if it holds `probe`, else
+// `build_tree` (a build-tree binary has no installed data next to it). `installed` may be null.
+std::string dataDir(const char* env, const char* installed, const char* probe, const char* build_tree);
+
 // --cost: a finite number > 0 (InputError otherwise).
 double parseCost(const std::string& text);
 

@@ -71,21 +71,13 @@ nlohmann::ordered_json treeJson(const Problem& p, const BatchSST& sst) {
   return edges;
 }
 
-// $TIE_TOOLS_DIR, else the installed scripts relative to this executable (<prefix>/bin/tie ->
-// <prefix>/share/tie/tools, so that a moved prefix still works), else the source tree the binary
-// was built from (a build-tree binary has no installed scripts next to it).
+// The plotting scripts: $TIE_TOOLS_DIR, the installed share/tie/tools, or the source tree.
 std::string toolsDir() {
-  if (const char* env = std::getenv("TIE_TOOLS_DIR")) return env;
 #ifdef TIE_INSTALLED_TOOLS_DIR
-  std::error_code ec;
-  const std::filesystem::path exe = std::filesystem::read_symlink("/proc/self/exe", ec);
-  if (!ec) {
-    const std::filesystem::path installed =
-        (exe.parent_path() / TIE_INSTALLED_TOOLS_DIR).lexically_normal();
-    if (std::filesystem::exists(installed / "plot_plan.py", ec)) return installed.string();
-  }
+  return dataDir("TIE_TOOLS_DIR", TIE_INSTALLED_TOOLS_DIR, "plot_plan.py", TIE_TOOLS_DIR);
+#else
+  return dataDir("TIE_TOOLS_DIR", nullptr, "plot_plan.py", TIE_TOOLS_DIR);
 #endif
-  return TIE_TOOLS_DIR;
 }
 
 nlohmann::ordered_json plotDocument(const Problem& p, const nlohmann::ordered_json& plan, const BatchSST& sst) {

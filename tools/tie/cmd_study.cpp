@@ -39,9 +39,13 @@ struct StudyArgs {
   StudyAxes axes;
 };
 
+// The shipped problems: $TIE_PROBLEMS_DIR, the installed share/tie/problems, or the source tree.
 std::string problemsDir() {
-  if (const char* env = std::getenv("TIE_PROBLEMS_DIR")) return env;
-  return TIE_PROBLEMS_DIR;
+#ifdef TIE_INSTALLED_PROBLEMS_DIR
+  return dataDir("TIE_PROBLEMS_DIR", TIE_INSTALLED_PROBLEMS_DIR, "toy2d.yaml", TIE_PROBLEMS_DIR);
+#else
+  return dataDir("TIE_PROBLEMS_DIR", nullptr, "toy2d.yaml", TIE_PROBLEMS_DIR);
+#endif
 }
 
 // A path to a problem file, or the name of a shipped problem.

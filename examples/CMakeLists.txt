@@ -1,0 +1,29 @@
+# Examples built with the project. examples/api/*.cpp are the programs docs/api.md quotes (between
+# "doc:begin NAME" / "doc:end NAME" comments; tools/check_api_doc.py, CTest docs_api_snippets, fails
+# when a quote differs from its source); each one checks what its section of the document claims
+# and runs in CTest. examples/consumer/ is not built here: it is a separate project built against an
+# installed tie (tools/test_consumer.sh, CTest install_consumer).
+add_executable(api_reach_library api/reach_library.cpp)
+target_link_libraries(api_reach_library PRIVATE tie::engine)
+add_executable(api_batched_loop api/batched_loop.cpp)
+target_link_libraries(api_batched_loop PRIVATE tie::kernels)
+add_executable(api_custom_strategy api/custom_strategy.cpp)
+target_link_libraries(api_custom_strategy PRIVATE tie::planners)
+if(TIE_BUILD_TESTS)
+  foreach(_tie_example api_reach_library api_batched_loop api_custom_strategy)
+    add_test(NAME example_${_tie_example} COMMAND ${_tie_example})
+    set_tests_properties(example_${_tie_example} PROPERTIES TIMEOUT 300)
+  endforeach()
+endif()
+
+# The OMPL example (docs/api.md, "Using the OMPL adapters"): a user's own OMPL problem planned with
+# tie::ompl::TimeInformedSST and benchmarked against OMPL's SST for a few seconds; the check converts
+# the log with ompl_benchmark_statistics and inspects the database (ompl_quadrotor_check.py).
+add_executable(ompl_quadrotor ompl_quadrotor.cpp)
+target_link_libraries(ompl_quadrotor PRIVATE tie::ompl)
+if(TIE_BUILD_TESTS)
+  add_test(NAME example_ompl_quadrotor
+           COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/ompl_quadrotor_check.py
+                   $<TARGET_FILE:ompl_quadrotor> ${CMAKE_CURRENT_BINARY_DIR}/ompl_quadrotor_check)
+  set_tests_properties(example_ompl_quadrotor PROPERTIES TIMEOUT 300)
+endif()

@@ -1,0 +1,78 @@
+// The planner side of an installed tie (tie::planners, tie::ompl): a problem built in code, planned
+// with tie's batch-aware SST and TIE exploration, then handed to OMPL through tie's adapter and
+// planned with OMPL's own SST. Exit status 0 iff every check holds.
+#include <ompl/util/Console.h>
+
+#include <Eigen/Dense>
+#include <cstdio>
+#include <vector>
+
+#include "tie/engine/problem.hpp"
+#include "tie/engine/reach_library.hpp"
+#include "tie/kernels/workload.hpp"
+#include "tie/ompl/ompl_problem.hpp"
+#include "tie/planners/batch_sst.hpp"
+#include "tie/planners/exploration_strategy.hpp"
+#include "tie/planners/problem_validity_checker.hpp"
+
+int main() {
+  // Double integrator p'' = u, |u| <= 1, from rest at 0 to the ball of radius 0.3 around rest at 4
+  // (about 4 s at best), no obstacles.
+  tie::Problem problem;
+  problem.name = "double_integrator";
+  problem.system.A = (Eigen::MatrixXd(2, 2) << 0.0, 1.0, 0.0, 0.0).finished();
+  problem.system.B = (Eigen::MatrixXd(2, 1) << 0.0, 1.0).finished();
+  problem.system.c = Eigen::VectorXd::Zero(2);
+  problem.system.controls = tie::ControlSet::makeBox(Eigen::VectorXd::Constant(1, -1.0),
+                                                     Eigen::VectorXd::Constant(1, 1.0));
+  problem.state_bounds.lower = Eigen::Vector2d(-2.0, -3.0);
+  problem.state_bounds.upper = Eigen::Vector2d(6.0, 3.0);
+  problem.start = Eigen::Vector2d(0.0, 0.0);
+  problem.goal.center = Eigen::Vector2d(4.0, 0.0);
+  problem.goal.radius = 0.3;
+  problem.tie.horizon = 10.0;
+
+  const tie::ReachLibrary library = tie::ReachLibrary::build(problem);
+  auto strategy = tie::makeStrategy("tie", problem, &library);
+  const tie::ProblemValidityChecker validity(problem);
+  tie::SstSettings settings;
+  settings.planner = problem.planner;
+  settings.iterations = 20000;
+  settings.batch = 16;
+  tie::BatchSST sst(problem, validity, *strategy, settings);
+  const tie::PlanResult result = sst.solve();
+
+  // The library's lower bound: the start is in B_k for some k <= ceil(cost / delta) (Alg. 2 keeps
+  // the start of any solution), so a real solution cannot beat it by a grid step or more.
+  const double bound = tie::kernels::libraryLowerBound(
+      library, std::vector<double>(problem.start.data(), problem.start.data() + 2));
+  int failures = 0;
+  std::printf("BatchSST + tie: solved %d, cost %.3f s, library lower bound %.3f s, %llu vertices\n",
+              int(result.solved), result.cost, bound,
+              static_cast<unsigned long long>(result.stats.vertices));
+  if (!result.solved || result.states.empty() || !problem.goal.contains(result.states.back())) {
+    std::fprintf(stderr, "tie_consumer_planner: FAILED: no path into the goal\n");
+    ++failures;
+  } else if (!(bound >= 0.0 && result.cost > bound - library.delta())) {
+    std::fprintf(stderr, "tie_consumer_planner: FAILED: cost below the library's lower bound\n");
+    ++failures;
+  }
+
+  // The same problem through OMPL: tie's state space, propagation and time objective.
+  ::ompl::msg::setLogLevel(::ompl::msg::LOG_WARN);  // no line per improvement
+  const auto setup = tie::ompl::makeSimpleSetup(problem);
+  setup->setPlanner(tie::ompl::makeOmplSst(setup, problem));
+  const bool exact = setup->solve(2.0) == ::ompl::base::PlannerStatus::EXACT_SOLUTION;
+  const unsigned space = setup->getStateSpace()->getDimension();
+  std::printf("OMPL SST through tie::ompl: state space dimension %u, exact solution %d\n", space,
+              int(exact));
+  if (space != 3 || !exact) {
+    std::fprintf(stderr,
+                 "tie_consumer_planner: FAILED: the OMPL problem (n + 1 = 3 coordinates) "
+                 "was not solved exactly in 2 s\n");
+    ++failures;
+  }
+  if (failures) return 1;
+  std::printf("tie_consumer_planner: all checks passed\n");
+  return 0;
+}
