@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # Median best cost of each strategy over several seeds at a fixed planning time, with `tie plan`
-# (two runs at a time on the two cores). Until `tie study` exists (issue 5) this is the command
-# behind the planner's convergence claims in docs/planner.md.
+# (two runs at a time on the two cores): the quick check behind the convergence figures in
+# docs/planner.md. The full, resumable version with OMPL logs is `tie study` (docs/results.md).
 #
 #   bash tools/compare_strategies.sh [SECONDS] [SEEDS] [PROBLEM ...]
 #   bash tools/compare_strategies.sh 8 5 toy2d quadrotor
