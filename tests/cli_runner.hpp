@@ -15,6 +15,18 @@
 
 namespace tie_test {
 
+// In a forked child: becomes TIE_BINARY with `args` (exit status 127 if that fails).
+[[noreturn]] inline void execTie(const std::vector<std::string>& args) {
+  std::vector<char*> argv;
+  std::string binary = TIE_BINARY;
+  argv.push_back(binary.data());
+  std::vector<std::string> copies = args;
+  for (std::string& a : copies) argv.push_back(a.data());
+  argv.push_back(nullptr);
+  execv(binary.c_str(), argv.data());
+  _exit(127);
+}
+
 struct Result {
   int status = -1;  // exit status, or 128 + signal
   std::string out, err;
@@ -41,14 +53,7 @@ inline Result runTie(const std::vector<std::string>& args, const std::string& in
     for (int fd : {in_pipe[0], in_pipe[1], out_pipe[0], out_pipe[1], err_pipe[0], err_pipe[1]}) {
       close(fd);
     }
-    std::vector<char*> argv;
-    std::string binary = TIE_BINARY;
-    argv.push_back(binary.data());
-    std::vector<std::string> copies = args;
-    for (std::string& a : copies) argv.push_back(a.data());
-    argv.push_back(nullptr);
-    execv(binary.c_str(), argv.data());
-    _exit(127);
+    execTie(args);
   }
   close(in_pipe[0]);
   close(out_pipe[1]);
@@ -111,14 +116,7 @@ inline pid_t spawnTie(const std::vector<std::string>& args) {
     const int null = open("/dev/null", O_WRONLY);
     dup2(null, STDOUT_FILENO);
     dup2(null, STDERR_FILENO);
-    std::vector<char*> argv;
-    std::string binary = TIE_BINARY;
-    argv.push_back(binary.data());
-    std::vector<std::string> copies = args;
-    for (std::string& a : copies) argv.push_back(a.data());
-    argv.push_back(nullptr);
-    execv(binary.c_str(), argv.data());
-    _exit(127);
+    execTie(args);
   }
   return pid;
 }

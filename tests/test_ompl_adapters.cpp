@@ -172,19 +172,9 @@ struct NativeRun {
 
 NativeRun nativePlan(const Problem& p, const std::string& strategy, std::uint64_t iterations,
                      std::uint64_t seed, int batch = 1, int threads = 1) {
-  std::optional<ReachLibrary> lib;
-  if (strategy == "tie") lib = ReachLibrary::build(p);
-  auto s = makeStrategy(strategy, p, lib ? &*lib : nullptr);
   const CountingValidity validity(p);
-  SstSettings settings;
-  settings.planner = p.planner;
-  settings.iterations = iterations;
-  settings.seed = seed;
-  settings.batch = batch;
-  settings.threads = threads;
-  BatchSST sst(p, validity, *s, settings);
   NativeRun run;
-  run.result = sst.solve();
+  run.result = test::planWith(p, validity, strategy, iterations, seed, batch, threads);
   run.calls = validity.calls;
   return run;
 }

@@ -14,18 +14,8 @@ namespace {
 
 PlanResult plan(const Problem& p, const std::string& strategy_name, std::uint64_t iterations,
                 int threads = 1, int batch = 1, std::uint64_t seed = 1) {
-  std::optional<ReachLibrary> lib;
-  if (strategy_name == "tie") lib = ReachLibrary::build(p);
-  auto strategy = makeStrategy(strategy_name, p, lib ? &*lib : nullptr);
   const ProblemValidityChecker validity(p);
-  SstSettings s;
-  s.planner = p.planner;
-  s.iterations = iterations;
-  s.threads = threads;
-  s.batch = batch;
-  s.seed = seed;
-  BatchSST sst(p, validity, *strategy, s);
-  return sst.solve();
+  return test::planWith(p, validity, strategy_name, iterations, seed, batch, threads);
 }
 
 struct Case {

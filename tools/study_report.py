@@ -68,8 +68,8 @@ def convergence(path, out):
         out.append(f"Best cost any trial found: {best_any:.2f} s. Cells: median [25%, 75%] of the best "
                    "cost (s) over trials; ∞ = unsolved.\n")
         out.append("| strategy | " + " | ".join(f"best cost at {t} s" for t in times) +
-                   " | solved | median time to within 5% of the best |")
-        out.append("|---" * (len(times) + 3) + "|")
+                   " | solved | median time to within 5% of the best | vertices, iterations at the end |")
+        out.append("|---" * (len(times) + 4) + "|")
         at10, samples10 = {}, {}
         for s in study_data.strategy_order(by):
             runs = by[s]
@@ -83,8 +83,11 @@ def convergence(path, out):
             solved = sum(1 for r in runs if not math.isnan(r.best[-1]))
             within = [time_within(r, 1.05 * best_any) for r in runs]
             w = float(np.median(within))
+            vertices = np.median([r.vertices[-1] for r in runs])
+            iterations = np.median([r.iterations[-1] for r in runs])
             out.append(f"| {s} | " + " | ".join(cells) + f" | {solved}/{len(runs)} | " +
-                       (f"> {end:g} s" if math.isinf(w) else f"{w:.1f} s") + " |")
+                       (f"> {end:g} s" if math.isinf(w) else f"{w:.1f} s") +
+                       f" | {vertices:.0f}, {iterations:.0f} |")
         if all(k in at10 for k in ("tie", "ip", "uniform")):
             ok = at10["tie"] < at10["ip"] < at10["uniform"]
             verdicts.append((p, at10["tie"], at10["ip"], at10["uniform"], ok,

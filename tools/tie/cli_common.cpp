@@ -4,12 +4,22 @@
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
+#include <fstream>
+#include <sstream>
 #include <iostream>
 
 #include "tie/engine/input_error.hpp"
 #include "tie/engine/problem_file.hpp"
 
 namespace tie::cli {
+
+std::string readTextFile(const std::string& path) {
+  std::ifstream f(path, std::ios::binary);
+  if (!f) throw InputError(path + ": cannot read");
+  std::ostringstream o;
+  o << f.rdbuf();
+  return o.str();
+}
 
 std::string dataDir(const char* env, const char* installed, const char* probe, const char* build_tree) {
   if (const char* value = std::getenv(env)) return value;

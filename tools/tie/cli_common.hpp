@@ -25,6 +25,9 @@ Problem loadProblemArgument(const std::string& path);
 // variable `env` if set, else `installed` (relative to this executable, e.g.
 // "../share/tie/tools", so that a moved prefix still works) if it holds `probe`, else
 // `build_tree` (a build-tree binary has no installed data next to it). `installed` may be null.
+// The whole file (InputError naming the path if it cannot be read).
+std::string readTextFile(const std::string& path);
+
 std::string dataDir(const char* env, const char* installed, const char* probe, const char* build_tree);
 
 // --cost: a finite number > 0 (InputError otherwise).

@@ -73,11 +73,7 @@ nlohmann::ordered_json treeJson(const Problem& p, const BatchSST& sst) {
 
 // The plotting scripts: $TIE_TOOLS_DIR, the installed share/tie/tools, or the source tree.
 std::string toolsDir() {
-#ifdef TIE_INSTALLED_TOOLS_DIR
   return dataDir("TIE_TOOLS_DIR", TIE_INSTALLED_TOOLS_DIR, "plot_plan.py", TIE_TOOLS_DIR);
-#else
-  return dataDir("TIE_TOOLS_DIR", nullptr, "plot_plan.py", TIE_TOOLS_DIR);
-#endif
 }
 
 nlohmann::ordered_json plotDocument(const Problem& p, const nlohmann::ordered_json& plan, const BatchSST& sst) {

@@ -41,11 +41,7 @@ struct StudyArgs {
 
 // The shipped problems: $TIE_PROBLEMS_DIR, the installed share/tie/problems, or the source tree.
 std::string problemsDir() {
-#ifdef TIE_INSTALLED_PROBLEMS_DIR
   return dataDir("TIE_PROBLEMS_DIR", TIE_INSTALLED_PROBLEMS_DIR, "toy2d.yaml", TIE_PROBLEMS_DIR);
-#else
-  return dataDir("TIE_PROBLEMS_DIR", nullptr, "toy2d.yaml", TIE_PROBLEMS_DIR);
-#endif
 }
 
 // A path to a problem file, or the name of a shipped problem.
@@ -62,13 +58,6 @@ std::string resolveProblem(const std::string& arg) {
   }
   throw InputError("--problems: '" + arg + "' is neither a problem file nor a shipped problem (" +
                    names + ")");
-}
-
-std::string readText(const std::string& path) {
-  std::ifstream f(path, std::ios::binary);
-  std::ostringstream o;
-  o << f.rdbuf();
-  return o.str();
 }
 
 std::string cpuModel() {
@@ -137,7 +126,7 @@ void run(const StudyArgs& a, const CLI::App& cmd) {
     const std::string file = resolveProblem(arg);
     const Problem p = loadProblemArgument(file);
     problems.emplace_back(file, p.name);
-    texts[p.name] = readText(file);
+    texts[p.name] = readTextFile(file);
   }
   const std::vector<PlannerConfig> planners = expandPlanners(a.planners, a.axes);
   const bool quick = a.quick;

@@ -156,11 +156,15 @@ std::shared_ptr<oc::SimpleSetup> makeSimpleSetup(const Problem& p) {
   return setup;
 }
 
+void configureOmplSst(oc::SST& sst, const Problem& p) {
+  sst.setSelectionRadius(p.planner.selection_radius);
+  sst.setPruningRadius(p.planner.pruning_radius);
+  sst.setGoalBias(p.planner.goal_bias);
+}
+
 ob::PlannerPtr makeOmplSst(const std::shared_ptr<oc::SimpleSetup>& setup, const Problem& p) {
   auto sst = std::make_shared<oc::SST>(setup->getSpaceInformation());
-  sst->setSelectionRadius(p.planner.selection_radius);
-  sst->setPruningRadius(p.planner.pruning_radius);
-  sst->setGoalBias(p.planner.goal_bias);
+  configureOmplSst(*sst, p);
   return sst;
 }
 

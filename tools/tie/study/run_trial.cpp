@@ -90,14 +90,14 @@ void reachSettings(const Problem& p, const ReachOptions& o, TrialRecord& r) {
   r.settings.emplace_back("directions", std::to_string(o.directions));
 }
 
-void runOurs(const Problem& p, const std::optional<ReachLibrary>& library, const TrialSpec& spec,
+void runOurs(const Problem& p, const std::shared_ptr<const ReachLibrary>& library, const TrialSpec& spec,
              const TrialSettings& settings, TrialRecord& r) {
   const PlannerConfig& c = spec.planner;
   std::unique_ptr<ExplorationStrategy> strategy;
   if (c.base == "tie" && c.tau_grid == "paper") {
     strategy = std::make_unique<TimeInformedExploration>(p, *library, TauGrid::paper);
   } else {
-    strategy = makeStrategy(c.base, p, library ? &*library : nullptr);
+    strategy = makeStrategy(c.base, p, library.get());
   }
   SstSettings s;
   s.planner = p.planner;
@@ -142,7 +142,7 @@ class ObservedSst : public oc::SST {
   }
 };
 
-void runOmpl(const Problem& p, const std::optional<ReachLibrary>& library, const TrialSpec& spec,
+void runOmpl(const Problem& p, const std::shared_ptr<const ReachLibrary>& library, const TrialSpec& spec,
              const TrialSettings& settings, TrialRecord& r) {
   // OMPL draws every seed from one global generator: seeded before the first OMPL object exists.
   ::ompl::RNG::setSeed(spec.seed);
@@ -153,14 +153,11 @@ void runOmpl(const Problem& p, const std::optional<ReachLibrary>& library, const
   std::shared_ptr<tie::ompl::SamplerCounters> counters;
   if (spec.planner.base == "ompl-sst+tie-sampler") {
     counters = std::make_shared<tie::ompl::SamplerCounters>();
-    auto shared = std::make_shared<const ReachLibrary>(*library);
     si->getStateSpace()->setStateSamplerAllocator(tie::ompl::timeInformedSamplerAllocator(
-        shared, p.state_bounds, p.tie.n_s, [&best] { return best; }, spec.seed, counters));
+        library, p.state_bounds, p.tie.n_s, [&best] { return best; }, spec.seed, counters));
   }
   auto sst = std::make_shared<ObservedSst>(si);
-  sst->setSelectionRadius(p.planner.selection_radius);
-  sst->setPruningRadius(p.planner.pruning_radius);
-  sst->setGoalBias(p.planner.goal_bias);
+  tie::ompl::configureOmplSst(*sst, p);
   setup->setPlanner(sst);
   setup->setup();
 
@@ -225,11 +222,11 @@ TrialRecord runTrial(const TrialSpec& spec, const TrialSettings& settings) {
   r.problem = p.name;
   if (spec.planner.n_s) p.tie.n_s = *spec.planner.n_s;
   commonSettings(p, r);
-  std::optional<ReachLibrary> library;
+  std::shared_ptr<const ReachLibrary> library;
   if (spec.planner.usesReachLibrary()) {
     ReachOptions options = ReachOptions::fromProblem(p);
     if (spec.planner.directions) options.directions = *spec.planner.directions;
-    library = ReachLibrary::build(p, options);
+    library = std::make_shared<const ReachLibrary>(ReachLibrary::build(p, options));
     reachSettings(p, options, r);
   }
   r.setup_seconds = std::chrono::duration<double>(Wall::now() - start).count();

@@ -3,6 +3,7 @@
 #include <ompl/base/PlannerStatus.h>
 
 #include <algorithm>
+#include <charconv>
 #include <cmath>
 #include <map>
 #include <sstream>
@@ -14,21 +15,11 @@ bool byKey(const TrialRecord* a, const TrialRecord* b) {
   return std::tie(a->problem, a->label, a->trial) < std::tie(b->problem, b->label, b->trial);
 }
 
-// Shortest text that reads back as the same double.
+// Shortest text that reads back as the same double (std::to_chars' round-trip guarantee).
 std::string num(double x) {
   if (!std::isfinite(x)) return x > 0 ? "inf" : (x < 0 ? "-inf" : "nan");
-  std::ostringstream o;
-  o.precision(17);
-  o << x;
-  double back = 0.0;
-  for (int p = 6; p <= 17; ++p) {
-    std::ostringstream s;
-    s.precision(p);
-    s << x;
-    std::istringstream(s.str()) >> back;
-    if (back == x) return s.str();
-  }
-  return o.str();
+  char buf[32];
+  return std::string(buf, std::to_chars(buf, buf + sizeof buf, x).ptr);
 }
 std::string opt(const std::optional<std::uint64_t>& c) { return c ? std::to_string(*c) : ""; }
 

@@ -4,6 +4,7 @@
 #include <sstream>
 
 #include "../atomic_file.hpp"
+#include "../cli_common.hpp"
 #include "study_outputs.hpp"
 #include "tie/engine/input_error.hpp"
 
@@ -13,19 +14,10 @@ using nlohmann::json;
 
 namespace {
 
-std::string clockMismatch(const fs::path& file, const char* what, const std::string& was,
+std::string mismatch(const fs::path& file, const char* what, const std::string& was,
                           const std::string& now) {
   return file.string() + ": " + what + ": this folder holds a study run with " + was +
          ", not " + now + " (use another --out, or the same options)";
-}
-
-// Whole file; records are small and written atomically, so a read sees a complete file.
-std::string readAll(const std::string& path) {
-  std::ifstream f(path, std::ios::binary);
-  if (!f) throw InputError(path + ": cannot read");
-  std::ostringstream o;
-  o << f.rdbuf();
-  return o.str();
 }
 
 std::string text(double x) {
@@ -48,16 +40,16 @@ StudyStore::StudyStore(fs::path dir, const StudyHeader& header) : dir_(std::move
   if (fs::exists(file)) {
     json j;
     try {
-      j = json::parse(readAll(file.string()));
+      j = json::parse(readTextFile(file.string()));
       const double t = j.at("time_limit").get<double>();
       const std::string clock = j.at("clock").get<std::string>();
       const auto seed = j.at("seed").get<std::uint64_t>();
       if (t != header.time_limit)
-        throw InputError(clockMismatch(file, "time_limit", "--time " + text(t), "--time " + text(header.time_limit)));
+        throw InputError(mismatch(file, "time_limit", "--time " + text(t), "--time " + text(header.time_limit)));
       if (clock != header.clock)
-        throw InputError(clockMismatch(file, "clock", "--clock " + clock, "--clock " + header.clock));
+        throw InputError(mismatch(file, "clock", "--clock " + clock, "--clock " + header.clock));
       if (seed != header.seed)
-        throw InputError(clockMismatch(file, "seed", "--seed " + std::to_string(seed),
+        throw InputError(mismatch(file, "seed", "--seed " + std::to_string(seed),
                                        "--seed " + std::to_string(header.seed)));
       header_.started = j.at("started").get<std::string>();
     } catch (const json::exception& e) {
@@ -92,7 +84,7 @@ std::vector<TrialRecord> StudyStore::loadAll() const {
   std::vector<TrialRecord> out;
   for (const fs::path& f : files) {
     try {
-      out.push_back(recordFromJson(json::parse(readAll(f.string()))));
+      out.push_back(recordFromJson(json::parse(readTextFile(f.string()))));
     } catch (const std::exception& e) {
       throw InputError(f.string() + ": not a trial record (" + e.what() + ")");
     }

@@ -4,9 +4,8 @@
 //   process_cpu: CPU time consumed by this process. For a single-threaded run it equals wall time
 //                on an idle core and does not shrink when the machine is shared, so budgets in a
 //                study mean the same amount of work whatever else runs.
-// Reading the process CPU clock is a system call (~1.4 us on our VM, as much as a quarter of an
-// SST iteration), so process_cpu reads it at most every millisecond of wall time and advances by
-// wall time in between: an upper bound of the CPU time between two reads (a run may stop up to a
+// Reading the process CPU clock is a system call (steady_clock is served by the vDSO), so
+// process_cpu reads it at most every millisecond of wall time and advances by wall time in between: an upper bound of the CPU time between two reads (a run may stop up to a
 // millisecond early, never late), kept monotone.
 #include <chrono>
 

@@ -11,6 +11,7 @@
 //     uniform in the ball (for SST's goal bias);
 //   * cost: an objective whose motion cost is the time difference.
 #include <ompl/control/SimpleSetup.h>
+#include <ompl/control/planners/sst/SST.h>
 
 #include <memory>
 
@@ -22,8 +23,11 @@ namespace tie::ompl {
 // problem's planner parameters). The problem must outlive the setup.
 std::shared_ptr<::ompl::control::SimpleSetup> makeSimpleSetup(const Problem& problem);
 
-// OMPL's control::SST configured with the problem's selection radius, pruning radius and goal
-// bias.
+// Gives an OMPL control::SST (or a subclass) the problem's selection radius, pruning radius and
+// goal bias.
+void configureOmplSst(::ompl::control::SST& sst, const Problem& problem);
+
+// OMPL's control::SST configured with configureOmplSst.
 ::ompl::base::PlannerPtr makeOmplSst(const std::shared_ptr<::ompl::control::SimpleSetup>& setup,
                                      const Problem& problem);
 
