@@ -475,7 +475,12 @@ TEST(TimeInformedSST, PlannerDataHoldsTheTreeWithControlEdges) {
     }
   }
   EXPECT_EQ(checked, data.numEdges());
-  EXPECT_GT(data.numGoalVertices(), 0u);
+  // Goal vertices are exactly the tree's vertices inside the goal ball (SST may have pruned the
+  // best solution's own vertex: a dominated or, with TIE's recheck, a worse solution leaves).
+  std::size_t in_goal = 0;
+  for (unsigned v = 0; v < data.numVertices(); ++v)
+    in_goal += !data.isStartVertex(v) && p.goal.contains(modelOf(data.getVertex(v).getState(), 2));
+  EXPECT_EQ(data.numGoalVertices(), in_goal);
   EXPECT_EQ(data.properties.count("iterations INTEGER"), 1u);
 }
 

@@ -8,6 +8,7 @@
 #include "planner_support.hpp"
 #include "tie/engine/vertex_inclusion.hpp"
 #include "tie/planners/problem_validity_checker.hpp"
+#include "tie/planners/time_informed_exploration.hpp"
 
 namespace tie {
 namespace {
@@ -85,6 +86,7 @@ class Recorder : public ExplorationStrategy {
   double propagationLimit(double t, double T) const override {
     return inner_->propagationLimit(t, T);
   }
+  bool recheckTreeOnImprovement() const override { return inner_->recheckTreeOnImprovement(); }
   void includeBatch(double T, const Eigen::Ref<const Eigen::MatrixXd>& states,
                     std::span<const double> costs, std::span<std::uint8_t> keep) override {
     inner_->includeBatch(T, states, costs, keep);
@@ -120,26 +122,98 @@ TEST(BatchSST, InformedPropagationNeverExpandsBeyondTheBestCost) {
   EXPECT_LE(rec.max_excess, 1e-9) << "a candidate's cost-to-come exceeded the best cost";
 }
 
+// A run with a Recorder (batch 8): the planner stays alive so that its tree can be inspected.
+struct RecordedRun {
+  explicit RecordedRun(const Problem& p) : validity(p) {}
+  ProblemValidityChecker validity;
+  std::unique_ptr<BatchSST> sst;
+  PlanResult result;
+};
+std::unique_ptr<RecordedRun> planRecorded(const Problem& p, Recorder& rec, std::uint64_t iterations) {
+  auto run = std::make_unique<RecordedRun>(p);
+  SstSettings s;
+  s.planner = p.planner;
+  s.iterations = iterations;
+  s.batch = 8;
+  run->sst = std::make_unique<BatchSST>(p, run->validity, rec, s);
+  run->result = run->sst->solve();
+  return run;
+}
+
 TEST(BatchSST, TimeInformedExplorationNeverAddsAVertexAlgorithm2Rejects) {
   const Problem p = test::shippedProblem("quadrotor");
   const ReachLibrary lib = ReachLibrary::build(p);
-  Recorder rec(makeStrategy("tie", p, &lib), &lib);
-  const ProblemValidityChecker validity(p);
-  SstSettings s;
-  s.planner = p.planner;
-  s.iterations = 30000;
-  s.batch = 8;
-  BatchSST sst(p, validity, rec, s);
-  const PlanResult r = sst.solve();
-  ASSERT_TRUE(r.solved);
+  // Candidates only (the paper's TIE): every state Alg. 2 ever rejected stays out of the tree.
+  Recorder rec(std::make_unique<TimeInformedExploration>(
+                   p, lib, TimeInformedExploration::Options{.recheck_tree = false}),
+               &lib);
+  const auto run = planRecorded(p, rec, 30000);
+  ASSERT_TRUE(run->result.solved);
   EXPECT_EQ(rec.mismatches, 0);
   EXPECT_GT(rec.rejected.size(), 0u) << "TIE should reject some candidates";
-  const SearchTree& tree = sst.tree();
+  const SearchTree& tree = run->sst->tree();
   for (VertexId v = 0; v < tree.capacity(); ++v) {
     if (!tree.alive(v)) continue;
     std::vector<double> x(tree.state(v).data(), tree.state(v).data() + tree.stateDimension());
     EXPECT_EQ(rec.rejected.count(x), 0u) << "vertex " << v << " was rejected by Alg. 2";
   }
+}
+
+// With the tree recheck (the default): every includeBatch answer, for candidates and for the
+// tree's vertices after an improvement, is Alg. 2's; at the end every active vertex is inside the
+// time-informed set of the final best cost; deactivated vertices leave once childless.
+TEST(BatchSST, TimeInformedExplorationKeepsOnlyVerticesInsideTheCurrentTis) {
+  for (const std::string name : {"toy2d", "quadrotor"}) {
+    SCOPED_TRACE(name);
+    const Problem p = test::shippedProblem(name);
+    const ReachLibrary lib = ReachLibrary::build(p);
+    Recorder rec(makeStrategy("tie", p, &lib), &lib);
+    ASSERT_TRUE(rec.recheckTreeOnImprovement());
+    const auto run = planRecorded(p, rec, 40000);
+    const PlanResult& r = run->result;
+    ASSERT_TRUE(r.solved);
+    test::expectValidPlan(p, r);
+    EXPECT_EQ(rec.mismatches, 0);
+    EXPECT_GT(r.stats.deactivated_by_inclusion, 0u) << "no vertex left the shrinking TIS";
+    const SearchTree& tree = run->sst->tree();
+    const VertexInclusion alg2(lib);
+    std::size_t active = 0;
+    for (VertexId v = 1; v < tree.capacity(); ++v) {
+      if (!tree.alive(v)) continue;
+      if (!tree.active(v)) {
+        EXPECT_GT(tree.children(v), 0) << "childless inactive vertex " << v;
+        continue;
+      }
+      ++active;
+      EXPECT_TRUE(alg2.include(tree.state(v), tree.cost(v), r.cost))
+          << "active vertex " << v << " is outside the TIS of the final best cost";
+    }
+    EXPECT_GT(active, 100u);
+    EXPECT_LE(r.stats.active_vertices, r.stats.witnesses);
+  }
+}
+
+// B = 1 rounds are served from samples drawn 64 ahead: the samples and counters equal one call
+// for the whole range, also across a change of the best cost and of the seed.
+TEST(BatchSST, TimeInformedSamplesDrawnAheadEqualOneBatch) {
+  const Problem p = test::shippedProblem("quadrotor");
+  const ReachLibrary lib = ReachLibrary::build(p);
+  const int n = p.dimension();
+  TimeInformedExploration one(p, lib), whole(p, lib);
+  const std::uint64_t seed = 9, first = 1000;
+  const Eigen::Index count = 300;
+  Eigen::MatrixXd reference(n, count), got(n, count);
+  // T changes at sample 130, the seed at 250 (each part in one reference call).
+  const auto T = [](Eigen::Index i) { return i < 130 ? 4.4 : 3.9; };
+  const auto S = [&](Eigen::Index i) { return i < 250 ? seed : seed + 1; };
+  for (const auto& [lo, hi] : {std::pair<Eigen::Index, Eigen::Index>{0, 130}, {130, 250}, {250, count}})
+    whole.sampleBatch(T(lo), S(lo), first + std::uint64_t(lo), reference.middleCols(lo, hi - lo));
+  for (Eigen::Index i = 0; i < count; ++i)
+    one.sampleBatch(T(i), S(i), first + std::uint64_t(i), got.middleCols(i, 1));
+  EXPECT_EQ((got - reference).cwiseAbs().maxCoeff(), 0.0);
+  EXPECT_EQ(one.samplerCalls(), whole.samplerCalls());
+  EXPECT_EQ(one.fallbacks(), whole.fallbacks());
+  EXPECT_GT(one.fallbacks(), 0u);
 }
 
 TEST(BatchSST, PruningKeepsTheTreeSparse) {

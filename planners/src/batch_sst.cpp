@@ -43,7 +43,8 @@ struct BatchSST::Impl {
   ompl::NearestNeighborsGNAT<VertexId> active_nn;
   ompl::NearestNeighborsGNAT<VertexId> witness_nn;
   std::vector<double> witness_states;
-  std::vector<VertexId> witness_rep;
+  std::vector<VertexId> witness_rep;     // witness -> the vertex representing it, or kNoVertex
+  std::vector<VertexId> vertex_witness;  // vertex -> the witness it represents, or kNoVertex
 
   // Per-round buffers, allocated once.
   Eigen::MatrixXd samples, ends, candidate_states, controls;
@@ -54,6 +55,11 @@ struct BatchSST::Impl {
   std::vector<VertexId> pre_witness;  // nearest witness before the round's commits
   std::vector<double> pre_witness_distance;
   std::vector<std::uint8_t> keep;
+  // Buffers of recheckTree(), grown to the active set.
+  std::vector<VertexId> recheck_ids;
+  Eigen::MatrixXd recheck_states;
+  std::vector<double> recheck_costs;
+  std::vector<std::uint8_t> recheck_keep;
   std::vector<VertexId> round_witnesses;  // witnesses created during this round
   // Nearest-neighbour updates of the round, applied after the commits (the structures are only
   // read by the next round's selection): the two structures are updated concurrently.
@@ -115,8 +121,27 @@ struct BatchSST::Impl {
     const auto id = static_cast<VertexId>(witness_rep.size());
     witness_states.insert(witness_states.end(), x.data(), x.data() + n);
     witness_rep.push_back(rep);
+    if (rep != kNoVertex) represent(rep, id);
     if (index) witness_nn.add(id);
     return id;
+  }
+
+  void represent(VertexId v, VertexId w) {
+    if (vertex_witness.size() <= std::size_t(v)) vertex_witness.resize(std::size_t(v) + 1, kNoVertex);
+    vertex_witness[v] = w;
+    witness_rep[w] = v;
+  }
+
+  // Removes u and then its ancestors while they are inactive and childless (never the root). A
+  // removed vertex that still represented a witness (one deactivated by recheckTree) frees it.
+  void pruneUpwards(VertexId u) {
+    while (u != kNoVertex && u != 0 && !tree.active(u) && tree.children(u) == 0) {
+      if (const VertexId w = vertex_witness[u]; w != kNoVertex) {
+        witness_rep[w] = kNoVertex;
+        vertex_witness[u] = kNoVertex;
+      }
+      u = tree.remove(u);
+    }
   }
 
   // Applies the round's updates: new witnesses to witness_nn; new vertices to active_nn, whose
@@ -273,17 +298,44 @@ struct BatchSST::Impl {
     if (old != kNoVertex && tree.cost(old) <= costs[i]) return;  // dominated: not added
     const VertexId v = tree.add(parent, x, controls.col(i), steps[i], costs[i]);
     nn_add.push_back(v);
-    witness_rep[w] = v;
+    represent(v, w);
     if (old == kNoVertex) return;
     // The old representative is dominated: deactivate it, then remove childless inactive
     // vertices up the tree.
+    vertex_witness[old] = kNoVertex;
     if (tree.active(old)) {
       tree.markInactive(old);
       nn_remove.push_back(old);
     }
-    VertexId u = old;
-    while (u != kNoVertex && u != 0 && !tree.active(u) && tree.children(u) == 0) {
-      u = tree.remove(u);
+    pruneUpwards(old);
+  }
+
+  // After an improvement: the strategy re-decides every active vertex for the new best cost; those
+  // it refuses become inactive and, once childless, leave the tree (freeing their witness). The
+  // root stays.
+  template <class InArena>
+  void recheckTree(InArena&& inArena) {
+    recheck_ids.clear();
+    for (VertexId v = 1; v < tree.capacity(); ++v)
+      if (selectable(v)) recheck_ids.push_back(v);
+    const auto count = static_cast<Eigen::Index>(recheck_ids.size());
+    if (count == 0) return;
+    if (recheck_states.cols() < count) recheck_states.resize(n, count + count / 2);
+    recheck_costs.resize(recheck_ids.size());
+    recheck_keep.resize(recheck_ids.size());
+    for (Eigen::Index i = 0; i < count; ++i) {
+      recheck_states.col(i) = tree.state(recheck_ids[i]);
+      recheck_costs[i] = tree.cost(recheck_ids[i]);
+    }
+    inArena([&] {
+      strategy.includeBatch(best, recheck_states.leftCols(count), recheck_costs, recheck_keep);
+    });
+    for (std::size_t i = 0; i < recheck_ids.size(); ++i) {
+      if (recheck_keep[i]) continue;
+      tree.markInactive(recheck_ids[i]);
+      nn_remove.push_back(recheck_ids[i]);
+      ++result.stats.deactivated_by_inclusion;
+      pruneUpwards(recheck_ids[i]);
     }
   }
 
@@ -335,6 +387,7 @@ struct BatchSST::Impl {
                               std::span<std::uint8_t>(keep.data(), std::size_t(c)));
       });
       const double now = seconds();
+      const double best_before = best;
       round_witnesses.clear();
       c = 0;
       for (int i = 0; i < count; ++i) {
@@ -345,6 +398,7 @@ struct BatchSST::Impl {
           ++result.stats.rejected_by_inclusion;
         }
       }
+      if (best < best_before && strategy.recheckTreeOnImprovement()) recheckTree(inArena);
       // Pruned ids are recycled only at a rebuild of active_nn (which may still hold them).
       applyNearestNeighbourUpdates(arena);
       iteration += std::uint64_t(count);

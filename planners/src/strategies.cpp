@@ -18,12 +18,13 @@ void UniformExploration::sampleBatch(double, std::uint64_t seed, std::uint64_t f
 }
 
 TimeInformedExploration::TimeInformedExploration(const Problem& problem,
-                                                 const ReachLibrary& library, TauGrid grid)
+                                                 const ReachLibrary& library, Options options)
     : InformedPropagation(problem),
       packed_(library),
       sampler_(packed_, problem.state_bounds, problem.tie.n_s),
-      inclusion_(packed_) {
-  if (grid == TauGrid::paper) paper_grid_.emplace(library, TauGrid::paper);
+      inclusion_(packed_),
+      recheck_tree_(options.recheck_tree) {
+  if (options.grid == TauGrid::paper) paper_grid_.emplace(library, TauGrid::paper);
 }
 
 void TimeInformedExploration::sampleBatch(double best_cost, std::uint64_t seed,
@@ -34,6 +35,32 @@ void TimeInformedExploration::sampleBatch(double best_cost, std::uint64_t seed,
     return;
   }
   const auto count = static_cast<std::size_t>(samples.cols());
+  if (count < kAhead) {
+    const bool hit = ahead_count_ > 0 && best_cost == ahead_T_ && seed == ahead_seed_ &&
+                     first_index >= ahead_first_ &&
+                     first_index - ahead_first_ + count <= ahead_count_;
+    if (!hit) {
+      if (ahead_.cols() == 0) {
+        ahead_.resize(samples.rows(), Eigen::Index(kAhead));
+        ahead_t_.resize(kAhead);
+        ahead_fallback_.resize(kAhead);
+        ahead_attempts_.resize(kAhead);
+      }
+      const kernels::SampleBatchView out{ahead_.data(), ahead_t_.data(), ahead_fallback_.data(),
+                                         ahead_attempts_.data(), kAhead};
+      sampler_.sampleParallel(best_cost, seed, first_index, out);
+      ahead_T_ = best_cost;
+      ahead_seed_ = seed;
+      ahead_first_ = first_index;
+      ahead_count_ = kAhead;
+    }
+    // Counted as delivered, so that the counters do not depend on the draw-ahead.
+    const auto offset = static_cast<Eigen::Index>(first_index - ahead_first_);
+    samples = ahead_.middleCols(offset, Eigen::Index(count));
+    for (std::size_t j = 0; j < count; ++j) fallbacks_ += ahead_fallback_[std::size_t(offset) + j];
+    calls_ += count;
+    return;
+  }
   if (t_.size() < count) {
     t_.resize(count);
     fallback_.resize(count);

@@ -277,6 +277,10 @@ void addStudyCommand(CLI::App& app) {
   cmd->add_option("--tau-grid", a->axes.tau_grid, "Vary Alg. 2's tau grid (tie): sound, paper")
       ->delimiter(',')
       ->check(CLI::IsMember({"sound", "paper"}));
+  cmd->add_option("--tree-recheck", a->axes.tree_recheck,
+                  "Vary whether tie re-decides the tree's vertices after an improvement: on, off")
+      ->delimiter(',')
+      ->check(CLI::IsMember({"on", "off"}));
   cmd->callback([a, cmd] { run(*a, *cmd); });
 }
 

@@ -94,8 +94,12 @@ void runOurs(const Problem& p, const std::shared_ptr<const ReachLibrary>& librar
              const TrialSettings& settings, TrialRecord& r) {
   const PlannerConfig& c = spec.planner;
   std::unique_ptr<ExplorationStrategy> strategy;
-  if (c.base == "tie" && c.tau_grid == "paper") {
-    strategy = std::make_unique<TimeInformedExploration>(p, *library, TauGrid::paper);
+  if (c.base == "tie" && (c.tau_grid || c.tree_recheck)) {
+    strategy = std::make_unique<TimeInformedExploration>(
+        p, *library,
+        TimeInformedExploration::Options{
+            .grid = c.tau_grid == "paper" ? TauGrid::paper : TauGrid::sound,
+            .recheck_tree = c.tree_recheck != "off"});
   } else {
     strategy = makeStrategy(c.base, p, library.get());
   }
@@ -109,7 +113,10 @@ void runOurs(const Problem& p, const std::shared_ptr<const ReachLibrary>& librar
   r.settings.emplace_back("strategy", c.base);
   r.settings.emplace_back("batch", std::to_string(s.batch));
   r.settings.emplace_back("threads", std::to_string(s.threads));
-  if (c.base == "tie") r.settings.emplace_back("tau_grid", c.tau_grid.value_or("sound"));
+  if (c.base == "tie") {
+    r.settings.emplace_back("tau_grid", c.tau_grid.value_or("sound"));
+    r.settings.emplace_back("tree_recheck", c.tree_recheck.value_or("on"));
+  }
 
   const ProblemValidityChecker validity(p);
   BatchSST sst(p, validity, *strategy, s);

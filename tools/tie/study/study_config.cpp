@@ -9,6 +9,7 @@ std::string PlannerConfig::label() const {
   if (batch) s += " batch=" + std::to_string(*batch);
   if (threads) s += " threads=" + std::to_string(*threads);
   if (tau_grid) s += " grid=" + *tau_grid;
+  if (tree_recheck) s += " recheck=" + *tree_recheck;
   return s;
 }
 
@@ -48,15 +49,17 @@ std::vector<PlannerConfig> expandPlanners(const std::vector<std::string>& bases,
       for (const auto& dirs : axisValues(axes.directions, reach))
         for (const auto& batch : axisValues(axes.batch, ours))
           for (const auto& threads : axisValues(axes.threads, ours))
-            for (const auto& grid : axisValues(axes.tau_grid, base == "tie")) {
-              PlannerConfig c = proto;
-              c.n_s = n_s;
-              c.directions = dirs;
-              c.batch = batch;
-              c.threads = threads;
-              c.tau_grid = grid;
-              out.push_back(c);
-            }
+            for (const auto& grid : axisValues(axes.tau_grid, base == "tie"))
+              for (const auto& recheck : axisValues(axes.tree_recheck, base == "tie")) {
+                PlannerConfig c = proto;
+                c.n_s = n_s;
+                c.directions = dirs;
+                c.batch = batch;
+                c.threads = threads;
+                c.tau_grid = grid;
+                c.tree_recheck = recheck;
+                out.push_back(c);
+              }
   }
   return out;
 }

@@ -23,6 +23,7 @@ struct PlannerConfig {
   std::optional<int> batch;           // samples per round (our SST only)
   std::optional<int> threads;         // worker threads (our SST only)
   std::optional<std::string> tau_grid;  // "sound" or "paper" (tie only)
+  std::optional<std::string> tree_recheck;  // "on" or "off" (tie only)
 
   bool usesReachLibrary() const { return base == "tie" || base == "ompl-sst+tie-sampler"; }
   bool isOmpl() const { return base.rfind("ompl-", 0) == 0; }
@@ -33,7 +34,7 @@ struct PlannerConfig {
 // The study axes given on the command line; an unset axis is not varied (and not in labels).
 struct StudyAxes {
   std::vector<int> n_s, directions, batch, threads;
-  std::vector<std::string> tau_grid;
+  std::vector<std::string> tau_grid, tree_recheck;
 };
 
 // Every planner x every applicable combination of the axes, in command-line order.

@@ -19,6 +19,10 @@ inline constexpr std::size_t kBlock = 64;
 template <class Body>
 void forEachBlock(std::size_t count, tbb::task_arena* arena, const Body& body) {
   const std::size_t blocks = (count + kBlock - 1) / kBlock;
+  if (blocks <= 1) {  // nothing to share: skip the scheduler (B = 1 planning calls this per round)
+    if (count > 0) body(std::size_t{0}, count);
+    return;
+  }
   auto run = [&] {
     tbb::parallel_for(
         tbb::blocked_range<std::size_t>(0, blocks, 1),

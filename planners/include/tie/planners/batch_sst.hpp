@@ -47,6 +47,7 @@ struct PlanStats {
   std::uint64_t active_vertices = 0;
   std::uint64_t candidates = 0;             // valid propagated candidate vertices
   std::uint64_t rejected_by_inclusion = 0;  // candidates the strategy refused
+  std::uint64_t deactivated_by_inclusion = 0;  // tree vertices refused after an improvement
   std::uint64_t sampler_calls = 0;
   std::uint64_t fallbacks = 0;
   std::uint64_t witnesses = 0;

@@ -42,6 +42,12 @@ class ExplorationStrategy {
     std::fill(keep.begin(), keep.end(), std::uint8_t{1});
   }
 
+  // Whether the planner re-decides the active tree vertices with includeBatch after every
+  // improvement of the best cost. A rejected vertex is deactivated (SST's inactive state: never
+  // selected again, kept while it has children or represents a witness), so that selection
+  // spends its iterations on vertices that can still improve the solution.
+  virtual bool recheckTreeOnImprovement() const { return false; }
+
   virtual std::uint64_t samplerCalls() const { return 0; }
   virtual std::uint64_t fallbacks() const { return 0; }
 };
