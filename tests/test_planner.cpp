@@ -38,8 +38,9 @@ std::vector<Case> allCases() {
   return cases;
 }
 
-INSTANTIATE_TEST_SUITE_P(All, ShippedPlans, ::testing::ValuesIn(allCases()),
-                         [](const auto& info) { return info.param.problem + "_" + info.param.strategy; });
+INSTANTIATE_TEST_SUITE_P(All, ShippedPlans, ::testing::ValuesIn(allCases()), [](const auto& info) {
+  return info.param.problem + "_" + info.param.strategy;
+});
 
 // A problem the project has never seen whose goal is reachable: the goal is where a random
 // admissible control takes the start, and two state-space boxes block parts of the space.
@@ -55,9 +56,11 @@ Problem unseenProblem(std::uint64_t seed) {
   p.state_bounds.upper = p.start.array().max(xs.back().array()) + reach;
   for (int b = 0; b < 2; ++b) {
     Box box;
-    box.lower = box.upper = p.state_bounds.lower + (p.state_bounds.upper - p.state_bounds.lower) * (0.1 + 0.3 * b);
+    box.lower = box.upper =
+        p.state_bounds.lower + (p.state_bounds.upper - p.state_bounds.lower) * (0.1 + 0.3 * b);
     box.upper.array() += 0.8;
-    if (!box.contains(p.start) && !box.contains(p.goal.center)) p.obstacles.state_boxes.push_back(box);
+    if (!box.contains(p.start) && !box.contains(p.goal.center))
+      p.obstacles.state_boxes.push_back(box);
   }
   p.tie.horizon = 10.0;
   return p;
@@ -95,10 +98,12 @@ class Recorder : public ExplorationStrategy {
       // IP and TIE: no candidate is propagated beyond the best cost.
       max_excess = std::max(max_excess, costs[i] - T);
       if (lib_) {
-        const bool expected = VertexInclusion(*lib_).include(states.col(Eigen::Index(i)), costs[i], T);
+        const bool expected =
+            VertexInclusion(*lib_).include(states.col(Eigen::Index(i)), costs[i], T);
         mismatches += expected != bool(keep[i]);
-        if (!keep[i]) rejected.insert(std::vector<double>(states.col(Eigen::Index(i)).data(),
-                                                          states.col(Eigen::Index(i)).data() + states.rows()));
+        if (!keep[i])
+          rejected.insert(std::vector<double>(states.col(Eigen::Index(i)).data(),
+                                              states.col(Eigen::Index(i)).data() + states.rows()));
       }
     }
   }
@@ -129,7 +134,8 @@ struct RecordedRun {
   std::unique_ptr<BatchSST> sst;
   PlanResult result;
 };
-std::unique_ptr<RecordedRun> planRecorded(const Problem& p, Recorder& rec, std::uint64_t iterations) {
+std::unique_ptr<RecordedRun> planRecorded(const Problem& p, Recorder& rec,
+                                          std::uint64_t iterations) {
   auto run = std::make_unique<RecordedRun>(p);
   SstSettings s;
   s.planner = p.planner;
@@ -206,7 +212,8 @@ TEST(BatchSST, TimeInformedSamplesDrawnAheadEqualOneBatch) {
   // T changes at sample 130, the seed at 250 (each part in one reference call).
   const auto T = [](Eigen::Index i) { return i < 130 ? 4.4 : 3.9; };
   const auto S = [&](Eigen::Index i) { return i < 250 ? seed : seed + 1; };
-  for (const auto& [lo, hi] : {std::pair<Eigen::Index, Eigen::Index>{0, 130}, {130, 250}, {250, count}})
+  for (const auto& [lo, hi] :
+       {std::pair<Eigen::Index, Eigen::Index>{0, 130}, {130, 250}, {250, count}})
     whole.sampleBatch(T(lo), S(lo), first + std::uint64_t(lo), reference.middleCols(lo, hi - lo));
   for (Eigen::Index i = 0; i < count; ++i)
     one.sampleBatch(T(i), S(i), first + std::uint64_t(i), got.middleCols(i, 1));

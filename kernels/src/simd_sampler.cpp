@@ -72,8 +72,8 @@ inline vd vexp(vd y) {
   y = y < -700.0 ? splat<W>(-700.0) : y;
   const vd kd = (y * std::numbers::log2e + 0x1.8p52) - 0x1.8p52;
   const vd r = (y - kd * 0x1.62e42fefa3800p-1) - kd * 0x1.ef35793c76730p-45;
-  vd p = splat<W>(1.0 / 6227020800.0);         // 1/13!
-  p = p * r + 1.0 / 479001600.0;               // 1/12!
+  vd p = splat<W>(1.0 / 6227020800.0);  // 1/13!
+  p = p * r + 1.0 / 479001600.0;        // 1/12!
   p = p * r + 1.0 / 39916800.0;
   p = p * r + 1.0 / 3628800.0;
   p = p * r + 1.0 / 362880.0;
@@ -145,7 +145,9 @@ void rootArrays(const double* w, double inv_n, double* r, std::size_t count) {
 // (compiled without FMA contraction); the two FMAs the engine's compiled code does in
 // TimeInformedSampler::sample (t = 0 + (T - 0) u) and sampleBox (lo + (hi - lo) u) are explicit.
 
-inline double toUniform(std::uint64_t u) { return static_cast<double>(u >> 11) * 0x1.0p-53; }
+inline double toUniform(std::uint64_t u) {
+  return static_cast<double>(u >> 11) * 0x1.0p-53;
+}
 inline double toOpenZero(std::uint64_t u) {
   return (static_cast<double>(u >> 11) + 1.0) * 0x1.0p-53;
 }
@@ -161,7 +163,8 @@ inline vu mul32(vu a, vu b) {
   return reinterpret_cast<vu>(_mm512_maskz_mul_epu32(__mmask8(0xff), reinterpret_cast<__m512i>(a),
                                                      reinterpret_cast<__m512i>(b)));
 #elif TIE_KERNELS_SIMD && defined(__AVX2__)
-  return reinterpret_cast<vu>(_mm256_mul_epu32(reinterpret_cast<__m256i>(a), reinterpret_cast<__m256i>(b)));
+  return reinterpret_cast<vu>(
+      _mm256_mul_epu32(reinterpret_cast<__m256i>(a), reinterpret_cast<__m256i>(b)));
 #else
   return (a & 0xffffffffu) * (b & 0xffffffffu);
 #endif
@@ -229,10 +232,10 @@ struct Stream {
 
 // ---------------------------------------------------------------------------------------------
 
-constexpr int kGroup = 64;         // samples evaluated together, attempt by attempt
-constexpr double kEpsZ = 1e-10;    // bound on ||z_approx - z|| in the unit ball
-constexpr double kRound = 1e-13;   // relative rounding allowance of a length-n dot product
-constexpr int kMaxPairs = 33;      // pairs one attempt touches, n <= 64
+constexpr int kGroup = 64;        // samples evaluated together, attempt by attempt
+constexpr double kEpsZ = 1e-10;   // bound on ||z_approx - z|| in the unit ball
+constexpr double kRound = 1e-13;  // relative rounding allowance of a length-n dot product
+constexpr int kMaxPairs = 33;     // pairs one attempt touches, n <= 64
 
 struct Slot {
   std::size_t j = 0;  // position in the output batch
@@ -240,20 +243,23 @@ struct Slot {
   double t = 0.0;
   int kf = 0, kb = 0;
   bool from_forward = true;
-  int src_k = 0, src_skip = 0;  // sampled set / its least-volume member
-  double dx = 0.0;              // bound on |x_approx - x| (2-norm)
-  double rF2 = 0.0, rB2 = 0.0;  // squared bounding-ball radii inflated by dx
+  int src_k = 0, src_skip = 0;         // sampled set / its least-volume member
+  double dx = 0.0;                     // bound on |x_approx - x| (2-norm)
+  double rF2 = 0.0, rB2 = 0.0;         // squared bounding-ball radii inflated by dx
   int hint_other = -1, hint_src = -1;  // members that rejected the previous attempt
-  std::uint64_t cw[4] = {};             // the words of the last Philox block drawn (see groupRun)
+  std::uint64_t cw[4] = {};            // the words of the last Philox block drawn (see groupRun)
 };
 
-// std::lround for x >= 0 (ReachLibrary::nearestIndex), without the libm call: x - trunc(x) is exact.
+// std::lround for x >= 0 (ReachLibrary::nearestIndex), without the libm call: x - trunc(x) is
+// exact.
 inline int nearestStep(double x) {
   const double r = std::trunc(x);
   return static_cast<int>(r) + (x - r >= 0.5 ? 1 : 0);
 }
 
-inline std::uint64_t pairPos(std::uint64_t q, int n) { return 1 + 2 * q + (2 * q) / n; }
+inline std::uint64_t pairPos(std::uint64_t q, int n) {
+  return 1 + 2 * q + (2 * q) / n;
+}
 inline std::uint64_t radiusPos(int a, int n) {
   return 1 + 2 * ((std::uint64_t(a + 1) * n + 1) / 2) + std::uint64_t(a);
 }
@@ -477,7 +483,8 @@ int exactAttempt(const Sampler& s, Slot& slot, int a, int ai, const double* u1, 
     if (!(x[i] >= s.lo[i] && x[i] <= s.hi[i])) return 0;  // Box::contains
   }
   // Sets the approximate pass proved to contain the point (with margins) need no exact test.
-  if (check_src && !setContains<N>(s.lib, slot.from_forward, slot.src_k, x, scratch, slot.src_skip)) {
+  if (check_src &&
+      !setContains<N>(s.lib, slot.from_forward, slot.src_k, x, scratch, slot.src_skip)) {
     return 0;
   }
   const int other_k = slot.from_forward ? slot.kb : slot.kf;
@@ -567,7 +574,8 @@ bool decideAttempt(const Sampler& s, Slot& sl, int a, int lane, bool approx, con
     if (v_src == kOutside) return false;
   }
   double* xo = out.x + sl.j * std::size_t(n);
-  const int r = exactAttempt<N>(s, sl, a, lane, U1, U2, w, xo, d, v_src != kInside, v_other != kInside);
+  const int r =
+      exactAttempt<N>(s, sl, a, lane, U1, U2, w, xo, d, v_src != kInside, v_other != kInside);
   if (r == 1) {
     out.fallback[sl.j] = 0;
     out.attempts[sl.j] = a + 1;
@@ -613,7 +621,7 @@ std::size_t groupRunLanes(const Sampler& s, double T, std::uint64_t seed, std::u
   std::uint64_t active = 0;
   std::size_t fallbacks = 0;
   alignas(64) double xs[P], d[64];
-  const auto philoxBlock = [&](std::uint64_t block, std::uint64_t (*dst)[G], int off) {
+  const auto philoxBlock = [&](std::uint64_t block, std::uint64_t(*dst)[G], int off) {
     vu c0 = vu{} + block, k1, o[4];
     std::memcpy(&k1, lg.STR + off, sizeof k1);
     philoxVec(seed, c0, k1, o[0], o[1], o[2], o[3]);
@@ -698,7 +706,8 @@ std::size_t groupRunLanes(const Sampler& s, double T, std::uint64_t seed, std::u
     }
     // Box-Muller and the radius over the live lanes at once (idle lanes hold finite uniforms).
     for (int pp = 0; pp < NP; ++pp) {
-      boxMullerArrays(lg.U1 + pp * G, lg.U2 + pp * G, lg.GC[pp], lg.GS[pp], std::size_t(nb_live * W));
+      boxMullerArrays(lg.U1 + pp * G, lg.U2 + pp * G, lg.GC[pp], lg.GS[pp],
+                      std::size_t(nb_live * W));
     }
     rootArrays(lg.WR, s.inv_n, lg.RR, std::size_t(nb_live * W));
     for (int b = 0; b < nb_live; ++b) {
@@ -788,7 +797,7 @@ std::size_t groupRunDynamic(const Sampler& s, double T, std::uint64_t seed, std:
   alignas(64) std::uint64_t job_stream[kMaxJobs], job_block[kMaxJobs], raw[4 * kMaxJobs];
   alignas(64) double g[64] = {}, z[64] = {}, d[64] = {};
   alignas(64) double XA[kGroup * 64];  // approximate points, P per active sample
-  unsigned char status[kGroup];         // pass 1: 0 rejected, 1 go on, 2 exact only
+  unsigned char status[kGroup];        // pass 1: 0 rejected, 1 go on, 2 exact only
   std::size_t fallbacks = 0;
   const int m = static_cast<int>(end - begin);
   int nactive = 0;
@@ -885,9 +894,9 @@ std::size_t groupRunDynamic(const Sampler& s, double T, std::uint64_t seed, std:
     // Pass 2.
     int still = 0;
     for (int ai = 0; ai < nactive; ++ai) {
-      if (status[ai] != 0 && decideAttempt<0>(s, slots[active[ai]], a, ai, status[ai] == 1,
-                                               XA + std::size_t(ai) * P, U1, U2, WR[ai], T, seed,
-                                               first, out, fallbacks, d)) {
+      if (status[ai] != 0 &&
+          decideAttempt<0>(s, slots[active[ai]], a, ai, status[ai] == 1, XA + std::size_t(ai) * P,
+                           U1, U2, WR[ai], T, seed, first, out, fallbacks, d)) {
         continue;
       }
       active[still++] = active[ai];
@@ -923,15 +932,29 @@ std::size_t samplerRange(const SamplerParams& p, double T, std::uint64_t seed, s
                          std::size_t begin, std::size_t end, const SampleBatchView& out) {
   const PackedLibrary& lib = *p.lib;
   const double thr = lib.threshold(), win = lib.exactWindow();
-  const Sampler s{lib, p.lower, p.upper, p.n_s, lib.dimension(), lib.paddedDimension(),
-                  1.0 / static_cast<double>(lib.dimension()), thr, win, std::sqrt(thr + win),
-                  std::sqrt(thr - win), p.doomed};
+  const Sampler s{lib,
+                  p.lower,
+                  p.upper,
+                  p.n_s,
+                  lib.dimension(),
+                  lib.paddedDimension(),
+                  1.0 / static_cast<double>(lib.dimension()),
+                  thr,
+                  win,
+                  std::sqrt(thr + win),
+                  std::sqrt(thr - win),
+                  p.doomed};
   switch (lib.dimension()) {
-    case 2: return samplerImpl<2>(s, T, seed, first, begin, end, out);
-    case 4: return samplerImpl<4>(s, T, seed, first, begin, end, out);
-    case 6: return samplerImpl<6>(s, T, seed, first, begin, end, out);
-    case 8: return samplerImpl<8>(s, T, seed, first, begin, end, out);
-    default: return samplerImpl<0>(s, T, seed, first, begin, end, out);
+    case 2:
+      return samplerImpl<2>(s, T, seed, first, begin, end, out);
+    case 4:
+      return samplerImpl<4>(s, T, seed, first, begin, end, out);
+    case 6:
+      return samplerImpl<6>(s, T, seed, first, begin, end, out);
+    case 8:
+      return samplerImpl<8>(s, T, seed, first, begin, end, out);
+    default:
+      return samplerImpl<0>(s, T, seed, first, begin, end, out);
   }
 }
 

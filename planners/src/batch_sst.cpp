@@ -26,7 +26,6 @@ std::uint64_t domainSeed(std::uint64_t seed, std::uint64_t domain) {
 
 enum class SlotStatus : std::uint8_t { skipped, invalid, candidate };
 
-
 }  // namespace
 
 struct BatchSST::Impl {
@@ -81,10 +80,20 @@ struct BatchSST::Impl {
   std::function<void(std::uint64_t, double, double)> on_round;
 
   Impl(const Problem& p, const StateValidityChecker& v, ExplorationStrategy& s, SstSettings st)
-      : problem(p), validity(v), strategy(s), settings(st), propagator(p.system, st.planner.step),
-        n(p.dimension()), m(p.system.controlDimension()), B(std::max(1, st.batch)),
-        sample_seed(domainSeed(st.seed, 0)), extend_seed(domainSeed(st.seed, 1)), tree(n, m),
-        scratch([dim = p.dimension()] { return Scratch{{}, Eigen::VectorXd(dim), Eigen::VectorXd(dim)}; }) {
+      : problem(p),
+        validity(v),
+        strategy(s),
+        settings(st),
+        propagator(p.system, st.planner.step),
+        n(p.dimension()),
+        m(p.system.controlDimension()),
+        B(std::max(1, st.batch)),
+        sample_seed(domainSeed(st.seed, 0)),
+        extend_seed(domainSeed(st.seed, 1)),
+        tree(n, m),
+        scratch([dim = p.dimension()] {
+          return Scratch{{}, Eigen::VectorXd(dim), Eigen::VectorXd(dim)};
+        }) {
     samples.resize(n, B);
     ends.resize(n, B);
     candidate_states.resize(n, B);
@@ -112,8 +121,9 @@ struct BatchSST::Impl {
                    : Eigen::Map<const Eigen::VectorXd>(samples.col(-1 - id).data(), n);
   }
   Eigen::Map<const Eigen::VectorXd> witnessPoint(VertexId id) const {
-    return id >= 0 ? Eigen::Map<const Eigen::VectorXd>(witness_states.data() + std::size_t(id) * n, n)
-                   : Eigen::Map<const Eigen::VectorXd>(ends.col(-1 - id).data(), n);
+    return id >= 0
+               ? Eigen::Map<const Eigen::VectorXd>(witness_states.data() + std::size_t(id) * n, n)
+               : Eigen::Map<const Eigen::VectorXd>(ends.col(-1 - id).data(), n);
   }
 
   // A new witness; it joins witness_nn now (`index` true) or with the round's updates.
@@ -127,7 +137,8 @@ struct BatchSST::Impl {
   }
 
   void represent(VertexId v, VertexId w) {
-    if (vertex_witness.size() <= std::size_t(v)) vertex_witness.resize(std::size_t(v) + 1, kNoVertex);
+    if (vertex_witness.size() <= std::size_t(v))
+      vertex_witness.resize(std::size_t(v) + 1, kNoVertex);
     vertex_witness[v] = w;
     witness_rep[w] = v;
   }
@@ -226,7 +237,8 @@ struct BatchSST::Impl {
       status[i] = SlotStatus::skipped;
       return;
     }
-    steps[i] = pp.min_steps + static_cast<int>(rng.nextU64() % std::uint64_t(max_steps - pp.min_steps + 1));
+    steps[i] = pp.min_steps +
+               static_cast<int>(rng.nextU64() % std::uint64_t(max_steps - pp.min_steps + 1));
     propagator.sampleControl(rng, controls.col(i));
     a = tree.state(parent);
     for (int s = 0; s < steps[i]; ++s) {
@@ -434,15 +446,23 @@ BatchSST::BatchSST(const Problem& problem, const StateValidityChecker& validity,
 }
 
 BatchSST::~BatchSST() = default;
-PlanResult BatchSST::solve() { return impl_->solve(); }
+PlanResult BatchSST::solve() {
+  return impl_->solve();
+}
 void BatchSST::onImprovement(std::function<void(const PlanResult&)> callback) {
   impl_->on_improvement = std::move(callback);
 }
 void BatchSST::onRound(std::function<void(std::uint64_t, double, double)> callback) {
   impl_->on_round = std::move(callback);
 }
-const SearchTree& BatchSST::tree() const { return impl_->tree; }
-double BatchSST::bestCost() const { return impl_->best; }
-PlanStats BatchSST::stats() const { return impl_->stats(); }
+const SearchTree& BatchSST::tree() const {
+  return impl_->tree;
+}
+double BatchSST::bestCost() const {
+  return impl_->best;
+}
+PlanStats BatchSST::stats() const {
+  return impl_->stats();
+}
 
 }  // namespace tie

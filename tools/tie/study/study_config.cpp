@@ -39,7 +39,8 @@ std::vector<std::optional<T>> axisValues(const std::vector<T>& values, bool appl
 
 }  // namespace
 
-std::vector<PlannerConfig> expandPlanners(const std::vector<std::string>& bases, const StudyAxes& axes) {
+std::vector<PlannerConfig> expandPlanners(const std::vector<std::string>& bases,
+                                          const StudyAxes& axes) {
   std::vector<PlannerConfig> out;
   for (const std::string& base : bases) {
     PlannerConfig proto;
