@@ -225,15 +225,23 @@ TEST(Study, OmplPlannersReportTheirBestCostOverTime) {
 TEST(Study, StudyAxesBecomeLabels) {
   const fs::path out = freshDir("axes");
   const Result r = runTie({"study", "--problems", "toy2d", "--strategies", "tie,uniform", "--n-s", "1,5",
-                           "--trials", "1", "--time", "0.5", "--out", out.string()});
+                           "--tree-recheck", "on,off", "--trials", "1", "--time", "0.5", "--out",
+                           out.string()});
   ASSERT_EQ(r.status, 0) << r.err;
   std::set<std::string> labels;
   for (const auto& row : readCsv(out / "results.csv").rows) labels.insert(row[1]);
-  EXPECT_EQ(labels, (std::set<std::string>{"tie n_s=1", "tie n_s=5", "uniform"}));
-  const json record = json::parse(readFile(out / "trials" / "toy2d" / "tie_n_s=5" / "trial-1.json"));
-  bool found = false;
-  for (const auto& kv : record["settings"]) found = found || (kv[0] == "n_s" && kv[1] == "5");
-  EXPECT_TRUE(found) << record["settings"].dump();
+  EXPECT_EQ(labels, (std::set<std::string>{"tie n_s=1 recheck=on", "tie n_s=1 recheck=off",
+                                           "tie n_s=5 recheck=on", "tie n_s=5 recheck=off",
+                                           "uniform"}));
+  const json record =
+      json::parse(readFile(out / "trials" / "toy2d" / "tie_n_s=5_recheck=off" / "trial-1.json"));
+  const auto has = [&](const char* key, const char* value) {
+    for (const auto& kv : record["settings"])
+      if (kv[0] == key && kv[1] == value) return true;
+    return false;
+  };
+  EXPECT_TRUE(has("n_s", "5")) << record["settings"].dump();
+  EXPECT_TRUE(has("tree_recheck", "off")) << record["settings"].dump();
 }
 
 TEST(Study, ADifferentBudgetInTheSameFolderIsRefusedAndChangesNothing) {

@@ -44,6 +44,10 @@ study taugrid --problems toy2d,quadrotor --strategies tie --tau-grid sound,paper
   --trials "$SWEEP_TRIALS" --time "$SWEEP_TIME"
 study parallel --problems quadrotor --strategies tie --batch 1,16,64 --threads 1,2 \
   --trials "$SWEEP_TRIALS" --time "$SWEEP_TIME" --clock wall --jobs 1
+# (e) TIE's tree recheck after an improvement (default) vs the paper's candidates-only TIE, next
+#     to uniform and IP, at the planner issue's 8 s budget.
+study recheck --problems toy2d,quadrotor --strategies uniform,ip,tie --tree-recheck on,off \
+  --trials "$TRIALS" --time 8
 
 # Figures and the report's tables.
 mkdir -p "$OUT/figures"

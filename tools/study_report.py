@@ -186,7 +186,9 @@ def main():
                  lambda p, o: variants(p, o, "directions")),
                 ("taugrid", "## (d) Alg. 2: the paper's tau grid vs the sound grid",
                  lambda p, o: variants(p, o, "tau grid")),
-                ("parallel", "## (d) Batch size and threads", parallel)]
+                ("parallel", "## (d) Batch size and threads", parallel),
+                ("recheck", "## (e) TIE's tree recheck after an improvement",
+                 lambda p, o: variants(p, o, "tree recheck"))]
     for name, heading, fn in sections:
         path = os.path.join(a.studies, name)
         if os.path.exists(os.path.join(path, "results.csv")):
