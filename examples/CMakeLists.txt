@@ -18,26 +18,27 @@ if(TIE_BUILD_TESTS)
   endforeach()
 endif()
 
-# How much of the state bounds the time-informed set covers at a cost (docs/planner.md). The test
-# checks the claim made there: toy2d's set covers about half its state bounds at its converged cost,
-# quadrotor's a few per cent.
+# An example program checked by a Python script: CTest example_NAME runs
+# `/usr/bin/python3 NAME_check.py <the program> ARGS...`.
+function(tie_checked_example name)
+  if(TIE_BUILD_TESTS)
+    add_test(NAME example_${name}
+             COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/${name}_check.py
+                     $<TARGET_FILE:${name}> ${ARGN})
+    set_tests_properties(example_${name} PROPERTIES TIMEOUT 300)
+  endif()
+endfunction()
+
+# How much of the state bounds the time-informed set covers at a cost (docs/planner.md). The check
+# confirms the claim made there: toy2d's set covers about half its state bounds at its converged
+# cost, quadrotor's a few per cent.
 add_executable(tis_coverage tis_coverage.cpp)
 target_link_libraries(tis_coverage PRIVATE tie::engine CLI11::CLI11 nlohmann_json::nlohmann_json)
-if(TIE_BUILD_TESTS)
-  add_test(NAME example_tis_coverage
-           COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/tis_coverage_check.py
-                   $<TARGET_FILE:tis_coverage> ${PROJECT_SOURCE_DIR}/problems)
-  set_tests_properties(example_tis_coverage PROPERTIES TIMEOUT 300)
-endif()
+tie_checked_example(tis_coverage ${PROJECT_SOURCE_DIR}/problems)
 
 # The OMPL example (docs/api.md, "Using the OMPL adapters"): a user's own OMPL problem planned with
 # tie::ompl::TimeInformedSST and benchmarked against OMPL's SST for a few seconds; the check converts
 # the log with ompl_benchmark_statistics and inspects the database (ompl_quadrotor_check.py).
 add_executable(ompl_quadrotor ompl_quadrotor.cpp)
 target_link_libraries(ompl_quadrotor PRIVATE tie::ompl)
-if(TIE_BUILD_TESTS)
-  add_test(NAME example_ompl_quadrotor
-           COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/ompl_quadrotor_check.py
-                   $<TARGET_FILE:ompl_quadrotor> ${CMAKE_CURRENT_BINARY_DIR}/ompl_quadrotor_check)
-  set_tests_properties(example_ompl_quadrotor PROPERTIES TIMEOUT 300)
-endif()
+tie_checked_example(ompl_quadrotor ${CMAKE_CURRENT_BINARY_DIR}/ompl_quadrotor_check)
