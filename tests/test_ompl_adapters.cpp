@@ -449,7 +449,9 @@ TEST(TimeInformedSST, ANonThreadSafeCheckerIsSerialised) {
 
 TEST(TimeInformedSST, PlannerDataHoldsTheTreeWithControlEdges) {
   const Problem p = test::shippedProblem("toy2d");
-  UserSetup u = userSetup(p, "tie");
+  // Uniform exploration keeps worse solutions' goal vertices (TIE's tree recheck removes them), so
+  // the tree has goal vertices to label.
+  UserSetup u = userSetup(p, "uniform");
   u.planner->setSeed(9);
   u.planner->setIterationLimit(20000);
   u.ss->solve(60.0);
@@ -481,6 +483,7 @@ TEST(TimeInformedSST, PlannerDataHoldsTheTreeWithControlEdges) {
   for (unsigned v = 0; v < data.numVertices(); ++v)
     in_goal += !data.isStartVertex(v) && p.goal.contains(modelOf(data.getVertex(v).getState(), 2));
   EXPECT_EQ(data.numGoalVertices(), in_goal);
+  EXPECT_GT(data.numGoalVertices(), 0u);
   EXPECT_EQ(data.properties.count("iterations INTEGER"), 1u);
 }
 

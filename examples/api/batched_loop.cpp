@@ -10,6 +10,7 @@
 #include <span>
 #include <vector>
 
+#include "example_support.hpp"
 #include "tie/engine/linear_system.hpp"
 #include "tie/engine/problem.hpp"
 #include "tie/engine/random_stream.hpp"
@@ -21,25 +22,9 @@
 #include "tie/kernels/batched_sampler.hpp"
 #include "tie/kernels/packed_library.hpp"
 
+using example::check;
+
 namespace {
-
-int failures = 0;
-
-void check(bool ok, const char* what) {
-  std::printf("%s: %s\n", ok ? "ok" : "FAILED", what);
-  if (!ok) ++failures;
-}
-
-// Double integrator p'' = u, |u| <= 1 (docs/api.md's first section shows how this is built).
-tie::LinearSystem doubleIntegrator() {
-  tie::LinearSystem system;
-  system.A = (Eigen::MatrixXd(2, 2) << 0.0, 1.0, 0.0, 0.0).finished();
-  system.B = (Eigen::MatrixXd(2, 1) << 0.0, 1.0).finished();
-  system.c = Eigen::VectorXd::Zero(2);
-  system.controls = tie::ControlSet::makeBox(Eigen::VectorXd::Constant(1, -1.0),
-                                             Eigen::VectorXd::Constant(1, 1.0));
-  return system;
-}
 
 // The toy planner's tree: states (row-major) and cost-to-come, reserved once.
 struct Tree {
@@ -47,21 +32,17 @@ struct Tree {
   std::vector<double> cost;
   std::size_t size() const { return cost.size(); }
 };
-
 }  // namespace
 
 int main() {
-  const tie::LinearSystem system = doubleIntegrator();
-  const Eigen::VectorXd start = Eigen::Vector2d(0.0, 0.0);
-  tie::GoalRegion goal;
-  goal.center = Eigen::Vector2d(4.0, 0.0);
-  goal.radius = 0.3;
-  tie::Box bounds;
-  bounds.lower = Eigen::Vector2d(-2.0, -3.0);
-  bounds.upper = Eigen::Vector2d(6.0, 3.0);
+  // The double integrator (docs/api.md's first section shows how a system is built).
+  const tie::Problem problem = example::doubleIntegrator(8.0);
+  const tie::LinearSystem& system = problem.system;
+  const Eigen::VectorXd& start = problem.start;
+  const tie::Box& bounds = problem.state_bounds;
   tie::ReachOptions options;
   options.horizon = 8.0;
-  const tie::ReachLibrary library = tie::ReachLibrary::build(system, start, goal, options);
+  const tie::ReachLibrary library = tie::ReachLibrary::build(system, start, problem.goal, options);
   const int n_s = 10;
   const std::uint64_t seed = 42;
   const std::uint64_t rounds = 8;
@@ -175,5 +156,5 @@ int main() {
     same = same && s.x == Eigen::Map<const Eigen::VectorXd>(&x[j * n], n) && s.t == t[j];
   }
   check(same, "every batched sample equals the scalar Alg. 1 sample of its index");
-  return failures == 0 ? 0 : 1;
+  return example::exitStatus();
 }

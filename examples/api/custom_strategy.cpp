@@ -14,6 +14,7 @@
 #include <utility>
 #include <vector>
 
+#include "example_support.hpp"
 #include "tie/engine/problem.hpp"
 #include "tie/engine/random_stream.hpp"
 #include "tie/engine/reach_library.hpp"
@@ -25,6 +26,8 @@
 #include "tie/planners/exploration_strategy.hpp"
 #include "tie/planners/state_validity_checker.hpp"
 #include "tie/planners/uniform_exploration.hpp"
+
+using example::check;
 
 namespace {
 
@@ -91,13 +94,6 @@ class DiskObstacle : public tie::StateValidityChecker {
   double radius_;
 };
 // doc:end validity
-
-int failures = 0;
-
-void check(bool ok, const char* what) {
-  std::printf("%s: %s\n", ok ? "ok" : "FAILED", what);
-  if (!ok) ++failures;
-}
 
 }  // namespace
 
@@ -178,5 +174,5 @@ int main() {
   std::printf("uniform: solved %d, cost %.2f s, %llu vertices (uniform+alg2: %llu)\n",
               int(u.solved), u.cost, static_cast<unsigned long long>(u.stats.vertices),
               static_cast<unsigned long long>(result.stats.vertices));
-  return failures == 0 ? 0 : 1;
+  return example::exitStatus();
 }

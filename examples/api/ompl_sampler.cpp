@@ -16,24 +16,13 @@
 #include "tie/ompl/ompl_problem.hpp"
 #include "tie/ompl/time_informed_state_sampler.hpp"
 #include "tie/planners/exploration_strategy.hpp"
+#include "example_support.hpp"
 
 int main() {
   ::ompl::msg::setLogLevel(::ompl::msg::LOG_WARN);
-  // The double integrator p'' = u, |u| <= 1, from rest at p = 0 to rest at p = 4 (4 s to the goal
-  // point by bang-bang; a little less to the edge of the goal ball).
-  tie::Problem problem;
-  problem.name = "double_integrator";
-  problem.system.A = (Eigen::MatrixXd(2, 2) << 0.0, 1.0, 0.0, 0.0).finished();
-  problem.system.B = (Eigen::MatrixXd(2, 1) << 0.0, 1.0).finished();
-  problem.system.c = Eigen::VectorXd::Zero(2);
-  problem.system.controls =
-      tie::ControlSet::makeBox(Eigen::VectorXd::Constant(1, -1.0), Eigen::VectorXd::Constant(1, 1.0));
-  problem.state_bounds.lower = Eigen::Vector2d(-2.0, -3.0);
-  problem.state_bounds.upper = Eigen::Vector2d(6.0, 3.0);
-  problem.start = Eigen::Vector2d(0.0, 0.0);
-  problem.goal.center = Eigen::Vector2d(4.0, 0.0);
-  problem.goal.radius = 0.3;
-  problem.tie.horizon = 12.0;
+  // The double integrator (4 s to the goal point by bang-bang; a little less to the edge of the
+  // goal ball).
+  const tie::Problem problem = example::doubleIntegrator(12.0);
 
   // doc:begin sampler
   // An OMPL control problem (here tie's own; any RealVectorStateSpace whose first n coordinates

@@ -8,6 +8,7 @@
 #include <cstdint>
 #include <cstdio>
 
+#include "example_support.hpp"
 #include "tie/engine/linear_system.hpp"
 #include "tie/engine/problem.hpp"
 #include "tie/engine/reach_library.hpp"
@@ -15,16 +16,7 @@
 #include "tie/engine/vertex_inclusion.hpp"
 #include "tie/engine/zero_order_hold.hpp"
 
-namespace {
-
-int failures = 0;
-
-void check(bool ok, const char* what) {
-  std::printf("%s: %s\n", ok ? "ok" : "FAILED", what);
-  if (!ok) ++failures;
-}
-
-}  // namespace
+using example::check;
 
 int main() {
   // doc:begin build
@@ -106,5 +98,5 @@ int main() {
   const tie::InformedSample again = sampler.sample(T, seed, 0);
   check(again.x == s.x && again.t == s.t, "sample (seed, index) is reproducible");
 
-  return failures == 0 ? 0 : 1;
+  return example::exitStatus();
 }

@@ -247,7 +247,7 @@ struct Slot {
   double dx = 0.0;                     // bound on |x_approx - x| (2-norm)
   double rF2 = 0.0, rB2 = 0.0;         // squared bounding-ball radii inflated by dx
   int hint_other = -1, hint_src = -1;  // members that rejected the previous attempt
-  std::uint64_t cw[4] = {};            // the words of the last Philox block drawn (see groupRun)
+  std::uint64_t cw[4] = {};            // dynamic path: the last Philox block drawn (see there)
 };
 
 // std::lround for x >= 0 (ReachLibrary::nearestIndex), without the libm call: x - trunc(x) is
@@ -354,26 +354,14 @@ bool provablyDoomed(const Sampler& s, int kf, int kb) {
   return false;
 }
 
-// x_approx = q + L z (rows padded); any column order, the result only feeds margins.
-template <int N>
+// x_approx = q + L z for the dynamic path (rows padded to P, a multiple of W); any column order,
+// the result only feeds margins. (The lane path does this across samples, in groupRunLanes.)
 inline void affineApprox(const double* q, const double* L, const double* z, int n, int P,
                          double* x) {
-  if constexpr (N > 0) {
-    constexpr int RW = Dims<N>::RW, C = Dims<N>::C, PP = Dims<N>::P;
-    using V = typename Vec<RW>::d;
-    V acc[C];
-    for (int c = 0; c < C; ++c) acc[c] = load<RW>(q + c * RW);
-    for (int j = 0; j < N; ++j) {
-      const V b = splat<RW>(z[j]);
-      for (int c = 0; c < C; ++c) acc[c] += load<RW>(L + j * PP + c * RW) * b;
-    }
-    for (int c = 0; c < C; ++c) store<RW>(x + c * RW, acc[c]);
-  } else {
-    for (int r0 = 0; r0 < P; r0 += W) {
-      vd acc = load<W>(q + r0);
-      for (int j = 0; j < n; ++j) acc += load<W>(L + std::size_t(j) * P + r0) * splat<W>(z[j]);
-      store<W>(x + r0, acc);
-    }
+  for (int r0 = 0; r0 < P; r0 += W) {
+    vd acc = load<W>(q + r0);
+    for (int j = 0; j < n; ++j) acc += load<W>(L + std::size_t(j) * P + r0) * splat<W>(z[j]);
+    store<W>(x + r0, acc);
   }
 }
 
@@ -617,7 +605,7 @@ std::size_t groupRunLanes(const Sampler& s, double T, std::uint64_t seed, std::u
   const PackedLibrary& lib = s.lib;
   const int m = static_cast<int>(end - begin);
   const int nb = (m + W - 1) / W;  // lane blocks in use
-  constexpr std::uint64_t kLaneMask = W >= 64 ? ~0ull : (1ull << W) - 1;
+  constexpr std::uint64_t kLaneMask = (1ull << W) - 1;  // the lanes of one vector
   std::uint64_t active = 0;
   std::size_t fallbacks = 0;
   alignas(64) double xs[P], d[64];
@@ -884,7 +872,7 @@ std::size_t groupRunDynamic(const Sampler& s, double T, std::uint64_t seed, std:
       }
       const double scale = RR[ai] / std::sqrt(norm2);
       for (int i = 0; i < n; ++i) z[i] = g[i] * scale;
-      affineApprox<0>(src.centerOf(sl.src_k, P), src.cholOf(sl.src_k, n, P), z, n, P, xs);
+      affineApprox(src.centerOf(sl.src_k, P), src.cholOf(sl.src_k, n, P), z, n, P, xs);
       bool reject = false;
       for (int i = 0; i < n && !reject; ++i) {
         reject = xs[i] < s.lo[i] - sl.dx || xs[i] > s.hi[i] + sl.dx;

@@ -36,9 +36,9 @@ void TimeInformedExploration::sampleBatch(double best_cost, std::uint64_t seed,
   }
   const auto count = static_cast<std::size_t>(samples.cols());
   if (count < kAhead) {
-    const bool hit = ahead_count_ > 0 && best_cost == ahead_T_ && seed == ahead_seed_ &&
-                     first_index >= ahead_first_ &&
-                     first_index - ahead_first_ + count <= ahead_count_;
+    // ahead_T_ starts at kNoSolution, which never reaches this branch: no hit before the first draw.
+    const bool hit = best_cost == ahead_T_ && seed == ahead_seed_ && first_index >= ahead_first_ &&
+                     first_index - ahead_first_ + count <= kAhead;
     if (!hit) {
       if (ahead_.cols() == 0) {
         ahead_.resize(samples.rows(), Eigen::Index(kAhead));
@@ -52,7 +52,6 @@ void TimeInformedExploration::sampleBatch(double best_cost, std::uint64_t seed,
       ahead_T_ = best_cost;
       ahead_seed_ = seed;
       ahead_first_ = first_index;
-      ahead_count_ = kAhead;
     }
     // Counted as delivered, so that the counters do not depend on the draw-ahead.
     const auto offset = static_cast<Eigen::Index>(first_index - ahead_first_);

@@ -94,7 +94,7 @@ void runOurs(const Problem& p, const std::shared_ptr<const ReachLibrary>& librar
              const TrialSettings& settings, TrialRecord& r) {
   const PlannerConfig& c = spec.planner;
   std::unique_ptr<ExplorationStrategy> strategy;
-  if (c.base == "tie" && (c.tau_grid || c.tree_recheck)) {
+  if (c.base == "tie") {  // the study's tie axes are its options (unset = the defaults)
     strategy = std::make_unique<TimeInformedExploration>(
         p, *library,
         TimeInformedExploration::Options{

@@ -63,7 +63,6 @@ class TimeInformedExploration : public InformedPropagation {
   std::vector<std::int32_t> ahead_attempts_;
   double ahead_T_ = kNoSolution;
   std::uint64_t ahead_seed_ = 0, ahead_first_ = 0;
-  std::size_t ahead_count_ = 0;
 };
 
 }  // namespace tie
