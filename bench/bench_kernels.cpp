@@ -1,8 +1,8 @@
 // Batched kernels against the scalar reference, per shipped problem (docs/performance.md):
 //   BM_Inclusion/{scalar,batched,parallel}/<p>  vertices decided per second (Alg. 2)
-//   BM_Sample/{scalar,batched,parallel}/<p>     samples returned per second (Alg. 1), fallback_ratio
-//   BM_Membership/<p>                           point-ellipsoid tests per second, flops
-//   BM_PeakFma                                  attainable FP64 FMA rate, flops
+//   BM_Sample/{scalar,batched,parallel}/<p>     samples returned per second (Alg. 1),
+//   fallback_ratio BM_Membership/<p>                           point-ellipsoid tests per second,
+//   flops BM_PeakFma                                  attainable FP64 FMA rate, flops
 // scalar = the engine (VertexInclusion / TimeInformedSampler), batched = the SIMD kernel on the
 // calling thread, parallel = the same kernel in a 2-thread tbb::task_arena.
 #include <benchmark/benchmark.h>
@@ -60,8 +60,8 @@ const Setup& setup(const std::string& name) {
     s->vertices =
         tie::kernels::makeVertexWorkload(s->library, s->problem.state_bounds, s->T, kVertices, 1);
     std::vector<std::uint8_t> keep(kVertices);
-    tie::kernels::BatchedInclusion(*s->packed).include(s->vertices.states,
-                                                       s->vertices.cost_to_come, s->T, keep);
+    tie::kernels::BatchedInclusion(*s->packed)
+        .include(s->vertices.states, s->vertices.cost_to_come, s->T, keep);
     for (auto k : keep) s->inside += k;
     s->inside /= double(kVertices);
     // Membership: the first kPoints vertices against every member of 32 backward sets spread
@@ -69,10 +69,11 @@ const Setup& setup(const std::string& name) {
     const int n = s->library.dimension();
     std::vector<double> rows(s->vertices.states.begin(), s->vertices.states.begin() + kPoints * n);
     s->points_soa = tie::kernels::toSoa(rows, n);
-    const int last = std::min(s->library.lastIndex(),
-                              static_cast<int>(std::ceil(s->T / s->library.delta())));
+    const int last =
+        std::min(s->library.lastIndex(), static_cast<int>(std::ceil(s->T / s->library.delta())));
     for (int i = 0; i < 32; ++i) {
-      for (int m = 0; m < s->packed->members(); ++m) s->ellipsoids.push_back({false, i * last / 31, m});
+      for (int m = 0; m < s->packed->members(); ++m)
+        s->ellipsoids.push_back({false, i * last / 31, m});
     }
     slot = std::move(s);
   }
@@ -185,8 +186,7 @@ const bool registered = [] {
         ->UseRealTime();
     benchmark::RegisterBenchmark(("BM_Inclusion/parallel/" + p).c_str(), inclusionBatched, p, true)
         ->UseRealTime();
-    benchmark::RegisterBenchmark(("BM_Sample/scalar/" + p).c_str(), sampleScalar, p)
-        ->UseRealTime();
+    benchmark::RegisterBenchmark(("BM_Sample/scalar/" + p).c_str(), sampleScalar, p)->UseRealTime();
     benchmark::RegisterBenchmark(("BM_Sample/batched/" + p).c_str(), sampleBatched, p, false)
         ->UseRealTime();
     benchmark::RegisterBenchmark(("BM_Sample/parallel/" + p).c_str(), sampleBatched, p, true)

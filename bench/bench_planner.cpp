@@ -6,9 +6,9 @@
 #include <optional>
 
 #include "tie/engine/problem_file.hpp"
+#include "tie/ompl/ompl_problem.hpp"
 #include "tie/planners/batch_sst.hpp"
 #include "tie/planners/problem_validity_checker.hpp"
-#include "tie/ompl/ompl_problem.hpp"
 
 #include <ompl/util/Console.h>
 
@@ -55,8 +55,10 @@ void BM_OmplSst(benchmark::State& state, std::string problem_name) {
         [&] { return evaluations++ >= kIterations; });
     setup->solve(ptc);
     cost = setup->haveExactSolutionPath()
-               ? setup->getProblemDefinition()->getSolutionPath()->cost(
-                     setup->getProblemDefinition()->getOptimizationObjective()).value()
+               ? setup->getProblemDefinition()
+                     ->getSolutionPath()
+                     ->cost(setup->getProblemDefinition()->getOptimizationObjective())
+                     .value()
                : 0.0;
   }
   state.SetItemsProcessed(state.iterations() * kIterations);

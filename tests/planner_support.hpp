@@ -30,8 +30,10 @@ inline bool rectanglesOverlap(const Corners& a, const Corners& b) {
       const Eigen::Vector2d e = (*poly)[(i + 1) % 4] - (*poly)[i];
       const Eigen::Vector2d axis(-e.y(), e.x());
       double amin = 1e300, amax = -1e300, bmin = 1e300, bmax = -1e300;
-      for (const auto& p : a) amin = std::min(amin, axis.dot(p)), amax = std::max(amax, axis.dot(p));
-      for (const auto& p : b) bmin = std::min(bmin, axis.dot(p)), bmax = std::max(bmax, axis.dot(p));
+      for (const auto& p : a)
+        amin = std::min(amin, axis.dot(p)), amax = std::max(amax, axis.dot(p));
+      for (const auto& p : b)
+        bmin = std::min(bmin, axis.dot(p)), bmax = std::max(bmax, axis.dot(p));
       if (amax < bmin || bmax < amin) return false;
     }
   }
@@ -44,8 +46,8 @@ inline bool independentlyValid(const Problem& p, const Eigen::VectorXd& x) {
     if (b.contains(x)) return false;
   if (p.obstacles.workspace) {
     const Workspace& w = *p.obstacles.workspace;
-    const Corners robot = rectangle({x[w.x_index], x[w.y_index]}, w.robot_size,
-                                    w.heading ? x[*w.heading] : 0.0);
+    const Corners robot =
+        rectangle({x[w.x_index], x[w.y_index]}, w.robot_size, w.heading ? x[*w.heading] : 0.0);
     for (const auto& o : w.boxes)
       if (rectanglesOverlap(robot, rectangle(o.center, o.size, o.angle))) return false;
   }
@@ -56,8 +58,8 @@ inline bool independentlyValid(const Problem& p, const Eigen::VectorXd& x) {
 // BatchSST with strategy `strategy` (its library built when it needs one) and `validity`, for a
 // fixed iteration budget and seed.
 inline PlanResult planWith(const Problem& p, const StateValidityChecker& validity,
-                           const std::string& strategy, std::uint64_t iterations, std::uint64_t seed,
-                           int batch, int threads) {
+                           const std::string& strategy, std::uint64_t iterations,
+                           std::uint64_t seed, int batch, int threads) {
   std::optional<ReachLibrary> lib;
   if (strategy == "tie") lib = ReachLibrary::build(p);
   auto s = makeStrategy(strategy, p, lib ? &*lib : nullptr);
@@ -88,8 +90,8 @@ inline void expectValidPlan(const Problem& p, const PlanResult& r) {
       ++k;
       ASSERT_LT(k, r.states.size());
       EXPECT_LT((r.states[k] - x).norm(), 1e-9 * (1 + x.norm())) << "state " << k;
-      EXPECT_TRUE(independentlyValid(p, x)) << p.name << ": invalid state " << k << ": "
-                                            << x.transpose();
+      EXPECT_TRUE(independentlyValid(p, x))
+          << p.name << ": invalid state " << k << ": " << x.transpose();
     }
     duration += c.steps * r.step;
   }

@@ -26,7 +26,9 @@ double ksStatistic(std::vector<double> values, Cdf cdf) {
 }
 
 // Critical value of the one-sample KS test at alpha = 0.001.
-double ksCritical(std::size_t n) { return 1.95 / std::sqrt(static_cast<double>(n)); }
+double ksCritical(std::size_t n) {
+  return 1.95 / std::sqrt(static_cast<double>(n));
+}
 
 class BallSampler : public ::testing::TestWithParam<int> {};
 
@@ -54,7 +56,8 @@ TEST_P(BallSampler, RadiiAndDirectionsAreUniform) {
   EXPECT_LT((second_moment - Eigen::MatrixXd::Identity(n, n) / n).cwiseAbs().maxCoeff(),
             5.0 / std::sqrt(double(N)));
   if (n == 2) {
-    EXPECT_LT(ksStatistic(angle, [](double a) { return (a + std::numbers::pi) / (2 * std::numbers::pi); }),
+    EXPECT_LT(ksStatistic(angle,
+                          [](double a) { return (a + std::numbers::pi) / (2 * std::numbers::pi); }),
               ksCritical(N));
   }
   if (n == 3) {

@@ -370,7 +370,8 @@ TEST(CliPlan, DocumentHasExactlyTheDocumentedKeysAndAReplayablePath) {
 }
 
 TEST(CliPlan, UnsolvedRunsExitZeroWithNullCost) {
-  const Result r = runTie({"plan", problemPath("toy2d"), "--strategy", "uniform", "--iterations", "3"});
+  const Result r =
+      runTie({"plan", problemPath("toy2d"), "--strategy", "uniform", "--iterations", "3"});
   ASSERT_EQ(r.status, 0) << r.err;
   const json d = parseStdout(r);
   EXPECT_FALSE(d["solved"].get<bool>());
@@ -380,7 +381,7 @@ TEST(CliPlan, UnsolvedRunsExitZeroWithNullCost) {
 
 TEST(CliPlan, BadArgumentsExitTwo) {
   const std::string p = problemPath("toy2d");
-  expectUsageError(runTie({"plan", p}));                                   // no strategy
+  expectUsageError(runTie({"plan", p}));  // no strategy
   expectUsageError(runTie({"plan", p, "--strategy", "rrt"}));
   expectUsageError(runTie({"plan", p, "--strategy", "tie", "--time", "1", "--iterations", "5"}));
   expectUsageError(runTie({"plan", p, "--strategy", "tie", "--time", "-1"}));

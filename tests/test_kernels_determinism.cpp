@@ -33,8 +33,7 @@ struct Samples {
 class KernelDeterminism : public ::testing::TestWithParam<std::string> {};
 
 TEST_P(KernelDeterminism, SameBitsForAnyThreadCountAndBatchSize) {
-  const Problem p =
-      loadProblem(std::string(TIE_SOURCE_DIR) + "/problems/" + GetParam() + ".yaml");
+  const Problem p = loadProblem(std::string(TIE_SOURCE_DIR) + "/problems/" + GetParam() + ".yaml");
   const ReachLibrary lib = ReachLibrary::build(p);
   const kernels::PackedLibrary packed(lib);
   const int n = lib.dimension();
@@ -58,8 +57,7 @@ TEST_P(KernelDeterminism, SameBitsForAnyThreadCountAndBatchSize) {
   EXPECT_TRUE(serial == pieces);
 
   const kernels::BatchedInclusion inclusion(packed);
-  const kernels::VertexWorkload w =
-      kernels::makeVertexWorkload(lib, p.state_bounds, T, count, 5);
+  const kernels::VertexWorkload w = kernels::makeVertexWorkload(lib, p.state_bounds, T, count, 5);
   std::vector<std::uint8_t> k0(count), k1(count), k2(count), k3(count);
   inclusion.include(w.states, w.cost_to_come, T, k0);
   inclusion.includeParallel(w.states, w.cost_to_come, T, k1, &one);

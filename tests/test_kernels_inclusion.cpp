@@ -58,7 +58,8 @@ void compare(const ReachLibrary& lib, const Problem& p, double T, std::size_t co
         ++tolerated;
       } else {
         ++mismatches;
-        if (mismatches < 5) ADD_FAILURE() << p.name << ": vertex " << i << " t = " << w.cost_to_come[i];
+        if (mismatches < 5)
+          ADD_FAILURE() << p.name << ": vertex " << i << " t = " << w.cost_to_come[i];
       }
     }
   }

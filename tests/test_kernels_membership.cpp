@@ -19,8 +19,7 @@ const std::vector<std::string> kProblems = {"toy2d", "eightd", "moonlander", "qu
 class KernelMembership : public ::testing::TestWithParam<std::string> {};
 
 TEST_P(KernelMembership, SameAnswersAsEllipsoidContains) {
-  const Problem p =
-      loadProblem(std::string(TIE_SOURCE_DIR) + "/problems/" + GetParam() + ".yaml");
+  const Problem p = loadProblem(std::string(TIE_SOURCE_DIR) + "/problems/" + GetParam() + ".yaml");
   const ReachLibrary lib = ReachLibrary::build(p);
   const kernels::PackedLibrary packed(lib);
   const kernels::MembershipKernel kernel(packed);
@@ -55,8 +54,7 @@ TEST_P(KernelMembership, SameAnswersAsEllipsoidContains) {
     const Ellipsoid& el =
         (id.forward ? lib.forward(id.k) : lib.backward(id.k)).members()[id.member];
     for (std::size_t i = 0; i < count; ++i) {
-      const bool expected =
-          el.contains(Eigen::Map<const Eigen::VectorXd>(&rows[i * n], n).eval());
+      const bool expected = el.contains(Eigen::Map<const Eigen::VectorXd>(&rows[i * n], n).eval());
       inside += expected;
       if (expected != bool(out[e * count + i])) ++bad;
     }

@@ -22,7 +22,9 @@ namespace {
 const std::vector<std::string> kProblems = {"toy2d", "eightd", "moonlander", "quadrotor",
                                             "quadrotor_free"};
 
-bool sameBits(double a, double b) { return std::memcmp(&a, &b, sizeof a) == 0; }
+bool sameBits(double a, double b) {
+  return std::memcmp(&a, &b, sizeof a) == 0;
+}
 
 void expectIdentical(const ReachLibrary& lib, const Box& bounds, int n_s, double T,
                      std::size_t count, std::uint64_t seed, const std::string& what) {
@@ -49,8 +51,8 @@ void expectIdentical(const ReachLibrary& lib, const Box& bounds, int n_s, double
   }
   EXPECT_EQ(bad, 0u) << what;
   EXPECT_EQ(fallbacks, oracle.fallbacks()) << what;
-  std::cout << "[ sampler ] " << what << " T = " << T << ": " << count << " samples, fallback ratio "
-            << double(fallbacks) / double(count) << "\n";
+  std::cout << "[ sampler ] " << what << " T = " << T << ": " << count
+            << " samples, fallback ratio " << double(fallbacks) / double(count) << "\n";
 }
 
 class KernelSampler : public ::testing::TestWithParam<std::string> {};

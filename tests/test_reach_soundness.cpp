@@ -60,8 +60,7 @@ void expectSound(const Problem& p, ReachOptions opt, int trajectories) {
   const Escapes b = checkBackward(p, lib, trajectories, 23);
   EXPECT_GE(f.checked, 10000);
   EXPECT_GE(b.checked, 10000);
-  EXPECT_EQ(f.escaped, 0) << p.name << " forward, " << toString(opt.method) << " worst "
-                          << f.worst;
+  EXPECT_EQ(f.escaped, 0) << p.name << " forward, " << toString(opt.method) << " worst " << f.worst;
   EXPECT_EQ(b.escaped, 0) << p.name << " backward, " << toString(opt.method) << " worst "
                           << b.worst;
   // The sets are not absurdly loose either: some trajectory comes close to a boundary.
@@ -137,7 +136,8 @@ TEST(ReachLibrary, AFailedBuildNamesTheSetTheTimeAndTheMember) {
   p.system.A = Eigen::MatrixXd::Identity(1, 1) * 40.0;
   p.system.B = Eigen::MatrixXd::Ones(1, 1);
   p.system.c = Eigen::VectorXd::Zero(1);
-  p.system.controls = ControlSet::makeBox(Eigen::VectorXd::Constant(1, -1), Eigen::VectorXd::Constant(1, 1));
+  p.system.controls =
+      ControlSet::makeBox(Eigen::VectorXd::Constant(1, -1), Eigen::VectorXd::Constant(1, 1));
   p.start = Eigen::VectorXd::Zero(1);
   p.goal = {Eigen::VectorXd::Constant(1, 1.0), 0.1};
   ReachOptions opt;
@@ -148,10 +148,12 @@ TEST(ReachLibrary, AFailedBuildNamesTheSetTheTimeAndTheMember) {
     FAIL() << "the build should have failed";
   } catch (const EngineError& e) {
     const std::string what = e.what();
-    EXPECT_TRUE(what.rfind("forward set at t = ", 0) == 0 || what.rfind("backward set at h = ", 0) == 0)
+    EXPECT_TRUE(what.rfind("forward set at t = ", 0) == 0 ||
+                what.rfind("backward set at h = ", 0) == 0)
         << what;
-    EXPECT_NE(what.find("ellipsoid 0 (trace weights): shape is not positive definite or not finite"),
-              std::string::npos)
+    EXPECT_NE(
+        what.find("ellipsoid 0 (trace weights): shape is not positive definite or not finite"),
+        std::string::npos)
         << what;
   }
 }

@@ -3,9 +3,9 @@
 // ||x - x_s|| + ||x - x_g|| <= u_max T.
 #include <gtest/gtest.h>
 
+#include "tie/engine/ball_sampler.hpp"
 #include "tie/engine/reach_library.hpp"
 #include "tie/engine/vertex_inclusion.hpp"
-#include "tie/engine/ball_sampler.hpp"
 
 namespace tie {
 namespace {

@@ -34,7 +34,8 @@ const char* kHeader =
     "rejected_by_inclusion,sampler_calls,fallbacks";
 
 fs::path freshDir(const std::string& name) {
-  const fs::path d = fs::path(::testing::TempDir()) / ("tie_test_study_" + std::to_string(getpid()) + "_" + name);
+  const fs::path d =
+      fs::path(::testing::TempDir()) / ("tie_test_study_" + std::to_string(getpid()) + "_" + name);
   fs::remove_all(d);
   return d;
 }
@@ -78,8 +79,9 @@ std::multiset<RowKey> rowKeys(const Csv& csv) {
 
 std::vector<std::string> studyArgs(const fs::path& out, const std::string& planners, int trials,
                                    int jobs) {
-  return {"study", "--quick", "--problems", "toy2d", "--strategies", planners, "--trials",
-          std::to_string(trials), "--jobs", std::to_string(jobs), "--out", out.string()};
+  return {"study",  "--quick",   "--problems",           "toy2d",  "--strategies",
+          planners, "--trials",  std::to_string(trials), "--jobs", std::to_string(jobs),
+          "--out",  out.string()};
 }
 
 TEST(Study, QuickStudyRecordsEveryTrialAndItsLogConvertsForPlannerArena) {
@@ -124,29 +126,33 @@ TEST(Study, QuickStudyRecordsEveryTrialAndItsLogConvertsForPlannerArena) {
 
   // The log converts; the database has every run of every planner, with our properties.
   const fs::path db = out / "toy2d.db";
-  const std::string convert = "/usr/bin/ompl_benchmark_statistics '" + (out / "toy2d.log").string() +
-                              "' -d '" + db.string() + "' > /dev/null";
+  const std::string convert = "/usr/bin/ompl_benchmark_statistics '" +
+                              (out / "toy2d.log").string() + "' -d '" + db.string() +
+                              "' > /dev/null";
   ASSERT_EQ(std::system(convert.c_str()), 0) << convert;
   const fs::path query = out / "query.py";
-  std::ofstream(query) << "import sqlite3, json, sys\n"
-                          "c = sqlite3.connect(sys.argv[1])\n"
-                          "runs = dict(c.execute('SELECT p.name, COUNT(*) FROM runs r JOIN plannerConfigs p "
-                          "ON r.plannerid = p.id GROUP BY p.name').fetchall())\n"
-                          "cols = [r[1] for r in c.execute('PRAGMA table_info(runs)')]\n"
-                          "prog = [r[1] for r in c.execute('PRAGMA table_info(progress)')]\n"
-                          "n = c.execute('SELECT COUNT(*) FROM progress').fetchone()[0]\n"
-                          "print(json.dumps({'runs': runs, 'cols': cols, 'prog': prog, 'progress': n}))\n";
+  std::ofstream(query)
+      << "import sqlite3, json, sys\n"
+         "c = sqlite3.connect(sys.argv[1])\n"
+         "runs = dict(c.execute('SELECT p.name, COUNT(*) FROM runs r JOIN plannerConfigs p "
+         "ON r.plannerid = p.id GROUP BY p.name').fetchall())\n"
+         "cols = [r[1] for r in c.execute('PRAGMA table_info(runs)')]\n"
+         "prog = [r[1] for r in c.execute('PRAGMA table_info(progress)')]\n"
+         "n = c.execute('SELECT COUNT(*) FROM progress').fetchone()[0]\n"
+         "print(json.dumps({'runs': runs, 'cols': cols, 'prog': prog, 'progress': n}))\n";
   const fs::path answer = out / "answer.json";
-  const std::string ask = "/usr/bin/python3 '" + query.string() + "' '" + db.string() + "' > '" +
-                          answer.string() + "'";
+  const std::string ask =
+      "/usr/bin/python3 '" + query.string() + "' '" + db.string() + "' > '" + answer.string() + "'";
   ASSERT_EQ(std::system(ask.c_str()), 0);
   const json a = json::parse(readFile(answer));
   for (const std::string p : {"uniform", "ip", "tie", "ompl-sst", "ompl-sst+tie-sampler"}) {
     EXPECT_EQ(a["runs"][p], 2) << p;
   }
-  std::set<std::string> cols(a["cols"].begin(), a["cols"].end()), prog(a["prog"].begin(), a["prog"].end());
-  for (const std::string c : {"best_cost", "fallback_ratio", "iterations", "graph_states", "candidates",
-                              "rejected_by_inclusion", "sampler_calls", "fallbacks", "status", "solved"}) {
+  std::set<std::string> cols(a["cols"].begin(), a["cols"].end()),
+      prog(a["prog"].begin(), a["prog"].end());
+  for (const std::string c :
+       {"best_cost", "fallback_ratio", "iterations", "graph_states", "candidates",
+        "rejected_by_inclusion", "sampler_calls", "fallbacks", "status", "solved"}) {
     EXPECT_TRUE(cols.count(c)) << c;
   }
   EXPECT_TRUE(prog.count("time") && prog.count("best_cost"));
@@ -204,11 +210,12 @@ TEST(Study, KilledStudyResumesWithoutLossOrDuplicates) {
 TEST(Study, OmplPlannersReportTheirBestCostOverTime) {
   const fs::path out = freshDir("ompl");
   const Result r = runTie({"study", "--problems", "quadrotor_free", "--strategies",
-                           "ompl-sst,ompl-sst+tie-sampler", "--trials", "1", "--time", "2",
-                           "--out", out.string()});
+                           "ompl-sst,ompl-sst+tie-sampler", "--trials", "1", "--time", "2", "--out",
+                           out.string()});
   ASSERT_EQ(r.status, 0) << r.err;
   for (const std::string label : {"ompl-sst", "ompl-sst+tie-sampler"}) {
-    const json rec = json::parse(readFile(out / "trials" / "quadrotor_free" / label / "trial-1.json"));
+    const json rec =
+        json::parse(readFile(out / "trials" / "quadrotor_free" / label / "trial-1.json"));
     ASSERT_TRUE(rec["solved"].get<bool>()) << label;
     ASSERT_FALSE(rec["improvements"].empty()) << label;
     // The improvements decrease, the last is the final best cost, and the snapshots agree.
@@ -224,15 +231,15 @@ TEST(Study, OmplPlannersReportTheirBestCostOverTime) {
 
 TEST(Study, StudyAxesBecomeLabels) {
   const fs::path out = freshDir("axes");
-  const Result r = runTie({"study", "--problems", "toy2d", "--strategies", "tie,uniform", "--n-s", "1,5",
-                           "--tree-recheck", "on,off", "--trials", "1", "--time", "0.5", "--out",
-                           out.string()});
+  const Result r =
+      runTie({"study", "--problems", "toy2d", "--strategies", "tie,uniform", "--n-s", "1,5",
+              "--tree-recheck", "on,off", "--trials", "1", "--time", "0.5", "--out", out.string()});
   ASSERT_EQ(r.status, 0) << r.err;
   std::set<std::string> labels;
   for (const auto& row : readCsv(out / "results.csv").rows) labels.insert(row[1]);
-  EXPECT_EQ(labels, (std::set<std::string>{"tie n_s=1 recheck=on", "tie n_s=1 recheck=off",
-                                           "tie n_s=5 recheck=on", "tie n_s=5 recheck=off",
-                                           "uniform"}));
+  EXPECT_EQ(labels,
+            (std::set<std::string>{"tie n_s=1 recheck=on", "tie n_s=1 recheck=off",
+                                   "tie n_s=5 recheck=on", "tie n_s=5 recheck=off", "uniform"}));
   const json record =
       json::parse(readFile(out / "trials" / "toy2d" / "tie_n_s=5_recheck=off" / "trial-1.json"));
   const auto has = [&](const char* key, const char* value) {
@@ -253,9 +260,10 @@ TEST(Study, ADifferentBudgetInTheSameFolderIsRefusedAndChangesNothing) {
   const Result r = runTie(args);
   EXPECT_EQ(r.status, 2);
   EXPECT_TRUE(r.out.empty());
-  EXPECT_EQ(r.err, "tie: error: " + (out / "study.json").string() +
-                       ": time_limit: this folder holds a study run with --time 1, not --time 2 (use "
-                       "another --out, or the same options)\n");
+  EXPECT_EQ(r.err,
+            "tie: error: " + (out / "study.json").string() +
+                ": time_limit: this folder holds a study run with --time 1, not --time 2 (use "
+                "another --out, or the same options)\n");
   EXPECT_EQ(readFile(out / "results.csv"), csv);
 }
 

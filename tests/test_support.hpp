@@ -20,7 +20,9 @@ inline std::string problemPath(const std::string& name) {
   return std::string(TIE_SOURCE_DIR) + "/problems/" + name + ".yaml";
 }
 
-inline Problem shippedProblem(const std::string& name) { return loadProblem(problemPath(name)); }
+inline Problem shippedProblem(const std::string& name) {
+  return loadProblem(problemPath(name));
+}
 
 // A control drawn from U: on a vertex of the box / the boundary of the ellipsoid when
 // `extreme`, uniform inside otherwise.
@@ -101,8 +103,8 @@ inline Problem randomProblem(std::uint64_t seed) {
       for (int j = 0; j < m; ++j) M(i, j) = rng.normal();
     Eigen::VectorXd center(m);
     for (int j = 0; j < m; ++j) center[j] = rng.normal() * 0.3;
-    p.system.controls =
-        ControlSet::makeEllipsoid(center, M * M.transpose() + 0.1 * Eigen::MatrixXd::Identity(m, m));
+    p.system.controls = ControlSet::makeEllipsoid(
+        center, M * M.transpose() + 0.1 * Eigen::MatrixXd::Identity(m, m));
   }
   p.state_bounds.lower = Eigen::VectorXd::Constant(n, -10.0);
   p.state_bounds.upper = Eigen::VectorXd::Constant(n, 10.0);

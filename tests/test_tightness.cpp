@@ -31,7 +31,9 @@ Eigen::VectorXd vec(std::initializer_list<double> values) {
   return v;
 }
 
-Eigen::Vector2d unit(double theta) { return {std::cos(theta), std::sin(theta)}; }
+Eigen::Vector2d unit(double theta) {
+  return {std::cos(theta), std::sin(theta)};
+}
 
 LinearSystem singleIntegratorBox() {
   LinearSystem s;
@@ -186,8 +188,7 @@ TEST(ExactReachSupport, ReversedSystemGivesBackwardCentre) {
 TEST(ExactReachSupport, BadInput) {
   EXPECT_THROW(ExactReachSupport(doubleIntegrator(), vec({1.0}), 1.0), tie::InputError);
   EXPECT_THROW(ExactReachSupport(doubleIntegrator(), vec({1.0, 0.0}), -1.0), tie::InputError);
-  EXPECT_THROW(ExactReachSupport(doubleIntegrator(), vec({1.0, 0.0}), 1.0, -0.1),
-               tie::InputError);
+  EXPECT_THROW(ExactReachSupport(doubleIntegrator(), vec({1.0, 0.0}), 1.0, -0.1), tie::InputError);
   EXPECT_THROW(ExactReachSupport(doubleIntegrator(), vec({1.0, 0.0}), 1.0, 0.0, 1),
                tie::InputError);
   const ExactReachSupport h(doubleIntegrator(), vec({1.0, 0.0}), 1.0);
@@ -260,8 +261,8 @@ TEST(Area2d, ExactAndIntersectionAgreeOnTheSameEllipse) {
 }
 
 TEST(Area2d, PointOutsideAMemberIsAnError) {
-  const tie::ReachSet set({tie::Ellipsoid::ball(vec({0.0, 0.0}), 1.0),
-                           tie::Ellipsoid::ball(vec({3.0, 0.0}), 1.0)});
+  const tie::ReachSet set(
+      {tie::Ellipsoid::ball(vec({0.0, 0.0}), 1.0), tie::Ellipsoid::ball(vec({3.0, 0.0}), 1.0)});
   EXPECT_THROW(tie::intersectionArea2d(set, Eigen::Vector2d(0.0, 0.0)), tie::EngineError);
 }
 
@@ -297,9 +298,9 @@ TEST(Soundness, StoredForwardSetsContainTheExactSet) {
     for (int k : {1, 2, 3, 5, 10, 17, 20, 33, 50, 64, 80, 101, 150, 200, 250, 300}) {
       if (k > lib.lastIndex()) continue;
       const ExactReachSupport exact(problem.system, problem.start, k * lib.delta());
-      expectContainsExact(lib.forward(k), exact,
-                          "directions " + std::to_string(directions) + ", k = " +
-                              std::to_string(k));
+      expectContainsExact(
+          lib.forward(k), exact,
+          "directions " + std::to_string(directions) + ", k = " + std::to_string(k));
     }
   }
 }

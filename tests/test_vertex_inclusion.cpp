@@ -26,8 +26,8 @@ std::vector<HeldOut> statesThatReachTheGoal(const Problem& p, double max_h, int 
     if (i % 2 == 0) z.normalize();
     const Eigen::VectorXd y = p.goal.center + p.goal.radius * z;
     const double h = rng.uniform(0.0, max_h);
-    const auto zs = test::simulateOnGrid(p.system, -1.0, y, h, 1, i % 4 < 2, rng,
-                                         i % 3 == 0 ? 0.3 : 2.0);
+    const auto zs =
+        test::simulateOnGrid(p.system, -1.0, y, h, 1, i % 4 < 2, rng, i % 3 == 0 ? 0.3 : 2.0);
     out.push_back({zs[1], h});
   }
   return out;
@@ -71,8 +71,8 @@ TEST_P(ShippedInclusion, RejectsStatesThatProvablyCannot) {
     const Eigen::VectorXd x = sampleBox(rng, p.state_bounds.lower, p.state_bounds.upper);
     const double t = rng.uniform(0.0, 5.0), T = t + rng.uniform(0.0, 3.0);
     const double s = T - t + lib.delta();
-    const double beta = (p.system.A * x + p.system.B * mid + p.system.c).norm() +
-                        p.system.maxInputSpeed();
+    const double beta =
+        (p.system.A * x + p.system.B * mid + p.system.c).norm() + p.system.maxInputSpeed();
     const double reach = normA > 0 ? beta * std::expm1(normA * s) / normA : beta * s;
     if ((x - p.goal.center).norm() - lib.inflatedGoal().radius <= reach) continue;
     ++cannot;

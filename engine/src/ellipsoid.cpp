@@ -30,8 +30,7 @@ Ellipsoid::Ellipsoid(Eigen::VectorXd center, const Eigen::MatrixXd& shape, const
   log_det_ = 2.0 * chol_.diagonal().array().log().sum();
   // An upper bound of sqrt(lambda_max(Q)) that needs no eigen-solver: the smaller of the trace
   // and the Gershgorin (max absolute row sum) bounds.
-  bounding_radius_ =
-      std::sqrt(std::min(sym.trace(), sym.cwiseAbs().rowwise().sum().maxCoeff()));
+  bounding_radius_ = std::sqrt(std::min(sym.trace(), sym.cwiseAbs().rowwise().sum().maxCoeff()));
   if (!inv_chol_.allFinite() || !std::isfinite(log_det_)) {
     throw EngineError(what + ": shape is too ill-conditioned to invert");
   }

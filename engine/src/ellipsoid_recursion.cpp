@@ -14,7 +14,8 @@ FactoredShape factor(const Eigen::Matrix<double, N, N>& Q) {
   if (llt.info() != Eigen::Success) return out;
   const Mat L = llt.matrixL();
   if ((L.diagonal().array() <= 0.0).any()) return out;
-  const Mat Linv = L.template triangularView<Eigen::Lower>().solve(Mat::Identity(Q.rows(), Q.cols()));
+  const Mat Linv =
+      L.template triangularView<Eigen::Lower>().solve(Mat::Identity(Q.rows(), Q.cols()));
   out.log_det = 2.0 * L.diagonal().array().log().sum();
   // >= sqrt(lambda_max): the smaller of the trace and Gershgorin bounds.
   out.bounding_radius = std::sqrt(std::min(Q.trace(), Q.cwiseAbs().rowwise().sum().maxCoeff()));
@@ -28,7 +29,7 @@ FactoredShape factor(const Eigen::Matrix<double, N, N>& Q) {
 // products, where fixed sizes let Eigen unroll and vectorise); Eigen::Dynamic otherwise.
 template <int N>
 std::vector<FactoredShape> run(const RecursionSystem& sys, const Eigen::VectorXd* direction,
-                                 double weight_floor) {
+                               double weight_floor) {
   using Mat = Eigen::Matrix<double, N, N>;
   using Vec = Eigen::Matrix<double, N, 1>;
   const Eigen::Index n = sys.Phi.rows();
@@ -96,17 +97,25 @@ std::vector<FactoredShape> run(const RecursionSystem& sys, const Eigen::VectorXd
 
 }  // namespace
 
-FactoredShape factorShape(const Eigen::MatrixXd& Q) { return factor<Eigen::Dynamic>(Q); }
+FactoredShape factorShape(const Eigen::MatrixXd& Q) {
+  return factor<Eigen::Dynamic>(Q);
+}
 
 std::vector<FactoredShape> runRecursion(const RecursionSystem& system,
-                                          const Eigen::VectorXd* direction, double weight_floor) {
+                                        const Eigen::VectorXd* direction, double weight_floor) {
   switch (system.Phi.rows()) {
-    case 2: return run<2>(system, direction, weight_floor);
-    case 3: return run<3>(system, direction, weight_floor);
-    case 4: return run<4>(system, direction, weight_floor);
-    case 6: return run<6>(system, direction, weight_floor);
-    case 8: return run<8>(system, direction, weight_floor);
-    default: return run<Eigen::Dynamic>(system, direction, weight_floor);
+    case 2:
+      return run<2>(system, direction, weight_floor);
+    case 3:
+      return run<3>(system, direction, weight_floor);
+    case 4:
+      return run<4>(system, direction, weight_floor);
+    case 6:
+      return run<6>(system, direction, weight_floor);
+    case 8:
+      return run<8>(system, direction, weight_floor);
+    default:
+      return run<Eigen::Dynamic>(system, direction, weight_floor);
   }
 }
 

@@ -13,12 +13,12 @@
 namespace tie::detail {
 
 struct RecursionSystem {
-  Eigen::MatrixXd Phi;                 // e^{A dt} for one substep
-  std::vector<Eigen::MatrixXd> pieces; // G_j, one per non-zero input piece (PSD)
-  double rho = 0.0;                    // radius of the remainder ball per substep
-  Eigen::MatrixXd Q0;                  // shape at grid point 0
-  int substeps = 1;                    // substeps per grid interval
-  int last_index = 0;                  // grid points 0 .. last_index
+  Eigen::MatrixXd Phi;                  // e^{A dt} for one substep
+  std::vector<Eigen::MatrixXd> pieces;  // G_j, one per non-zero input piece (PSD)
+  double rho = 0.0;                     // radius of the remainder ball per substep
+  Eigen::MatrixXd Q0;                   // shape at grid point 0
+  int substeps = 1;                     // substeps per grid interval
+  int last_index = 0;                   // grid points 0 .. last_index
 };
 
 // The factorised shape at one grid point (see Ellipsoid): Q = L L^T.
@@ -33,7 +33,7 @@ struct FactoredShape {
 // otherwise direction-tight weights along l(t) = e^{-A^T t} l0 (floored at weight_floor times the
 // trace weight, never dropped).
 std::vector<FactoredShape> runRecursion(const RecursionSystem& system,
-                                          const Eigen::VectorXd* direction, double weight_floor);
+                                        const Eigen::VectorXd* direction, double weight_floor);
 
 // The factorisation alone (used for the sphere method's shapes).
 FactoredShape factorShape(const Eigen::MatrixXd& Q);

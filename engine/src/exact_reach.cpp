@@ -18,7 +18,9 @@ namespace {
 // rounding of N successive products never accumulates beyond a few dozen steps.
 constexpr int kAnchorEvery = 64;
 
-bool allFinite(const Eigen::MatrixXd& m) { return m.allFinite(); }
+bool allFinite(const Eigen::MatrixXd& m) {
+  return m.allFinite();
+}
 
 std::string number(double value) {
   std::ostringstream out;
@@ -203,7 +205,8 @@ double ExactReachSupport::support(const Eigen::VectorXd& l) const {
   const double h = t_ / intervals_;
   if (euclidean_) {
     Eigen::RowVectorXd squares = Eigen::RowVectorXd::Zero(intervals_ + 1);
-    for (const auto& block : generators_) squares += (l.transpose() * block).array().square().matrix();
+    for (const auto& block : generators_)
+      squares += (l.transpose() * block).array().square().matrix();
     value += integrateSimpson(squares.array().sqrt().matrix(), h);
   } else {
     for (const auto& block : generators_) {
@@ -286,8 +289,7 @@ double intersectionArea2d(const ReachSet& set, const Eigen::Vector2d& interior_p
     m.slack = 1.0 - m.w.squaredNorm();
     if (!(m.slack > 0.0)) {
       throw EngineError("intersection area: the point (" + number(interior_point.x()) + ", " +
-                        number(interior_point.y()) + ") is not inside member " +
-                        std::to_string(k));
+                        number(interior_point.y()) + ") is not inside member " + std::to_string(k));
     }
     members.push_back(m);
   }

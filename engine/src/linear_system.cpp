@@ -30,7 +30,9 @@ Eigen::VectorXd ControlSet::middle() const {
   return kind == Kind::box ? Eigen::VectorXd(0.5 * (lower + upper)) : center;
 }
 
-Eigen::VectorXd ControlSet::halfWidths() const { return 0.5 * (upper - lower); }
+Eigen::VectorXd ControlSet::halfWidths() const {
+  return 0.5 * (upper - lower);
+}
 
 double ControlSet::radius() const {
   if (kind == Kind::box) return halfWidths().norm();
@@ -48,9 +50,8 @@ bool ControlSet::contains(const Eigen::VectorXd& u, double slack) const {
 double LinearSystem::maxInputSpeed() const {
   if (controls.kind == ControlSet::Kind::ellipsoid) {
     const Eigen::MatrixXd G = B * controls.shape * B.transpose();
-    return std::sqrt(std::max(0.0, Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd>(G)
-                                       .eigenvalues()
-                                       .maxCoeff()));
+    return std::sqrt(
+        std::max(0.0, Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd>(G).eigenvalues().maxCoeff()));
   }
   const Eigen::VectorXd a = controls.halfWidths();
   const int m = static_cast<int>(a.size());

@@ -893,7 +893,8 @@ Problem loadProblem(const std::string& path) {
   if (file == nullptr) r.failAt(0, "", std::string("cannot open: ") + std::strerror(errno));
   const FileText in = readAll(file, kMaxFileBytes);
   std::fclose(file);
-  if (in.read_errno != 0) r.failAt(0, "", std::string("cannot read: ") + std::strerror(in.read_errno));
+  if (in.read_errno != 0)
+    r.failAt(0, "", std::string("cannot read: ") + std::strerror(in.read_errno));
   if (in.too_large) {
     r.failAt(0, "",
              "is larger than " + std::to_string(kMaxFileBytes >> 20) + " MiB; not a problem file");

@@ -34,7 +34,9 @@ ReachOptions ReachOptions::fromProblem(const Problem& problem) {
 namespace {
 
 // (e^{a t} - 1) / a, and t when a = 0: the Gronwall growth factor.
-double growth(double a, double t) { return a > 0.0 ? std::expm1(a * t) / a : t; }
+double growth(double a, double t) {
+  return a > 0.0 ? std::expm1(a * t) / a : t;
+}
 
 // (e^{a t} - 1) / a - t, computed without cancellation for small a t.
 double growthMinusLinear(double a, double t) {
@@ -42,8 +44,7 @@ double growthMinusLinear(double a, double t) {
   if (x == 0.0) return 0.0;
   if (x < 1e-3) {
     // x^2/2 + x^3/6 + x^4/24 + x^5/120, truncation error < x^6/700 (relative ~1e-19).
-    return t * (x / 2.0 + x * x / 6.0 + x * x * x / 24.0 + x * x * x * x / 120.0) *
-           (1.0 + 1e-12);
+    return t * (x / 2.0 + x * x / 6.0 + x * x * x / 24.0 + x * x * x * x / 120.0) * (1.0 + 1e-12);
   }
   return (std::expm1(x) - x) / a;
 }
@@ -184,7 +185,8 @@ ReachLibrary ReachLibrary::build(const LinearSystem& sys, const Eigen::VectorXd&
       bwd_shapes[0].push_back(detail::factorShape(rb * rb * I));
     }
   } else {
-    const auto rec_f = recursionSystem(sys, fwd, opt.start_radius * opt.start_radius * I, opt, last);
+    const auto rec_f =
+        recursionSystem(sys, fwd, opt.start_radius * opt.start_radius * I, opt, last);
     const auto rec_b = recursionSystem(sys, bwd, r0 * r0 * I, opt, last);
     const auto dirs = initialDirections(n, opt.directions);
     const int families = 1 + opt.directions;

@@ -8,7 +8,9 @@ ReachSet::ReachSet(std::vector<Ellipsoid> members) : members_(std::move(members)
   }
 }
 
-bool ReachSet::contains(const Eigen::VectorXd& x) const { return containsExcept(x, -1); }
+bool ReachSet::contains(const Eigen::VectorXd& x) const {
+  return containsExcept(x, -1);
+}
 
 bool ReachSet::containsExcept(const Eigen::VectorXd& x, int skip) const {
   for (int i = 0; i < static_cast<int>(members_.size()); ++i) {

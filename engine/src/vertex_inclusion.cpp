@@ -36,8 +36,8 @@ bool VertexInclusion::include(const Eigen::VectorXd& v, double t, double T) cons
 }
 
 bool VertexInclusion::inTimeInformedSet(const Eigen::VectorXd& x, double T) const {
-  const int last = std::min(library_->lastIndex(),
-                            static_cast<int>(std::floor(T / library_->delta())));
+  const int last =
+      std::min(library_->lastIndex(), static_cast<int>(std::floor(T / library_->delta())));
   for (int k = 0; k <= last; ++k) {
     if (library_->forward(k).contains(x) && include(x, k * library_->delta(), T)) return true;
   }

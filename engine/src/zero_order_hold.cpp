@@ -4,7 +4,9 @@
 
 namespace tie {
 
-Eigen::MatrixXd matrixExponential(const Eigen::MatrixXd& M) { return M.exp(); }
+Eigen::MatrixXd matrixExponential(const Eigen::MatrixXd& M) {
+  return M.exp();
+}
 
 double spectralNorm(const Eigen::MatrixXd& M) {
   if (M.size() == 0) return 0.0;

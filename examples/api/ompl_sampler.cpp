@@ -11,12 +11,12 @@
 #include <cstdio>
 #include <memory>
 
+#include "example_support.hpp"
 #include "tie/engine/problem.hpp"
 #include "tie/engine/reach_library.hpp"
 #include "tie/ompl/ompl_problem.hpp"
 #include "tie/ompl/time_informed_state_sampler.hpp"
 #include "tie/planners/exploration_strategy.hpp"
-#include "example_support.hpp"
 
 int main() {
   ::ompl::msg::setLogLevel(::ompl::msg::LOG_WARN);
@@ -32,7 +32,8 @@ int main() {
   auto counters = std::make_shared<tie::ompl::SamplerCounters>();
   double best = tie::kNoSolution;  // the sampler reads the current best cost through this
   setup->getStateSpace()->setStateSamplerAllocator(tie::ompl::timeInformedSamplerAllocator(
-      library, problem.state_bounds, problem.tie.n_s, [&best] { return best; }, /*seed=*/1, counters));
+      library, problem.state_bounds, problem.tie.n_s, [&best] { return best; }, /*seed=*/1,
+      counters));
   setup->setPlanner(tie::ompl::makeOmplSst(setup, problem));
   // OMPL 1.5.2's SST reports no intermediate solutions, so plan in slices and pass the best cost
   // on between them (SST continues its tree on every solve()).
@@ -41,7 +42,8 @@ int main() {
     if (setup->haveExactSolutionPath()) best = setup->getSolutionPath().length();  // duration
   }
   std::printf("best %.2f s; %llu informed samples, %.1f%% fallbacks\n", best,
-              static_cast<unsigned long long>(counters->calls.load()), 100.0 * counters->fallbackRatio());
+              static_cast<unsigned long long>(counters->calls.load()),
+              100.0 * counters->fallbackRatio());
   // doc:end sampler
 
   // What the section claims: a solution, informed samples after it, fallbacks no more than calls,

@@ -1,8 +1,8 @@
 #pragma once
 // Entry points between the Eigen translation units (construction, exact engine fallbacks) and the
 // Eigen-free hot-loop translation units (simd_*.cpp, possibly compiled for AVX-512).
-#include <cstddef>
 #include <atomic>
+#include <cstddef>
 #include <cstdint>
 
 #include "tie/kernels/batched_sampler.hpp"

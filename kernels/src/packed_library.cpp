@@ -84,7 +84,8 @@ void pack(const ReachLibrary& lib, bool forward, int P, double window, PackedSet
     for (int i = 0; i < n; ++i) {
       double h = std::numeric_limits<double>::infinity();
       for (int m = 0; m < M; ++m) h = std::min(h, set.members()[m].chol().row(i).norm());
-      out.halfwidth_soa[std::size_t(i) * Kp + k] = h * std::sqrt(thr + window) * (1.0 + kBallSafety);
+      out.halfwidth_soa[std::size_t(i) * Kp + k] =
+          h * std::sqrt(thr + window) * (1.0 + kBallSafety);
     }
     // Outside the bounding ball of the tightest member (inflated by the exactness window) means
     // d2 > 1 + slack for that member in the engine too; inside the ball of radius 1/||L^-1||_F of
@@ -123,6 +124,8 @@ PackedLibrary::PackedLibrary(const ReachLibrary& library)
   pack(library, false, P_, window_, backward_, kappa);
 }
 
-int PackedLibrary::nearestIndex(double t) const { return library_->nearestIndex(t); }
+int PackedLibrary::nearestIndex(double t) const {
+  return library_->nearestIndex(t);
+}
 
 }  // namespace tie::kernels

@@ -45,7 +45,8 @@ inline double hsum(typename Vec<L>::d v) {
   if constexpr (L == 1) {
     return v[0];
   } else if constexpr (L == 8) {
-    const Vec<4>::d q = __builtin_shufflevector(v, v, 0, 1, 2, 3) + __builtin_shufflevector(v, v, 4, 5, 6, 7);
+    const Vec<4>::d q =
+        __builtin_shufflevector(v, v, 0, 1, 2, 3) + __builtin_shufflevector(v, v, 4, 5, 6, 7);
     return hsum<4>(q);
 #if TIE_KERNELS_SIMD && defined(__AVX2__)
   } else if constexpr (L == 4) {
@@ -79,8 +80,7 @@ inline unsigned bits(typename Vec<L>::i m) {
   return r;
 }
 template <int L>
-inline typename Vec<L>::d select(typename Vec<L>::i m, typename Vec<L>::d a,
-                                 typename Vec<L>::d b) {
+inline typename Vec<L>::d select(typename Vec<L>::i m, typename Vec<L>::d a, typename Vec<L>::d b) {
   return m ? a : b;
 }
 

@@ -10,7 +10,7 @@ namespace tie::kernels::detail {
 
 template <int N>
 struct Dims {
-  static constexpr int P = N > 0 ? paddedRows(N) : 8;  // rows (dynamic: per chunk of 8)
+  static constexpr int P = N > 0 ? paddedRows(N) : 8;   // rows (dynamic: per chunk of 8)
   static constexpr int RW = P < simd::W ? P : simd::W;  // lanes of one row vector
   static constexpr int C = P / RW;                      // row vectors per column
 };

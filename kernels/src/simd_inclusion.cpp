@@ -80,14 +80,21 @@ void inclusionImpl(const PackedLibrary& lib, const double* states, const double*
 void inclusionRange(const PackedLibrary& lib, const double* states, const double* t, double T,
                     std::size_t begin, std::size_t end, std::uint8_t* keep) {
   switch (lib.dimension()) {
-    case 2: return inclusionImpl<2>(lib, states, t, T, begin, end, keep);
-    case 4: return inclusionImpl<4>(lib, states, t, T, begin, end, keep);
-    case 6: return inclusionImpl<6>(lib, states, t, T, begin, end, keep);
-    case 8: return inclusionImpl<8>(lib, states, t, T, begin, end, keep);
-    default: return inclusionImpl<0>(lib, states, t, T, begin, end, keep);
+    case 2:
+      return inclusionImpl<2>(lib, states, t, T, begin, end, keep);
+    case 4:
+      return inclusionImpl<4>(lib, states, t, T, begin, end, keep);
+    case 6:
+      return inclusionImpl<6>(lib, states, t, T, begin, end, keep);
+    case 8:
+      return inclusionImpl<8>(lib, states, t, T, begin, end, keep);
+    default:
+      return inclusionImpl<0>(lib, states, t, T, begin, end, keep);
   }
 }
 
-int simdWidth() { return W; }
+int simdWidth() {
+  return W;
+}
 
 }  // namespace tie::kernels::detail

@@ -96,11 +96,16 @@ void membershipRange(const PackedLibrary& lib, const SoaPoints& points, std::siz
                      std::size_t end, const EllipsoidRef* ids, std::size_t nids, std::uint8_t* out,
                      std::size_t out_ld) {
   switch (lib.dimension()) {
-    case 2: return membershipImpl<2>(lib, points, begin, end, ids, nids, out, out_ld);
-    case 4: return membershipImpl<4>(lib, points, begin, end, ids, nids, out, out_ld);
-    case 6: return membershipImpl<6>(lib, points, begin, end, ids, nids, out, out_ld);
-    case 8: return membershipImpl<8>(lib, points, begin, end, ids, nids, out, out_ld);
-    default: return membershipImpl<0>(lib, points, begin, end, ids, nids, out, out_ld);
+    case 2:
+      return membershipImpl<2>(lib, points, begin, end, ids, nids, out, out_ld);
+    case 4:
+      return membershipImpl<4>(lib, points, begin, end, ids, nids, out, out_ld);
+    case 6:
+      return membershipImpl<6>(lib, points, begin, end, ids, nids, out, out_ld);
+    case 8:
+      return membershipImpl<8>(lib, points, begin, end, ids, nids, out, out_ld);
+    default:
+      return membershipImpl<0>(lib, points, begin, end, ids, nids, out, out_ld);
   }
 }
 

@@ -35,6 +35,8 @@ double peakFma(std::int64_t iterations, double* sink) {
   return double(iterations) * kChains * W * 2.0;
 }
 
-int simdWidth() { return detail::simdWidth(); }
+int simdWidth() {
+  return detail::simdWidth();
+}
 
 }  // namespace tie::kernels

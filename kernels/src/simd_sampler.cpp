@@ -604,7 +604,7 @@ std::size_t groupRunLanes(const Sampler& s, double T, std::uint64_t seed, std::u
   thread_local LG lg;  // 60-90 KB: kept off the stack, reused by every group of the thread
   const PackedLibrary& lib = s.lib;
   const int m = static_cast<int>(end - begin);
-  const int nb = (m + W - 1) / W;  // lane blocks in use
+  const int nb = (m + W - 1) / W;                       // lane blocks in use
   constexpr std::uint64_t kLaneMask = (1ull << W) - 1;  // the lanes of one vector
   std::uint64_t active = 0;
   std::size_t fallbacks = 0;

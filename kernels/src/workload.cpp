@@ -22,8 +22,8 @@ VertexWorkload makeVertexWorkload(const ReachLibrary& lib, const Box& bounds, do
     const double t = rng.uniform(0.0, T);
     const double kind = rng.uniform();
     Eigen::VectorXd x;
-    const int last_tested = std::min(lib.lastIndex(),
-                                     static_cast<int>(std::ceil((T - t) / lib.delta())));
+    const int last_tested =
+        std::min(lib.lastIndex(), static_cast<int>(std::ceil((T - t) / lib.delta())));
     const int kb = static_cast<int>(rng.uniform() * (last_tested + 1)) % (last_tested + 1);
     if (kind < 0.40) {
       x = sampleEllipsoid(rng, lib.forward(lib.nearestIndex(t)).smallest());

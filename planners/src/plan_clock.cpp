@@ -12,7 +12,8 @@ double processCpuSeconds() {
   return double(ts.tv_sec) + 1e-9 * double(ts.tv_nsec);
 }
 
-PlanClock::PlanClock(ClockKind kind) : kind_(kind), wall_start_(Wall::now()), wall_sync_(wall_start_) {
+PlanClock::PlanClock(ClockKind kind)
+    : kind_(kind), wall_start_(Wall::now()), wall_sync_(wall_start_) {
   if (kind_ == ClockKind::process_cpu) cpu_start_ = cpu_sync_ = processCpuSeconds();
 }
 

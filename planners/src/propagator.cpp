@@ -13,7 +13,8 @@ LinearPropagator::LinearPropagator(const LinearSystem& system, double step)
 
 void LinearPropagator::sampleControl(RandomStream& rng, Eigen::Ref<Eigen::VectorXd> u) const {
   if (controls_.kind == ControlSet::Kind::box) {
-    for (Eigen::Index i = 0; i < u.size(); ++i) u[i] = rng.uniform(controls_.lower[i], controls_.upper[i]);
+    for (Eigen::Index i = 0; i < u.size(); ++i)
+      u[i] = rng.uniform(controls_.lower[i], controls_.upper[i]);
   } else {
     sampleUnitBall(rng, u);
     u = controls_.center + control_chol_ * u;

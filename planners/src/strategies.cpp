@@ -36,7 +36,8 @@ void TimeInformedExploration::sampleBatch(double best_cost, std::uint64_t seed,
   }
   const auto count = static_cast<std::size_t>(samples.cols());
   if (count < kAhead) {
-    // ahead_T_ starts at kNoSolution, which never reaches this branch: no hit before the first draw.
+    // ahead_T_ starts at kNoSolution, which never reaches this branch: no hit before the first
+    // draw.
     const bool hit = best_cost == ahead_T_ && seed == ahead_seed_ && first_index >= ahead_first_ &&
                      first_index - ahead_first_ + count <= kAhead;
     if (!hit) {

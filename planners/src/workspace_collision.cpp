@@ -28,7 +28,8 @@ struct WorkspaceCollision::Impl {
   mutable tbb::enumerable_thread_specific<std::unique_ptr<fcl::CollisionObjectd>> robots;
 };
 
-WorkspaceCollision::WorkspaceCollision(const Workspace& workspace) : impl_(std::make_unique<Impl>()) {
+WorkspaceCollision::WorkspaceCollision(const Workspace& workspace)
+    : impl_(std::make_unique<Impl>()) {
   impl_->workspace = workspace;
   std::vector<fcl::CollisionObjectd*> raw;
   for (const auto& b : workspace.boxes) {

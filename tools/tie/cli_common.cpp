@@ -5,8 +5,8 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
-#include <sstream>
 #include <iostream>
+#include <sstream>
 
 #include "tie/engine/input_error.hpp"
 #include "tie/engine/problem_file.hpp"
@@ -21,7 +21,8 @@ std::string readTextFile(const std::string& path) {
   return o.str();
 }
 
-std::string dataDir(const char* env, const char* installed, const char* probe, const char* build_tree) {
+std::string dataDir(const char* env, const char* installed, const char* probe,
+                    const char* build_tree) {
   if (const char* value = std::getenv(env)) return value;
   if (installed) {
     std::error_code ec;
@@ -34,7 +35,9 @@ std::string dataDir(const char* env, const char* installed, const char* probe, c
   return build_tree;
 }
 
-Problem loadProblemArgument(const std::string& path) { return loadProblem(path); }
+Problem loadProblemArgument(const std::string& path) {
+  return loadProblem(path);
+}
 
 double parseCost(const std::string& text) {
   double value = 0.0;

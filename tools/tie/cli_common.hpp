@@ -28,7 +28,8 @@ Problem loadProblemArgument(const std::string& path);
 // The whole file (InputError naming the path if it cannot be read).
 std::string readTextFile(const std::string& path);
 
-std::string dataDir(const char* env, const char* installed, const char* probe, const char* build_tree);
+std::string dataDir(const char* env, const char* installed, const char* probe,
+                    const char* build_tree);
 
 // --cost: a finite number > 0 (InputError otherwise).
 double parseCost(const std::string& text);

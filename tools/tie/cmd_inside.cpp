@@ -21,8 +21,8 @@
 
 #include "cli_common.hpp"
 #include "tie/engine/input_error.hpp"
-#include "tie/engine/text_file.hpp"
 #include "tie/engine/reach_library.hpp"
+#include "tie/engine/text_file.hpp"
 #include "tie/engine/vertex_inclusion.hpp"
 
 namespace tie::cli {

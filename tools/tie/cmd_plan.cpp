@@ -25,8 +25,9 @@ struct PlanArgs {
 };
 
 nlohmann::ordered_json resultJson(const Problem& p, const PlanArgs& a, const PlanResult& r) {
-  nlohmann::ordered_json controls = nlohmann::ordered_json::array(), states = nlohmann::ordered_json::array(),
-                 progress = nlohmann::ordered_json::array();
+  nlohmann::ordered_json controls = nlohmann::ordered_json::array(),
+                         states = nlohmann::ordered_json::array(),
+                         progress = nlohmann::ordered_json::array();
   for (const auto& c : r.controls) controls.push_back({{"u", toJson(c.u)}, {"steps", c.steps}});
   for (const auto& x : r.states) states.push_back(toJson(x));
   for (const auto& [s, c] : r.progress) progress.push_back({s, c});
@@ -76,21 +77,23 @@ std::string toolsDir() {
   return dataDir("TIE_TOOLS_DIR", TIE_INSTALLED_TOOLS_DIR, "plot_plan.py", TIE_TOOLS_DIR);
 }
 
-nlohmann::ordered_json plotDocument(const Problem& p, const nlohmann::ordered_json& plan, const BatchSST& sst) {
+nlohmann::ordered_json plotDocument(const Problem& p, const nlohmann::ordered_json& plan,
+                                    const BatchSST& sst) {
   nlohmann::ordered_json doc = plan;
   doc["tree"] = treeJson(p, sst);
   nlohmann::ordered_json boxes = nlohmann::ordered_json::array();
   for (const auto& b : p.obstacles.state_boxes) boxes.push_back({toJson(b.lower), toJson(b.upper)});
-  doc["problem_geometry"] = {{"state_bounds", {toJson(p.state_bounds.lower), toJson(p.state_bounds.upper)}},
-                             {"state_boxes", boxes},
-                             {"start", toJson(p.start)},
-                             {"goal", {{"center", toJson(p.goal.center)}, {"radius", p.goal.radius}}}};
+  doc["problem_geometry"] = {
+      {"state_bounds", {toJson(p.state_bounds.lower), toJson(p.state_bounds.upper)}},
+      {"state_boxes", boxes},
+      {"start", toJson(p.start)},
+      {"goal", {{"center", toJson(p.goal.center)}, {"radius", p.goal.radius}}}};
   return doc;
 }
 
 void writePlot(const nlohmann::ordered_json& doc, const std::string& out) {
-  const auto tmp = std::filesystem::temp_directory_path() /
-                   ("tie-plot-" + std::to_string(::getpid()) + ".json");
+  const auto tmp =
+      std::filesystem::temp_directory_path() / ("tie-plot-" + std::to_string(::getpid()) + ".json");
   writeFileAtomically(tmp, doc.dump());
   const std::string cmd = "/usr/bin/python3 '" + toolsDir() + "/plot_plan.py' '" + tmp.string() +
                           "' --out '" + out + "'";
@@ -103,7 +106,8 @@ void writePlot(const nlohmann::ordered_json& doc, const std::string& out) {
 
 void addPlanCommand(CLI::App& app) {
   auto args = std::make_shared<PlanArgs>();
-  CLI::App* cmd = app.add_subcommand("plan", "Plan with batch-aware SST and print the path as JSON");
+  CLI::App* cmd =
+      app.add_subcommand("plan", "Plan with batch-aware SST and print the path as JSON");
   cmd->add_option("problem", args->problem, "Problem file (YAML)")->required();
   cmd->add_option("--strategy", args->strategy, "Exploration strategy")
       ->required()
@@ -114,7 +118,8 @@ void addPlanCommand(CLI::App& app) {
                     ->check(CLI::PositiveNumber);
   time->excludes(iters);
   cmd->add_option("--seed", args->seed, "Random seed (default 1)");
-  cmd->add_option("--threads", args->threads, "Worker threads (default 1)")->check(CLI::Range(1, 256));
+  cmd->add_option("--threads", args->threads, "Worker threads (default 1)")
+      ->check(CLI::Range(1, 256));
   cmd->add_option("--batch", args->batch, "Samples per round (default 1 = classic SST)")
       ->check(CLI::Range(1, 1 << 16));
   cmd->add_option("--directions", args->directions,
@@ -155,10 +160,11 @@ void addPlanCommand(CLI::App& app) {
     sst.onRound([&](std::uint64_t it, double s, double best) {
       if (s < next_report) return;
       next_report = s + 1.0;
-      std::fprintf(stderr, "%splan: %.0f s%s, %llu iterations, best %s%s", tty ? "\r" : "", s,
-                   settings.time_limit ? (" of " + std::to_string(int(*settings.time_limit))).c_str() : "",
-                   static_cast<unsigned long long>(it),
-                   std::isfinite(best) ? std::to_string(best).c_str() : "none", tty ? "" : "\n");
+      std::fprintf(
+          stderr, "%splan: %.0f s%s, %llu iterations, best %s%s", tty ? "\r" : "", s,
+          settings.time_limit ? (" of " + std::to_string(int(*settings.time_limit))).c_str() : "",
+          static_cast<unsigned long long>(it),
+          std::isfinite(best) ? std::to_string(best).c_str() : "none", tty ? "" : "\n");
     });
     const PlanResult result = sst.solve();
     if (tty && next_report > 1.0) std::fputc('\n', stderr);

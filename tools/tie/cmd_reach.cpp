@@ -77,7 +77,8 @@ void runReach(const ReachArgs& args, bool method_given, bool directions_given,
   if (substeps_given) options.substeps = substeps;
   const ReachLibrary library = ReachLibrary::build(problem, options);
 
-  nlohmann::ordered_json forward = nlohmann::ordered_json::array(), backward = nlohmann::ordered_json::array();
+  nlohmann::ordered_json forward = nlohmann::ordered_json::array(),
+                         backward = nlohmann::ordered_json::array();
   for (int k = 0; k <= library.lastIndex(); ++k) {
     const double t = gridTime(k, library.delta());
     forward.push_back({{"t", t}, {"ellipsoids", setJson(library.forward(k))}});

@@ -103,8 +103,8 @@ std::string describe(const TrialSpec& s) {
 
 // The child: one trial, its record, exit. It dies with the parent (kill -9 of the study kills
 // its trials too), and never returns into the parent's code.
-[[noreturn]] void runChild(const StudyStore& store, const TrialSpec& spec, const TrialSettings& settings,
-                           pid_t parent) {
+[[noreturn]] void runChild(const StudyStore& store, const TrialSpec& spec,
+                           const TrialSettings& settings, pid_t parent) {
   ::prctl(PR_SET_PDEATHSIG, SIGKILL);
   if (::getppid() != parent) ::_exit(3);
   try {
@@ -177,9 +177,11 @@ void run(const StudyArgs& a, const CLI::App& cmd) {
     const double elapsed = std::chrono::duration<double>(now - start).count();
     const double per_trial = done ? finished_wall / done : time + 0.5;
     const double left = double(pending.size() - next + running.size()) * per_trial / a.jobs;
-    std::fprintf(stderr, "%sstudy: %d/%d trials done (%d from before), %zu running, %d failed, %s elapsed, ETA %s%s",
-                 tty ? "\r\033[K" : "", done + skipped, total, skipped, running.size(), failed,
-                 duration(elapsed).c_str(), duration(left).c_str(), tty ? "" : "\n");
+    std::fprintf(
+        stderr,
+        "%sstudy: %d/%d trials done (%d from before), %zu running, %d failed, %s elapsed, ETA %s%s",
+        tty ? "\r\033[K" : "", done + skipped, total, skipped, running.size(), failed,
+        duration(elapsed).c_str(), duration(left).c_str(), tty ? "" : "\n");
     std::fflush(stderr);
   };
   std::map<pid_t, Wall::time_point> started;
@@ -247,14 +249,17 @@ void addStudyCommand(CLI::App& app) {
       ->delimiter(',')
       ->check(CLI::IsMember(names))
       ->capture_default_str();
-  cmd->add_option("--trials", a->trials, "Trials per planner and problem (default 10; 2 with --quick)")
+  cmd->add_option("--trials", a->trials,
+                  "Trials per planner and problem (default 10; 2 with --quick)")
       ->check(CLI::Range(1, 100000));
-  cmd->add_option("--time", a->time, "Planning budget per trial in seconds (default 20; 1 with --quick)")
+  cmd->add_option("--time", a->time,
+                  "Planning budget per trial in seconds (default 20; 1 with --quick)")
       ->check(CLI::PositiveNumber);
   cmd->add_option("--jobs", a->jobs, "Trials run at once (each single-threaded unless --threads)")
       ->check(CLI::Range(1, 256))
       ->capture_default_str();
-  cmd->add_option("--seed", a->seed, "Seed of trial 1 (trial k uses seed + k - 1)")->capture_default_str();
+  cmd->add_option("--seed", a->seed, "Seed of trial 1 (trial k uses seed + k - 1)")
+      ->capture_default_str();
   cmd->add_option("--clock", a->clock,
                   "Budget clock: cpu = the trial's CPU time (robust on a shared machine), wall")
       ->check(CLI::IsMember({"cpu", "wall"}))
@@ -265,7 +270,8 @@ void addStudyCommand(CLI::App& app) {
   cmd->add_option("--n-s", a->axes.n_s, "Vary Alg. 1 attempts n_s (tie, ompl-sst+tie-sampler)")
       ->delimiter(',')
       ->check(CLI::Range(1, 100000));
-  cmd->add_option("--directions", a->axes.directions, "Vary the direction-tight ellipsoids per grid point")
+  cmd->add_option("--directions", a->axes.directions,
+                  "Vary the direction-tight ellipsoids per grid point")
       ->delimiter(',')
       ->check(CLI::Range(0, 1000));
   cmd->add_option("--batch", a->axes.batch, "Vary the samples per round (our SST)")

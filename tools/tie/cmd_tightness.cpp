@@ -40,10 +40,11 @@ std::string formatNumber(double value, const char* format) {
 }
 
 // Grid times are k * delta; print them without the rounding noise of the product.
-double cleanTime(double t) { return std::round(t * 1e9) / 1e9; }
+double cleanTime(double t) {
+  return std::round(t * 1e9) / 1e9;
+}
 
-std::vector<RowSpec> rowSpecs(const TightnessArgs& args, bool method_given,
-                              bool directions_given) {
+std::vector<RowSpec> rowSpecs(const TightnessArgs& args, bool method_given, bool directions_given) {
   for (int k : args.directions) {
     if (k < 0) throw InputError("--directions: must be >= 0, got " + std::to_string(k));
   }
@@ -53,8 +54,7 @@ std::vector<RowSpec> rowSpecs(const TightnessArgs& args, bool method_given,
     for (int k : {0, 4, kDefaultDirections, 16}) rows.push_back({ReachMethod::ellipsoid, k});
     return rows;
   }
-  const ReachMethod method =
-      method_given ? parseReachMethod(args.method) : ReachMethod::ellipsoid;
+  const ReachMethod method = method_given ? parseReachMethod(args.method) : ReachMethod::ellipsoid;
   if (method == ReachMethod::sphere) {
     if (directions_given) {
       throw InputError("--directions applies to --method ellipsoid only (the sphere has none)");
@@ -80,8 +80,10 @@ std::string markdownTable(const std::vector<double>& times, const std::vector<Ro
   out << "\n";
   for (std::size_t r = 0; r < specs.size(); ++r) {
     const bool sphere = specs[r].method == ReachMethod::sphere;
-    out << "| " << (sphere ? "sphere" : specs[r].directions == 0 ? "ellipsoid, trace only"
-                                                                  : "ellipsoid, intersected")
+    out << "| "
+        << (sphere                     ? "sphere"
+            : specs[r].directions == 0 ? "ellipsoid, trace only"
+                                       : "ellipsoid, intersected")
         << " | " << (sphere ? std::string("-") : std::to_string(specs[r].directions)) << " |";
     for (const TightnessRow& row : results[r]) {
       out << " " << formatNumber(row.ratio, row.ratio < 100.0 ? "%.3f" : "%.1f") << " |";

@@ -38,7 +38,10 @@ class TimedStateSpace : public ob::RealVectorStateSpace {
 class LinearStatePropagator : public oc::StatePropagator {
  public:
   LinearStatePropagator(const oc::SpaceInformationPtr& si, const Problem& p)
-      : oc::StatePropagator(si), system_(p.system), n_(p.dimension()), m_(p.system.controlDimension()),
+      : oc::StatePropagator(si),
+        system_(p.system),
+        n_(p.dimension()),
+        m_(p.system.controlDimension()),
         zoh_(p.system, p.planner.step) {}
   void propagate(const ob::State* state, const oc::Control* control, double duration,
                  ob::State* result) const override {
@@ -126,18 +129,21 @@ std::shared_ptr<oc::SimpleSetup> makeSimpleSetup(const Problem& p) {
   const int n = p.dimension(), m = p.system.controlDimension();
   auto space = std::make_shared<TimedStateSpace>(n);
   ob::RealVectorBounds sb(n + 1);
-  for (int i = 0; i < n; ++i) sb.setLow(i, p.state_bounds.lower[i]), sb.setHigh(i, p.state_bounds.upper[i]);
+  for (int i = 0; i < n; ++i)
+    sb.setLow(i, p.state_bounds.lower[i]), sb.setHigh(i, p.state_bounds.upper[i]);
   sb.setLow(n, 0.0);
   sb.setHigh(n, 1e6);
   space->setBounds(sb);
   auto cspace = std::make_shared<oc::RealVectorControlSpace>(space, m);
   ob::RealVectorBounds cb(m);
-  const Eigen::VectorXd lo = p.system.controls.kind == ControlSet::Kind::box
-                                 ? p.system.controls.lower
-                                 : Eigen::VectorXd(p.system.controls.center.array() - p.system.controls.radius());
-  const Eigen::VectorXd hi = p.system.controls.kind == ControlSet::Kind::box
-                                 ? p.system.controls.upper
-                                 : Eigen::VectorXd(p.system.controls.center.array() + p.system.controls.radius());
+  const Eigen::VectorXd lo =
+      p.system.controls.kind == ControlSet::Kind::box
+          ? p.system.controls.lower
+          : Eigen::VectorXd(p.system.controls.center.array() - p.system.controls.radius());
+  const Eigen::VectorXd hi =
+      p.system.controls.kind == ControlSet::Kind::box
+          ? p.system.controls.upper
+          : Eigen::VectorXd(p.system.controls.center.array() + p.system.controls.radius());
   for (int i = 0; i < m; ++i) cb.setLow(i, lo[i]), cb.setHigh(i, hi[i]);
   cspace->setBounds(cb);
 

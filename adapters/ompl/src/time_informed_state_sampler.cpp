@@ -27,7 +27,8 @@ TimeInformedStateSampler::TimeInformedStateSampler(const ob::StateSpace* space,
   if (space->getType() != ob::STATE_SPACE_REAL_VECTOR)
     throw InputError("TimeInformedStateSampler: the state space must be a RealVectorStateSpace");
   if (int(space->getDimension()) < bounds_.lower.size())
-    throw InputError("TimeInformedStateSampler: the state space has fewer dimensions than the model");
+    throw InputError(
+        "TimeInformedStateSampler: the state space has fewer dimensions than the model");
 }
 
 void TimeInformedStateSampler::write(const Eigen::VectorXd& x, ob::State* state) const {
@@ -42,7 +43,8 @@ void TimeInformedStateSampler::sampleUniform(ob::State* state) {
   if (!std::isfinite(T)) {
     RandomStream rng(seed_, index);
     Eigen::VectorXd x(bounds_.lower.size());
-    for (Eigen::Index i = 0; i < x.size(); ++i) x[i] = rng.uniform(bounds_.lower[i], bounds_.upper[i]);
+    for (Eigen::Index i = 0; i < x.size(); ++i)
+      x[i] = rng.uniform(bounds_.lower[i], bounds_.upper[i]);
     write(x, state);
     if (counters_) ++counters_->uniform;
     return;
@@ -65,11 +67,10 @@ void TimeInformedStateSampler::sampleGaussian(ob::State* state, const ob::State*
   fallback_->sampleGaussian(state, mean, stdDev);
 }
 
-ob::StateSamplerAllocator timeInformedSamplerAllocator(std::shared_ptr<const ReachLibrary> library,
-                                                       Box state_bounds, int n_s,
-                                                       TimeInformedStateSampler::CostGetter best_cost,
-                                                       std::uint64_t seed,
-                                                       std::shared_ptr<SamplerCounters> counters) {
+ob::StateSamplerAllocator timeInformedSamplerAllocator(
+    std::shared_ptr<const ReachLibrary> library, Box state_bounds, int n_s,
+    TimeInformedStateSampler::CostGetter best_cost, std::uint64_t seed,
+    std::shared_ptr<SamplerCounters> counters) {
   auto made = std::make_shared<std::atomic<std::uint64_t>>(0);
   return [=](const ob::StateSpace* space) -> ob::StateSamplerPtr {
     return std::make_shared<TimeInformedStateSampler>(space, library, state_bounds, n_s, best_cost,

@@ -29,9 +29,7 @@ namespace oc = ::ompl::control;
 class SnapshotRecorder {
  public:
   SnapshotRecorder(double every, double limit) : every_(every), limit_(limit) {}
-  double nextTime() const {
-    return k_ * every_ < limit_ - 1e-9 ? double(k_) * every_ : limit_;
-  }
+  double nextTime() const { return k_ * every_ < limit_ - 1e-9 ? double(k_) * every_ : limit_; }
   bool done() const { return done_; }
   // Called with the current time; `make` builds the snapshot of now (only when one is due).
   template <class Make>
@@ -90,8 +88,8 @@ void reachSettings(const Problem& p, const ReachOptions& o, TrialRecord& r) {
   r.settings.emplace_back("directions", std::to_string(o.directions));
 }
 
-void runOurs(const Problem& p, const std::shared_ptr<const ReachLibrary>& library, const TrialSpec& spec,
-             const TrialSettings& settings, TrialRecord& r) {
+void runOurs(const Problem& p, const std::shared_ptr<const ReachLibrary>& library,
+             const TrialSpec& spec, const TrialSettings& settings, TrialRecord& r) {
   const PlannerConfig& c = spec.planner;
   std::unique_ptr<ExplorationStrategy> strategy;
   if (c.base == "tie") {  // the study's tie axes are its options (unset = the defaults)
@@ -149,8 +147,8 @@ class ObservedSst : public oc::SST {
   }
 };
 
-void runOmpl(const Problem& p, const std::shared_ptr<const ReachLibrary>& library, const TrialSpec& spec,
-             const TrialSettings& settings, TrialRecord& r) {
+void runOmpl(const Problem& p, const std::shared_ptr<const ReachLibrary>& library,
+             const TrialSpec& spec, const TrialSettings& settings, TrialRecord& r) {
   // OMPL draws every seed from one global generator: seeded before the first OMPL object exists.
   ::ompl::RNG::setSeed(spec.seed);
   ::ompl::msg::setLogLevel(::ompl::msg::LOG_WARN);

@@ -17,12 +17,12 @@ inline constexpr const char* kPlannerNames[] = {"uniform", "ip", "tie", "ompl-ss
                                                 "ompl-sst+tie-sampler"};
 
 struct PlannerConfig {
-  std::string base;                   // one of kPlannerNames
-  std::optional<int> n_s;             // Alg. 1 attempts (planners that sample with Alg. 1)
-  std::optional<int> directions;      // direction-tight ellipsoids per grid point (idem)
-  std::optional<int> batch;           // samples per round (our SST only)
-  std::optional<int> threads;         // worker threads (our SST only)
-  std::optional<std::string> tau_grid;  // "sound" or "paper" (tie only)
+  std::string base;                         // one of kPlannerNames
+  std::optional<int> n_s;                   // Alg. 1 attempts (planners that sample with Alg. 1)
+  std::optional<int> directions;            // direction-tight ellipsoids per grid point (idem)
+  std::optional<int> batch;                 // samples per round (our SST only)
+  std::optional<int> threads;               // worker threads (our SST only)
+  std::optional<std::string> tau_grid;      // "sound" or "paper" (tie only)
   std::optional<std::string> tree_recheck;  // "on" or "off" (tie only)
 
   bool usesReachLibrary() const { return base == "tie" || base == "ompl-sst+tie-sampler"; }
@@ -38,7 +38,8 @@ struct StudyAxes {
 };
 
 // Every planner x every applicable combination of the axes, in command-line order.
-std::vector<PlannerConfig> expandPlanners(const std::vector<std::string>& bases, const StudyAxes& axes);
+std::vector<PlannerConfig> expandPlanners(const std::vector<std::string>& bases,
+                                          const StudyAxes& axes);
 
 // A file-name-safe form of a label ("tie n_s=5" -> "tie_n_s=5").
 std::string fileSafe(const std::string& label);
@@ -52,8 +53,8 @@ struct TrialSpec {
 };
 
 struct TrialSettings {
-  double time_limit = 20.0;      // seconds per trial on `clock`
-  double record_every = 0.5;     // seconds between recorded time points
+  double time_limit = 20.0;   // seconds per trial on `clock`
+  double record_every = 0.5;  // seconds between recorded time points
   ClockKind clock = ClockKind::process_cpu;
 };
 

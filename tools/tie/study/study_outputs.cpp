@@ -21,7 +21,9 @@ std::string num(double x) {
   char buf[32];
   return std::string(buf, std::to_chars(buf, buf + sizeof buf, x).ptr);
 }
-std::string opt(const std::optional<std::uint64_t>& c) { return c ? std::to_string(*c) : ""; }
+std::string opt(const std::optional<std::uint64_t>& c) {
+  return c ? std::to_string(*c) : "";
+}
 
 }  // namespace
 
@@ -31,10 +33,11 @@ std::string resultsCsv(std::vector<const TrialRecord*> records) {
   out << kResultsCsvHeader << '\n';
   for (const TrialRecord* r : records) {
     for (const Snapshot& s : r->snapshots) {
-      out << r->problem << ',' << r->label << ',' << r->trial << ',' << r->seed << ',' << num(s.time)
-          << ',' << (std::isfinite(s.best_cost) ? num(s.best_cost) : "") << ',' << s.iterations << ','
-          << s.vertices << ',' << opt(s.candidates) << ',' << opt(s.rejected_by_inclusion) << ','
-          << opt(s.sampler_calls) << ',' << opt(s.fallbacks) << '\n';
+      out << r->problem << ',' << r->label << ',' << r->trial << ',' << r->seed << ','
+          << num(s.time) << ',' << (std::isfinite(s.best_cost) ? num(s.best_cost) : "") << ','
+          << s.iterations << ',' << s.vertices << ',' << opt(s.candidates) << ','
+          << opt(s.rejected_by_inclusion) << ',' << opt(s.sampler_calls) << ',' << opt(s.fallbacks)
+          << '\n';
     }
   }
   return out.str();
@@ -70,13 +73,22 @@ std::string omplLog(const std::string& problem, std::vector<const TrialRecord*> 
   out << "\n";
   out << planners.size() << " planners\n";
 
-  static const char* kRunProperties[] = {
-      "best cost REAL",        "time REAL",           "solved BOOLEAN",
-      "status ENUM",           "approximate solution BOOLEAN", "time to first solution REAL",
-      "iterations INTEGER",    "graph states INTEGER", "candidates INTEGER",
-      "rejected by inclusion INTEGER", "sampler calls INTEGER", "fallbacks INTEGER",
-      "fallback ratio REAL",   "seed INTEGER",        "trial INTEGER",
-      "setup time REAL"};
+  static const char* kRunProperties[] = {"best cost REAL",
+                                         "time REAL",
+                                         "solved BOOLEAN",
+                                         "status ENUM",
+                                         "approximate solution BOOLEAN",
+                                         "time to first solution REAL",
+                                         "iterations INTEGER",
+                                         "graph states INTEGER",
+                                         "candidates INTEGER",
+                                         "rejected by inclusion INTEGER",
+                                         "sampler calls INTEGER",
+                                         "fallbacks INTEGER",
+                                         "fallback ratio REAL",
+                                         "seed INTEGER",
+                                         "trial INTEGER",
+                                         "setup time REAL"};
   static const char* kProgressProperties[] = {"time REAL", "best cost REAL", "iterations INTEGER",
                                               "graph states INTEGER", "fallback ratio REAL"};
   for (const auto& [label, runs] : planners) {
@@ -91,9 +103,9 @@ std::string omplLog(const std::string& problem, std::vector<const TrialRecord*> 
     for (const TrialRecord* r : runs) {
       const Snapshot& f = r->final;
       const int status = r->solved ? ob::PlannerStatus::EXACT_SOLUTION : ob::PlannerStatus::TIMEOUT;
-      out << num(r->best_cost) << "; " << num(r->planning_seconds) << "; " << (r->solved ? 1 : 0) << "; "
-          << status << "; 0; " << num(r->first_solution) << "; " << f.iterations << "; " << f.vertices
-          << "; " << opt(f.candidates) << "; " << opt(f.rejected_by_inclusion) << "; "
+      out << num(r->best_cost) << "; " << num(r->planning_seconds) << "; " << (r->solved ? 1 : 0)
+          << "; " << status << "; 0; " << num(r->first_solution) << "; " << f.iterations << "; "
+          << f.vertices << "; " << opt(f.candidates) << "; " << opt(f.rejected_by_inclusion) << "; "
           << opt(f.sampler_calls) << "; " << opt(f.fallbacks) << "; "
           << (f.sampler_calls ? num(r->fallbackRatio()) : "") << "; " << r->seed << "; " << r->trial
           << "; " << num(r->setup_seconds) << "; \n";
@@ -104,8 +116,10 @@ std::string omplLog(const std::string& problem, std::vector<const TrialRecord*> 
     for (const TrialRecord* r : runs) {
       for (const Snapshot& s : r->snapshots) {
         const std::uint64_t calls = s.sampler_calls.value_or(0);
-        out << num(s.time) << ',' << num(s.best_cost) << ',' << s.iterations << ',' << s.vertices << ','
-            << (s.sampler_calls ? num(calls ? double(s.fallbacks.value_or(0)) / double(calls) : 0.0) : "")
+        out << num(s.time) << ',' << num(s.best_cost) << ',' << s.iterations << ',' << s.vertices
+            << ','
+            << (s.sampler_calls ? num(calls ? double(s.fallbacks.value_or(0)) / double(calls) : 0.0)
+                                : "")
             << ",;";
       }
       out << "\n";

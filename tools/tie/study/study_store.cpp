@@ -15,9 +15,9 @@ using nlohmann::json;
 namespace {
 
 std::string mismatch(const fs::path& file, const char* what, const std::string& was,
-                          const std::string& now) {
-  return file.string() + ": " + what + ": this folder holds a study run with " + was +
-         ", not " + now + " (use another --out, or the same options)";
+                     const std::string& now) {
+  return file.string() + ": " + what + ": this folder holds a study run with " + was + ", not " +
+         now + " (use another --out, or the same options)";
 }
 
 std::string text(double x) {
@@ -28,10 +28,12 @@ std::string text(double x) {
 
 }  // namespace
 
-StudyStore::StudyStore(fs::path dir, const StudyHeader& header) : dir_(std::move(dir)), header_(header) {
+StudyStore::StudyStore(fs::path dir, const StudyHeader& header)
+    : dir_(std::move(dir)), header_(header) {
   std::error_code ec;
   fs::create_directories(dir_ / "trials", ec);
-  if (ec) throw InputError(dir_.string() + ": cannot create the study folder (" + ec.message() + ")");
+  if (ec)
+    throw InputError(dir_.string() + ": cannot create the study folder (" + ec.message() + ")");
   // Temporaries of a killed run are never part of the results.
   for (const auto& e : fs::recursive_directory_iterator(dir_)) {
     if (e.is_regular_file() && isAtomicTemporary(e.path())) fs::remove(e.path(), ec);
@@ -45,12 +47,13 @@ StudyStore::StudyStore(fs::path dir, const StudyHeader& header) : dir_(std::move
       const std::string clock = j.at("clock").get<std::string>();
       const auto seed = j.at("seed").get<std::uint64_t>();
       if (t != header.time_limit)
-        throw InputError(mismatch(file, "time_limit", "--time " + text(t), "--time " + text(header.time_limit)));
+        throw InputError(
+            mismatch(file, "time_limit", "--time " + text(t), "--time " + text(header.time_limit)));
       if (clock != header.clock)
         throw InputError(mismatch(file, "clock", "--clock " + clock, "--clock " + header.clock));
       if (seed != header.seed)
         throw InputError(mismatch(file, "seed", "--seed " + std::to_string(seed),
-                                       "--seed " + std::to_string(header.seed)));
+                                  "--seed " + std::to_string(header.seed)));
       header_.started = j.at("started").get<std::string>();
     } catch (const json::exception& e) {
       throw InputError(file.string() + ": not a study header (" + e.what() + ")");
@@ -67,7 +70,9 @@ fs::path StudyStore::recordPath(const TrialSpec& s) const {
          ("trial-" + std::to_string(s.trial) + ".json");
 }
 
-bool StudyStore::finished(const TrialSpec& spec) const { return fs::exists(recordPath(spec)); }
+bool StudyStore::finished(const TrialSpec& spec) const {
+  return fs::exists(recordPath(spec));
+}
 
 void StudyStore::write(const TrialSpec& spec, const TrialRecord& record) const {
   const fs::path path = recordPath(spec);
@@ -92,7 +97,8 @@ std::vector<TrialRecord> StudyStore::loadAll() const {
   return out;
 }
 
-std::vector<fs::path> StudyStore::writeDerived(const std::map<std::string, std::string>& problem_texts) const {
+std::vector<fs::path> StudyStore::writeDerived(
+    const std::map<std::string, std::string>& problem_texts) const {
   const std::vector<TrialRecord> records = loadAll();
   std::vector<const TrialRecord*> all;
   std::map<std::string, std::vector<const TrialRecord*>> by_problem;
@@ -111,7 +117,8 @@ std::vector<fs::path> StudyStore::writeDerived(const std::map<std::string, std::
     c.cpu = header_.cpu;
     c.started = header_.started;
     const auto it = problem_texts.find(problem);
-    c.problem_text = it != problem_texts.end() ? it->second : "(problem file not given in this run)";
+    c.problem_text =
+        it != problem_texts.end() ? it->second : "(problem file not given in this run)";
     c.seed = header_.seed;
     c.time_limit = header_.time_limit;
     c.clock = header_.clock;

@@ -13,8 +13,12 @@ using nlohmann::ordered_json;
 constexpr double kInf = std::numeric_limits<double>::infinity();
 
 // JSON has no infinity: an unknown or absent cost is null.
-ordered_json number(double x) { return std::isfinite(x) ? ordered_json(x) : ordered_json(nullptr); }
-double number(const json& j) { return j.is_null() ? kInf : j.get<double>(); }
+ordered_json number(double x) {
+  return std::isfinite(x) ? ordered_json(x) : ordered_json(nullptr);
+}
+double number(const json& j) {
+  return j.is_null() ? kInf : j.get<double>();
+}
 ordered_json count(const std::optional<std::uint64_t>& c) {
   return c ? ordered_json(*c) : ordered_json(nullptr);
 }
@@ -25,8 +29,9 @@ std::optional<std::uint64_t> count(const json& j) {
 
 // [time, best, iterations, vertices, candidates, rejected, sampler_calls, fallbacks]
 ordered_json toJson(const Snapshot& s) {
-  return ordered_json::array({s.time, number(s.best_cost), s.iterations, s.vertices, count(s.candidates),
-                              count(s.rejected_by_inclusion), count(s.sampler_calls), count(s.fallbacks)});
+  return ordered_json::array({s.time, number(s.best_cost), s.iterations, s.vertices,
+                              count(s.candidates), count(s.rejected_by_inclusion),
+                              count(s.sampler_calls), count(s.fallbacks)});
 }
 Snapshot snapshotFromJson(const json& j) {
   if (!j.is_array() || j.size() != 8) throw std::runtime_error("snapshot: expected 8 values");
@@ -96,8 +101,10 @@ TrialRecord recordFromJson(const nlohmann::json& j) {
   r.planning_seconds = field(j, "planning_seconds").get<double>();
   r.wall_seconds = field(j, "wall_seconds").get<double>();
   r.setup_seconds = field(j, "setup_seconds").get<double>();
-  for (const json& kv : field(j, "settings")) r.settings.emplace_back(kv.at(0).get<std::string>(), kv.at(1).get<std::string>());
-  for (const json& tc : field(j, "improvements")) r.improvements.emplace_back(tc.at(0).get<double>(), tc.at(1).get<double>());
+  for (const json& kv : field(j, "settings"))
+    r.settings.emplace_back(kv.at(0).get<std::string>(), kv.at(1).get<std::string>());
+  for (const json& tc : field(j, "improvements"))
+    r.improvements.emplace_back(tc.at(0).get<double>(), tc.at(1).get<double>());
   for (const json& s : field(j, "snapshots")) r.snapshots.push_back(snapshotFromJson(s));
   r.final = snapshotFromJson(field(j, "final"));
   return r;

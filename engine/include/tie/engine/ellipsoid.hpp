@@ -22,14 +22,14 @@ class Ellipsoid {
   static Ellipsoid ball(const Eigen::VectorXd& center, double radius);
   // From an already computed factorisation (the library factorises at fixed size in its
   // recursion): L lower triangular with positive diagonal, inv_chol = L^-1.
-  static Ellipsoid fromFactors(Eigen::VectorXd center, Eigen::MatrixXd chol, Eigen::MatrixXd inv_chol,
-                               double log_det, double bounding_radius);
+  static Ellipsoid fromFactors(Eigen::VectorXd center, Eigen::MatrixXd chol,
+                               Eigen::MatrixXd inv_chol, double log_det, double bounding_radius);
 
   int dimension() const { return static_cast<int>(center_.size()); }
   const Eigen::VectorXd& center() const { return center_; }
   Eigen::MatrixXd shape() const { return chol_ * chol_.transpose(); }
-  const Eigen::MatrixXd& chol() const { return chol_; }          // lower triangular L
-  const Eigen::MatrixXd& invChol() const { return inv_chol_; }   // lower triangular L^-1
+  const Eigen::MatrixXd& chol() const { return chol_; }         // lower triangular L
+  const Eigen::MatrixXd& invChol() const { return inv_chol_; }  // lower triangular L^-1
   double logDet() const { return log_det_; }
   double boundingRadius() const { return bounding_radius_; }  // E ⊆ Ball(center, this)
 

@@ -23,13 +23,17 @@ struct AlignedAllocator {
   }
   void deallocate(T* p, std::size_t) noexcept { std::free(p); }
   template <class U>
-  bool operator==(const AlignedAllocator<U>&) const noexcept { return true; }
+  bool operator==(const AlignedAllocator<U>&) const noexcept {
+    return true;
+  }
 };
 
 template <class T>
 using AlignedVector = std::vector<T, AlignedAllocator<T>>;
 
 // Rounds n up to a multiple of m.
-constexpr int roundUp(int n, int m) { return (n + m - 1) / m * m; }
+constexpr int roundUp(int n, int m) {
+  return (n + m - 1) / m * m;
+}
 
 }  // namespace tie::kernels

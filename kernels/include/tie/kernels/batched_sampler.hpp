@@ -11,8 +11,8 @@
 // attempt that is not certainly rejected is recomputed exactly (libm, per lane) and decided
 // exactly like the engine. A (t, T - t) grid pair whose sampled member is provably disjoint from a
 // member of the other set (separating hyperplanes, with margins) cannot produce a sample: such
-// samples go straight to the fallback draws. Samples are processed in groups; each uses its own counter-based
-// stream, so results do not depend on the group, block or thread.
+// samples go straight to the fallback draws. Samples are processed in groups; each uses its own
+// counter-based stream, so results do not depend on the group, block or thread.
 #include <atomic>
 #include <cstddef>
 #include <cstdint>

@@ -33,15 +33,17 @@ namespace tie::kernels {
 inline constexpr double kSlack = 1e-9;
 
 // Padded row count of a column of an n x n factor.
-constexpr int paddedRows(int n) { return n == 2 ? 2 : n == 4 ? 4 : roundUp(n, 8); }
+constexpr int paddedRows(int n) {
+  return n == 2 ? 2 : n == 4 ? 4 : roundUp(n, 8);
+}
 
 struct PackedSets {
   int count = 0;         // K + 1
   int padded_count = 0;  // Kp
   int members = 0;       // M
   AlignedVector<double> center, center_soa, inv_chol, chol, chol_all, outer2, inner2;
-  AlignedVector<double> halfwidth_soa;  // [n][Kp] bounding box of the intersection, inflated
-  AlignedVector<double> first_soa;      // [n(n+1)/2][Kp] L_0^-1(i, j), j <= i, of member 0
+  AlignedVector<double> halfwidth_soa;   // [n][Kp] bounding box of the intersection, inflated
+  AlignedVector<double> first_soa;       // [n(n+1)/2][Kp] L_0^-1(i, j), j <= i, of member 0
   std::vector<double> inv_chol_fro;      // [K+1][M] Frobenius norm of L_m^-1
   std::vector<double> max_inv_chol_fro;  // [K+1]
   std::vector<double> chol_fro;          // [K+1]   Frobenius norm of the sampled member's L
@@ -74,7 +76,8 @@ class PackedLibrary {
   const PackedSets& forward() const { return forward_; }
   const PackedSets& backward() const { return backward_; }
   // Membership threshold 1 + slack, and the half-width of the window around it inside which a
-  // kernel's d2 may round differently from Ellipsoid::normalizedDistance2: there the engine decides.
+  // kernel's d2 may round differently from Ellipsoid::normalizedDistance2: there the engine
+  // decides.
   double threshold() const { return 1.0 + kSlack; }
   double exactWindow() const { return window_; }
   // Nearest grid index of t, clamped (ReachLibrary::nearestIndex).

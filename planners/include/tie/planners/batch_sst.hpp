@@ -42,11 +42,11 @@ struct PlanControl {
 };
 
 struct PlanStats {
-  std::uint64_t iterations = 0;             // samples processed
-  std::uint64_t vertices = 0;               // vertices in the tree at the end
+  std::uint64_t iterations = 0;  // samples processed
+  std::uint64_t vertices = 0;    // vertices in the tree at the end
   std::uint64_t active_vertices = 0;
-  std::uint64_t candidates = 0;             // valid propagated candidate vertices
-  std::uint64_t rejected_by_inclusion = 0;  // candidates the strategy refused
+  std::uint64_t candidates = 0;                // valid propagated candidate vertices
+  std::uint64_t rejected_by_inclusion = 0;     // candidates the strategy refused
   std::uint64_t deactivated_by_inclusion = 0;  // tree vertices refused after an improvement
   std::uint64_t sampler_calls = 0;
   std::uint64_t fallbacks = 0;
@@ -60,7 +60,7 @@ struct PlanResult {
   double cost = kNoSolution;
   double step = 0.0;
   std::vector<PlanControl> controls;
-  std::vector<Eigen::VectorXd> states;  // the start, then the state after every step
+  std::vector<Eigen::VectorXd> states;              // the start, then the state after every step
   std::vector<std::pair<double, double>> progress;  // (seconds, best cost) at every improvement
   PlanStats stats;
 };

@@ -5,8 +5,9 @@
 //                on an idle core and does not shrink when the machine is shared, so budgets in a
 //                study mean the same amount of work whatever else runs.
 // Reading the process CPU clock is a system call (steady_clock is served by the vDSO), so
-// process_cpu reads it at most every millisecond of wall time and advances by wall time in between: an upper bound of the CPU time between two reads (a run may stop up to a
-// millisecond early, never late), kept monotone.
+// process_cpu reads it at most every millisecond of wall time and advances by wall time in between:
+// an upper bound of the CPU time between two reads (a run may stop up to a millisecond early, never
+// late), kept monotone.
 #include <chrono>
 
 namespace tie {

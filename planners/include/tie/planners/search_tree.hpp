@@ -38,7 +38,7 @@ class SearchTree {
   bool active(VertexId v) const { return active_[v] != 0; }
   bool alive(VertexId v) const { return alive_[v] != 0; }
 
-  std::size_t size() const { return live_; }            // vertices in the tree
+  std::size_t size() const { return live_; }  // vertices in the tree
   std::size_t activeCount() const { return active_count_; }
   VertexId capacity() const { return static_cast<VertexId>(parent_.size()); }
 

@@ -5,7 +5,8 @@
 //     the distance ignores it (L2 on the n model coordinates, as our planner);
 //   * controls: RealVectorControlSpace with the control box (an ellipsoidal U is sampled
 //     uniformly by its own control sampler);
-//   * propagation: the exact zero-order hold of the linear model for OMPL's step (and time += step);
+//   * propagation: the exact zero-order hold of the linear model for OMPL's step (and time +=
+//   step);
 //   * validity: tie::ProblemValidityChecker (bounds, state boxes, FCL workspace);
 //   * goal: a GoalSampleableRegion, distance ||x - x_g|| with threshold = radius, goal samples
 //     uniform in the ball (for SST's goal bias);
