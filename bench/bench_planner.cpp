@@ -7,8 +7,7 @@
 
 #include "tie/engine/problem_file.hpp"
 #include "tie/ompl/ompl_problem.hpp"
-#include "tie/planners/batch_sst.hpp"
-#include "tie/planners/problem_validity_checker.hpp"
+#include "tie/planners/plan_setup.hpp"
 
 #include <ompl/util/Console.h>
 
@@ -18,22 +17,17 @@ constexpr std::uint64_t kIterations = 20000;
 
 void BM_Plan(benchmark::State& state, std::string problem_name, std::string strategy_name,
              int batch, int threads) {
-  const tie::Problem problem =
-      tie::loadProblem(std::string(TIE_SOURCE_DIR) + "/problems/" + problem_name + ".yaml");
-  std::optional<tie::ReachLibrary> library;
-  if (strategy_name == "tie") library = tie::ReachLibrary::build(problem);
-  const tie::ProblemValidityChecker validity(problem);
+  tie::PlanSetup setup(
+      tie::loadProblem(std::string(TIE_SOURCE_DIR) + "/problems/" + problem_name + ".yaml"));
+  setup.setStrategy(strategy_name);
+  setup.settings().iterations = kIterations;
+  setup.settings().batch = batch;
+  setup.settings().threads = threads;
+  setup.setup();  // the library and the validity checker, built once and kept by clear()
   double cost = 0.0;
   for (auto _ : state) {
-    auto strategy = tie::makeStrategy(strategy_name, problem, library ? &*library : nullptr);
-    tie::SstSettings settings;
-    settings.planner = problem.planner;
-    settings.iterations = kIterations;
-    settings.batch = batch;
-    settings.threads = threads;
-    tie::BatchSST sst(problem, validity, *strategy, settings);
-    const tie::PlanResult result = sst.solve();
-    cost = result.cost;
+    setup.clear();
+    cost = setup.solve().cost;
   }
   state.SetItemsProcessed(state.iterations() * kIterations);
   state.counters["best_cost"] = cost;

@@ -16,7 +16,7 @@ tie_add_library(engine
   src/exact_reach.cpp
   src/text_file.cpp
 )
-target_link_libraries(tie_engine PUBLIC Eigen3::Eigen TBB::tbb PRIVATE yaml-cpp)
+target_link_libraries(tie_engine PUBLIC Eigen3::Eigen PRIVATE TBB::tbb yaml-cpp)
 # Eigen's object layout and heap alignment depend on the vector ISA it is compiled for. Debian's
 # OMPL and FCL are built for baseline x86-64 (16-byte alignment) and take Eigen types across their
 # APIs, so everything that links with us must agree on 16 bytes, whatever -march says (else:

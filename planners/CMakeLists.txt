@@ -1,14 +1,17 @@
-# planners: the batch-aware SST and its exploration strategies, FCL collision checking.
-# Depends on engine (and kernels for batched calls).
+# planners: the batch-aware SST, its exploration strategies and their registry, PlanSetup, FCL
+# collision checking. Depends on engine; the kernels, oneTBB, FCL and OMPL (its GNAT) are used in
+# sources only, so users of the public headers need none of their headers.
 tie_add_library(planners
   src/search_tree.cpp
   src/propagator.cpp
   src/workspace_collision.cpp
   src/problem_validity_checker.cpp
-  src/strategies.cpp
+  src/uniform_exploration.cpp
+  src/time_informed_exploration.cpp
+  src/strategy_registry.cpp
+  src/plan_setup.cpp
   src/batch_sst.cpp
   src/plan_clock.cpp
 )
-# OMPL (its GNAT nearest-neighbour structure) is used in sources only: our headers do not need it.
 target_include_directories(tie_planners PRIVATE ${OMPL_INCLUDE_DIRS})
-target_link_libraries(tie_planners PUBLIC tie::engine tie::kernels TBB::tbb PRIVATE fcl ${OMPL_LIBRARIES})
+target_link_libraries(tie_planners PUBLIC tie::engine PRIVATE tie::kernels TBB::tbb fcl ${OMPL_LIBRARIES})

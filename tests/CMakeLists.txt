@@ -20,6 +20,8 @@ tie_add_test(test_tightness)
 tie_add_test(test_cli)
 tie_add_test(test_planner)
 target_link_libraries(test_planner PRIVATE tie::planners)
+tie_add_test(test_plan_setup)
+target_link_libraries(test_plan_setup PRIVATE tie::planners)
 add_dependencies(test_cli tie)
 target_link_libraries(test_cli PRIVATE nlohmann_json::nlohmann_json)
 

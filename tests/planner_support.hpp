@@ -11,6 +11,7 @@
 
 #include "test_support.hpp"
 #include "tie/planners/batch_sst.hpp"
+#include "tie/planners/plan_setup.hpp"
 
 namespace tie::test {
 
@@ -55,22 +56,20 @@ inline bool independentlyValid(const Problem& p, const Eigen::VectorXd& x) {
 }
 
 // Re-simulates the plan's controls from the start and checks every property a user relies on.
-// BatchSST with strategy `strategy` (its library built when it needs one) and `validity`, for a
-// fixed iteration budget and seed.
+// A PlanSetup run with strategy `strategy` (its library built when it needs one) and `validity`
+// (which must outlive the call), for a fixed iteration budget and seed.
 inline PlanResult planWith(const Problem& p, const StateValidityChecker& validity,
                            const std::string& strategy, std::uint64_t iterations,
                            std::uint64_t seed, int batch, int threads) {
-  std::optional<ReachLibrary> lib;
-  if (strategy == "tie") lib = ReachLibrary::build(p);
-  auto s = makeStrategy(strategy, p, lib ? &*lib : nullptr);
-  SstSettings settings;
-  settings.planner = p.planner;
-  settings.iterations = iterations;
-  settings.seed = seed;
-  settings.batch = batch;
-  settings.threads = threads;
-  BatchSST sst(p, validity, *s, settings);
-  return sst.solve();
+  PlanSetup setup(p);
+  setup.setStrategy(strategy);
+  setup.setValidityChecker(
+      std::shared_ptr<const StateValidityChecker>(&validity, [](const StateValidityChecker*) {}));
+  setup.settings().iterations = iterations;
+  setup.settings().seed = seed;
+  setup.settings().batch = batch;
+  setup.settings().threads = threads;
+  return setup.solve();
 }
 
 inline void expectValidPlan(const Problem& p, const PlanResult& r) {

@@ -382,7 +382,18 @@ TEST(CliPlan, UnsolvedRunsExitZeroWithNullCost) {
 TEST(CliPlan, BadArgumentsExitTwo) {
   const std::string p = problemPath("toy2d");
   expectUsageError(runTie({"plan", p}));  // no strategy
-  expectUsageError(runTie({"plan", p, "--strategy", "rrt"}));
+  const Result unknown = runTie({"plan", p, "--strategy", "rrt"});
+  expectUsageError(unknown);
+  EXPECT_EQ(unknown.err, "tie: --strategy: unknown strategy 'rrt' (expected uniform, ip or tie)\n");
+  const Result option = runTie({"plan", p, "--strategy", "uniform", "--tau-grid", "paper"});
+  expectUsageError(option);
+  EXPECT_EQ(
+      option.err,
+      expectedError("--tau-grid: strategy 'uniform' has no option tau_grid (it applies to tie)"));
+  const Result value = runTie({"plan", p, "--strategy", "tie", "--tree-recheck", "maybe"});
+  expectUsageError(value);
+  EXPECT_EQ(value.err,
+            "tie: --tree-recheck: tree_recheck: unknown value 'maybe' (expected on or off)\n");
   expectUsageError(runTie({"plan", p, "--strategy", "tie", "--time", "1", "--iterations", "5"}));
   expectUsageError(runTie({"plan", p, "--strategy", "tie", "--time", "-1"}));
   expectUsageError(runTie({"plan", p, "--strategy", "tie", "--iterations", "0"}));

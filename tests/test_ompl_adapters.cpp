@@ -269,7 +269,21 @@ TEST(TimeInformedSST, ParametersAndProgressPropertiesAreDeclared) {
   for (const char* name : {"selection_radius", "pruning_radius", "goal_bias", "strategy", "n_s",
                            "delta", "directions", "batch", "threads", "horizon"})
     EXPECT_TRUE(params.hasParam(name)) << name;
-  EXPECT_EQ(params.getParams().size(), 10u);
+  // Plus one string parameter per strategy option of the registry, its values as the range.
+  for (const StrategyOption& option : strategyOptionTable()) {
+    const std::string key(option.key);
+    ASSERT_TRUE(params.hasParam(key)) << key;
+    EXPECT_EQ(params.getParam(key)->getValue(), std::string(option.values.front()));
+    EXPECT_EQ(params.getParam(key)->getRangeSuggestion().find(std::string(option.values.back())) !=
+                  std::string::npos,
+              true);
+  }
+  EXPECT_EQ(params.getParams().size(), 10u + strategyOptionTable().size());
+  EXPECT_TRUE(u.planner->params().setParam("tau_grid", "paper"));
+  EXPECT_EQ(u.planner->getStrategyOption("tau_grid"), "paper");
+  EXPECT_THROW(u.planner->params().setParam("tau_grid", "bogus"), ::ompl::Exception);
+  EXPECT_EQ(u.planner->getStrategyOption("tau_grid"), "paper");
+  EXPECT_EQ(params.getParam("strategy")->getRangeSuggestion(), "uniform,ip,tie");
   EXPECT_TRUE(u.planner->params().setParam("strategy", "ip"));
   EXPECT_EQ(u.planner->getStrategy(), "ip");
   EXPECT_TRUE(u.planner->params().setParam("batch", "16"));

@@ -8,6 +8,7 @@
 #include "planner_support.hpp"
 #include "tie/engine/vertex_inclusion.hpp"
 #include "tie/planners/problem_validity_checker.hpp"
+#include "tie/planners/strategy_registry.hpp"
 #include "tie/planners/time_informed_exploration.hpp"
 
 namespace tie {
@@ -34,7 +35,7 @@ TEST_P(ShippedPlans, SolvesWithAValidResimulatedPath) {
 std::vector<Case> allCases() {
   std::vector<Case> cases;
   for (const auto& p : test::kShippedProblems)
-    for (const char* s : kStrategyNames) cases.push_back({p, s});
+    for (const std::string& s : strategyNames()) cases.push_back({p, s});
   return cases;
 }
 
@@ -69,7 +70,7 @@ Problem unseenProblem(std::uint64_t seed) {
 TEST(BatchSST, UnseenProblemsGiveValidPathsForEveryStrategy) {
   for (std::uint64_t seed = 1; seed <= 4; ++seed) {
     const Problem p = unseenProblem(seed);
-    for (const char* s : kStrategyNames) {
+    for (const std::string& s : strategyNames()) {
       SCOPED_TRACE(p.name + " " + s);
       test::expectValidPlan(p, plan(p, s, 30000, 2, 8));
     }
@@ -82,16 +83,15 @@ class Recorder : public ExplorationStrategy {
   Recorder(std::unique_ptr<ExplorationStrategy> inner, const ReachLibrary* lib)
       : inner_(std::move(inner)), lib_(lib) {}
   std::string name() const override { return inner_->name(); }
-  void sampleBatch(double T, std::uint64_t seed, std::uint64_t first,
-                   Eigen::Ref<Eigen::MatrixXd> samples) override {
+  void sampleBatch(double T, std::uint64_t seed, std::uint64_t first, StateBatch samples) override {
     inner_->sampleBatch(T, seed, first, samples);
   }
   double propagationLimit(double t, double T) const override {
     return inner_->propagationLimit(t, T);
   }
   bool recheckTreeOnImprovement() const override { return inner_->recheckTreeOnImprovement(); }
-  void includeBatch(double T, const Eigen::Ref<const Eigen::MatrixXd>& states,
-                    std::span<const double> costs, std::span<std::uint8_t> keep) override {
+  void includeBatch(double T, ConstStateBatch states, std::span<const double> costs,
+                    std::span<std::uint8_t> keep) override {
     inner_->includeBatch(T, states, costs, keep);
     for (std::size_t i = 0; i < keep.size(); ++i) {
       if (T == kNoSolution) continue;
@@ -214,9 +214,11 @@ TEST(BatchSST, TimeInformedSamplesDrawnAheadEqualOneBatch) {
   const auto S = [&](Eigen::Index i) { return i < 250 ? seed : seed + 1; };
   for (const auto& [lo, hi] :
        {std::pair<Eigen::Index, Eigen::Index>{0, 130}, {130, 250}, {250, count}})
-    whole.sampleBatch(T(lo), S(lo), first + std::uint64_t(lo), reference.middleCols(lo, hi - lo));
+    whole.sampleBatch(T(lo), S(lo), first + std::uint64_t(lo),
+                      StateBatch(reference.col(lo).data(), reference.rows(), hi - lo));
   for (Eigen::Index i = 0; i < count; ++i)
-    one.sampleBatch(T(i), S(i), first + std::uint64_t(i), got.middleCols(i, 1));
+    one.sampleBatch(T(i), S(i), first + std::uint64_t(i),
+                    StateBatch(got.col(i).data(), got.rows(), 1));
   EXPECT_EQ((got - reference).cwiseAbs().maxCoeff(), 0.0);
   EXPECT_EQ(one.samplerCalls(), whole.samplerCalls());
   EXPECT_EQ(one.fallbacks(), whole.fallbacks());
@@ -253,7 +255,7 @@ TEST(BatchSST, PruningKeepsTheTreeSparse) {
 TEST(BatchSST, IdenticalPlansForOneAndTwoThreads) {
   for (const std::string name : {"toy2d", "quadrotor"}) {
     const Problem p = test::shippedProblem(name);
-    for (const char* strategy : kStrategyNames) {
+    for (const std::string& strategy : strategyNames()) {
       for (int batch : {1, 16, 64}) {
         const PlanResult a = plan(p, strategy, 20000, 1, batch, 7);
         const PlanResult b = plan(p, strategy, 20000, 2, batch, 7);

@@ -22,10 +22,9 @@
 #include "tie/kernels/batched_inclusion.hpp"
 #include "tie/kernels/packed_library.hpp"
 #include "tie/kernels/workload.hpp"
-#include "tie/planners/batch_sst.hpp"
 #include "tie/planners/exploration_strategy.hpp"
+#include "tie/planners/plan_setup.hpp"
 #include "tie/planners/state_validity_checker.hpp"
-#include "tie/planners/uniform_exploration.hpp"
 
 using example::check;
 
@@ -42,7 +41,7 @@ class PruningExploration : public tie::ExplorationStrategy {
   std::string name() const override { return "uniform+alg2"; }
 
   void sampleBatch(double /*best_cost*/, std::uint64_t seed, std::uint64_t first_index,
-                   Eigen::Ref<Eigen::MatrixXd> samples) override {
+                   tie::StateBatch samples) override {
     // Column i only from the stream (seed, first_index + i): the plan is then the same for every
     // thread count and batch split.
     for (Eigen::Index i = 0; i < samples.cols(); ++i) {
@@ -56,15 +55,14 @@ class PruningExploration : public tie::ExplorationStrategy {
   // A vertex with cost-to-come t is propagated for at most best_cost - t (+inf before a solution).
   double propagationLimit(double t, double best_cost) const override { return best_cost - t; }
 
-  void includeBatch(double best_cost, const Eigen::Ref<const Eigen::MatrixXd>& states,
-                    std::span<const double> costs, std::span<std::uint8_t> keep) override {
+  void includeBatch(double best_cost, tie::ConstStateBatch states, std::span<const double> costs,
+                    std::span<std::uint8_t> keep) override {
     if (best_cost == tie::kNoSolution) {  // nothing to compare with yet: keep everything
       std::fill(keep.begin(), keep.end(), std::uint8_t{1});
       return;
     }
-    // BatchedInclusion reads vertex i at states.data() + i * n: contiguous columns, as in the
-    // batches BatchSST passes.
-    if (states.outerStride() != states.rows()) throw std::logic_error("non-contiguous batch");
+    // BatchedInclusion reads vertex i at states.data() + i * n: a StateBatch's columns are
+    // contiguous by construction.
     const std::span<const double> flat(states.data(), static_cast<std::size_t>(states.size()));
     inclusion_.includeParallel(flat, costs, best_cost, keep);  // in BatchSST's thread arena
   }
@@ -115,23 +113,36 @@ int main() {
   problem.goal.radius = 0.3;
   problem.tie.horizon = 12.0;  // library horizon: the longest cost TIE can prune against
   // problem.planner (step 0.05 s, 1..20 steps per control, SST radii, goal bias): the defaults.
-  const DiskObstacle validity(problem.state_bounds, Eigen::Vector2d(2.0, 1.6), 0.6);
+  const auto validity =
+      std::make_shared<DiskObstacle>(problem.state_bounds, Eigen::Vector2d(2.0, 1.6), 0.6);
   // doc:end problem
 
   // doc:begin run
-  const tie::ReachLibrary library = tie::ReachLibrary::build(problem);  // problem.tie's grid
-  PruningExploration strategy(problem, library);
-  tie::SstSettings settings;
-  settings.planner = problem.planner;
+  // The strategy as a row of our own: PlanSetup builds the library (problem.tie's grid) because
+  // it says it needs one, and a fresh strategy for every run.
+  const tie::StrategyInfo pruning{
+      .name = "uniform+alg2",
+      .description = "uniform samples, IP's bound and Alg. 2 on every new vertex",
+      .uses_library = true,
+      .options = {},
+      .make = [](const tie::Problem& p, const tie::ReachLibrary* library,
+                 const tie::StrategyOptions&) -> std::unique_ptr<tie::ExplorationStrategy> {
+        return std::make_unique<PruningExploration>(p, *library);
+      }};
+  tie::PlanSetup setup(problem);
+  setup.setStrategy(pruning);
+  setup.setValidityChecker(validity);
+  tie::SstSettings& settings = setup.settings();
   settings.seed = 1;
   settings.batch = 32;          // samples per round: one sampleBatch and one includeBatch call
   settings.threads = 2;         // propagation and the kernels in parallel; same plan for any value
   settings.iterations = 30000;  // or settings.time_limit, in seconds
-  tie::BatchSST sst(problem, validity, strategy, settings);
-  sst.onImprovement([](const tie::PlanResult& r) { std::printf("  best cost %.2f s\n", r.cost); });
-  const tie::PlanResult result = sst.solve();
+  setup.setup();
+  setup.planner().onImprovement(
+      [](const tie::PlanResult& r) { std::printf("  best cost %.2f s\n", r.cost); });
+  const tie::PlanResult result = setup.solve();
   std::printf("%s: solved %d, cost %.2f s, %llu of %llu candidates pruned by Alg. 2\n",
-              strategy.name().c_str(), int(result.solved), result.cost,
+              setup.strategy().name().c_str(), int(result.solved), result.cost,
               static_cast<unsigned long long>(result.stats.rejected_by_inclusion),
               static_cast<unsigned long long>(result.stats.candidates));
   // doc:end run
@@ -144,33 +155,32 @@ int main() {
   for (const tie::PlanControl& c : result.controls) {
     for (int s = 0; s < c.steps; ++s) {
       x = zoh.apply(x, c.u);
-      valid = valid && validity.isValid(x);
+      valid = valid && validity->isValid(x);
     }
   }
   check(valid, "every step of the re-simulated path is valid");
   check(problem.goal.contains(x), "the re-simulated path ends in the goal");
   // The start is in B_k for some k <= ceil(cost / delta) (Alg. 2 keeps the start of any
   // solution), so no real path beats the library's lower bound by a grid step or more.
+  const tie::ReachLibrary& library = *setup.library();
   const double bound = tie::kernels::libraryLowerBound(
       library, std::vector<double>(problem.start.data(), problem.start.data() + 2));
   check(bound > 0.0 && result.cost > bound - library.delta(),
         "the cost respects the library's lower bound");
   check(result.stats.rejected_by_inclusion > 0, "the strategy's Alg. 2 pruned candidates");
 
-  // Same seed and budget on one thread: the same plan.
-  PruningExploration strategy1(problem, library);
-  tie::SstSettings one_thread = settings;
-  one_thread.threads = 1;
-  tie::BatchSST sst1(problem, validity, strategy1, one_thread);
-  const tie::PlanResult result1 = sst1.solve();
+  // Same seed and budget on one thread: the same plan (a new run of the same setup; the library
+  // is kept).
+  setup.clear();
+  settings.threads = 1;
+  const tie::PlanResult result1 = setup.solve();
   check(result1.cost == result.cost && result1.states.size() == result.states.size() &&
             result1.stats.vertices == result.stats.vertices,
         "one thread plans the same path as two");
 
   // For comparison: uniform exploration with the same seed and budget (not a claim, a number).
-  tie::UniformExploration uniform(problem);
-  tie::BatchSST sst_uniform(problem, validity, uniform, settings);
-  const tie::PlanResult u = sst_uniform.solve();
+  setup.setStrategy("uniform");
+  const tie::PlanResult u = setup.solve();
   std::printf("uniform: solved %d, cost %.2f s, %llu vertices (uniform+alg2: %llu)\n",
               int(u.solved), u.cost, static_cast<unsigned long long>(u.stats.vertices),
               static_cast<unsigned long long>(result.stats.vertices));

@@ -11,9 +11,7 @@
 #include "tie/engine/reach_library.hpp"
 #include "tie/kernels/workload.hpp"
 #include "tie/ompl/ompl_problem.hpp"
-#include "tie/planners/batch_sst.hpp"
-#include "tie/planners/exploration_strategy.hpp"
-#include "tie/planners/problem_validity_checker.hpp"
+#include "tie/planners/plan_setup.hpp"
 
 int main() {
   // Double integrator p'' = u, |u| <= 1, from rest at 0 to the ball of radius 0.3 around rest at 4
@@ -32,15 +30,12 @@ int main() {
   problem.goal.radius = 0.3;
   problem.tie.horizon = 10.0;
 
-  const tie::ReachLibrary library = tie::ReachLibrary::build(problem);
-  auto strategy = tie::makeStrategy("tie", problem, &library);
-  const tie::ProblemValidityChecker validity(problem);
-  tie::SstSettings settings;
-  settings.planner = problem.planner;
-  settings.iterations = 20000;
-  settings.batch = 16;
-  tie::BatchSST sst(problem, validity, *strategy, settings);
-  const tie::PlanResult result = sst.solve();
+  tie::PlanSetup plan_setup(problem);
+  plan_setup.setStrategy("tie");
+  plan_setup.settings().iterations = 20000;
+  plan_setup.settings().batch = 16;
+  const tie::PlanResult result = plan_setup.solve();
+  const tie::ReachLibrary& library = *plan_setup.library();
 
   // The library's lower bound: the start is in B_k for some k <= ceil(cost / delta) (Alg. 2 keeps
   // the start of any solution), so a real solution cannot beat it by a grid step or more.

@@ -340,7 +340,8 @@ struct BatchSST::Impl {
       recheck_costs[i] = tree.cost(recheck_ids[i]);
     }
     inArena([&] {
-      strategy.includeBatch(best, recheck_states.leftCols(count), recheck_costs, recheck_keep);
+      strategy.includeBatch(best, ConstStateBatch(recheck_states.data(), n, count), recheck_costs,
+                            recheck_keep);
     });
     for (std::size_t i = 0; i < recheck_ids.size(); ++i) {
       if (recheck_keep[i]) continue;
@@ -369,7 +370,7 @@ struct BatchSST::Impl {
       if (settings.time_limit && seconds() >= *settings.time_limit) break;
       if (settings.stop && settings.stop()) break;
       const int count = static_cast<int>(std::min<std::uint64_t>(B, budget_end - iteration));
-      auto batch = samples.leftCols(count);
+      const StateBatch batch(samples.data(), n, count);
       // Strategy calls run inside the planner's arena, so batched kernels use its threads.
       inArena([&] { strategy.sampleBatch(best, sample_seed, iteration, batch); });
       auto run = [&](int lo, int hi) {
@@ -394,7 +395,7 @@ struct BatchSST::Impl {
       }
       result.stats.candidates += std::uint64_t(c);
       inArena([&] {
-        strategy.includeBatch(best, candidate_states.leftCols(c),
+        strategy.includeBatch(best, ConstStateBatch(candidate_states.data(), n, c),
                               std::span<const double>(candidate_costs.data(), std::size_t(c)),
                               std::span<std::uint8_t>(keep.data(), std::size_t(c)));
       });
@@ -439,8 +440,11 @@ BatchSST::BatchSST(const Problem& problem, const StateValidityChecker& validity,
                    ExplorationStrategy& strategy, SstSettings settings) {
   if (!settings.iterations && !settings.time_limit && !settings.stop)
     throw InputError("planner: give an iteration budget, a time limit or a stop predicate");
-  if (settings.batch < 1) throw InputError("--batch: must be >= 1");
-  if (settings.threads < 1) throw InputError("--threads: must be >= 1");
+  if (settings.batch < 1)
+    throw InputError("planner: the batch size must be >= 1, got " + std::to_string(settings.batch));
+  if (settings.threads < 1)
+    throw InputError("planner: the thread count must be >= 1, got " +
+                     std::to_string(settings.threads));
   if (!validity.isValid(problem.start)) throw InputError("planner: the start state is invalid");
   impl_ = std::make_unique<Impl>(problem, validity, strategy, settings);
 }

@@ -7,6 +7,7 @@ add_executable(tie
   cmd_inside.cpp
   cmd_tightness.cpp
   cmd_plan.cpp
+  strategy_flags.cpp
   cmd_study.cpp
   atomic_file.cpp
   study/study_config.cpp

@@ -9,9 +9,9 @@
 
 #include "atomic_file.hpp"
 #include "cli_common.hpp"
+#include "strategy_flags.hpp"
 #include "tie/engine/input_error.hpp"
-#include "tie/planners/batch_sst.hpp"
-#include "tie/planners/problem_validity_checker.hpp"
+#include "tie/planners/plan_setup.hpp"
 
 namespace tie::cli {
 namespace {
@@ -22,6 +22,7 @@ struct PlanArgs {
   std::uint64_t iterations = 0, seed = 1;
   int threads = 1, batch = 1;
   int directions = -1;
+  StrategyOptionFlags options;
 };
 
 nlohmann::ordered_json resultJson(const Problem& p, const PlanArgs& a, const PlanResult& r) {
@@ -109,9 +110,8 @@ void addPlanCommand(CLI::App& app) {
   CLI::App* cmd =
       app.add_subcommand("plan", "Plan with batch-aware SST and print the path as JSON");
   cmd->add_option("problem", args->problem, "Problem file (YAML)")->required();
-  cmd->add_option("--strategy", args->strategy, "Exploration strategy")
-      ->required()
-      ->check(CLI::IsMember({"uniform", "ip", "tie"}));
+  addStrategyFlag(*cmd, args->strategy)->required();
+  addStrategyOptionFlags(*cmd, args->options, false);
   auto* time = cmd->add_option("--time", args->time, "Planning time budget in seconds")
                    ->check(CLI::PositiveNumber);
   auto* iters = cmd->add_option("--iterations", args->iterations, "Iteration (sample) budget")
@@ -134,8 +134,13 @@ void addPlanCommand(CLI::App& app) {
       throw InputError("--plot: only 2-D problems can be drawn; " + problem.name + " is " +
                        std::to_string(problem.dimension()) + "-D");
     }
-    SstSettings settings;
-    settings.planner = problem.planner;
+    PlanSetup setup(problem);
+    setup.setStrategy(args->strategy,
+                      strategyOptionsFrom(findStrategy(args->strategy), args->options));
+    ReachOptions reach = ReachOptions::fromProblem(problem);
+    if (args->directions >= 0) reach.directions = args->directions;
+    setup.setReachOptions(reach);
+    SstSettings& settings = setup.settings();
     settings.seed = args->seed;
     settings.threads = args->threads;
     settings.batch = args->batch;
@@ -145,16 +150,8 @@ void addPlanCommand(CLI::App& app) {
     } else {
       settings.time_limit = time->count() ? args->time : 5.0;
     }
-
-    std::optional<ReachLibrary> library;
-    if (args->strategy == "tie") {
-      ReachOptions options = ReachOptions::fromProblem(problem);
-      if (args->directions >= 0) options.directions = args->directions;
-      library = ReachLibrary::build(problem, options);
-    }
-    auto strategy = makeStrategy(args->strategy, problem, library ? &*library : nullptr);
-    const ProblemValidityChecker validity(problem);
-    BatchSST sst(problem, validity, *strategy, settings);
+    setup.setup();  // the library is built here, before the planning clock starts
+    BatchSST& sst = setup.planner();
     const bool tty = ::isatty(STDERR_FILENO);
     double next_report = 1.0;
     sst.onRound([&](std::uint64_t it, double s, double best) {
@@ -166,7 +163,7 @@ void addPlanCommand(CLI::App& app) {
           static_cast<unsigned long long>(it),
           std::isfinite(best) ? std::to_string(best).c_str() : "none", tty ? "" : "\n");
     });
-    const PlanResult result = sst.solve();
+    const PlanResult result = setup.solve();
     if (tty && next_report > 1.0) std::fputc('\n', stderr);
     const nlohmann::ordered_json doc = resultJson(problem, *args, result);
     if (!args->plot.empty() || !args->save_tree.empty()) {

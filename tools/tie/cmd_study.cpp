@@ -17,6 +17,7 @@
 #include <thread>
 
 #include "cli_common.hpp"
+#include "strategy_flags.hpp"
 #include "study/run_trial.hpp"
 #include "study/study_store.hpp"
 #include "tie/engine/input_error.hpp"
@@ -37,6 +38,7 @@ struct StudyArgs {
   std::string out = "out/study", clock = "cpu";
   bool quick = false;
   StudyAxes axes;
+  StrategyOptionFlags option_flags;  // the registry options' axes, as given
 };
 
 // The shipped problems: $TIE_PROBLEMS_DIR, the installed share/tie/problems, or the source tree.
@@ -128,7 +130,12 @@ void run(const StudyArgs& a, const CLI::App& cmd) {
     problems.emplace_back(file, p.name);
     texts[p.name] = readTextFile(file);
   }
-  const std::vector<PlannerConfig> planners = expandPlanners(a.planners, a.axes);
+  StudyAxes axes = a.axes;
+  for (const auto& [key, values] : a.option_flags.values) {
+    const StrategyOption& option = findStrategyOption(key);
+    for (const std::string& v : values) axes.options[key].push_back(option.parse(v));
+  }
+  const std::vector<PlannerConfig> planners = expandPlanners(a.planners, axes);
   const bool quick = a.quick;
   const int trials = cmd.count("--trials") || !quick ? a.trials : 2;
   const double time = cmd.count("--time") || !quick ? a.time : 1.0;
@@ -244,10 +251,13 @@ void addStudyCommand(CLI::App& app) {
   cmd->add_option("--problems", a->problems, "Problem files or shipped problem names")
       ->delimiter(',')
       ->capture_default_str();
-  std::vector<std::string> names(std::begin(kPlannerNames), std::end(kPlannerNames));
-  cmd->add_option("--strategies,--planners", a->planners, "Planners to compare")
+  std::string planners_help =
+      "Planners to compare: our SST with a strategy (" + strategyHelp() + ")";
+  for (const OmplPlannerInfo& o : kOmplPlanners)
+    planners_help += "; " + std::string(o.name) + ": " + o.description;
+  cmd->add_option("--strategies,--planners", a->planners, planners_help)
       ->delimiter(',')
-      ->check(CLI::IsMember(names))
+      ->check(CLI::IsMember(studyPlannerNames()))
       ->capture_default_str();
   cmd->add_option("--trials", a->trials,
                   "Trials per planner and problem (default 10; 2 with --quick)")
@@ -280,13 +290,7 @@ void addStudyCommand(CLI::App& app) {
   cmd->add_option("--threads", a->axes.threads, "Vary the worker threads per trial (our SST)")
       ->delimiter(',')
       ->check(CLI::Range(1, 256));
-  cmd->add_option("--tau-grid", a->axes.tau_grid, "Vary Alg. 2's tau grid (tie): sound, paper")
-      ->delimiter(',')
-      ->check(CLI::IsMember({"sound", "paper"}));
-  cmd->add_option("--tree-recheck", a->axes.tree_recheck,
-                  "Vary whether tie re-decides the tree's vertices after an improvement: on, off")
-      ->delimiter(',')
-      ->check(CLI::IsMember({"on", "off"}));
+  addStrategyOptionFlags(*cmd, a->option_flags, true);
   cmd->callback([a, cmd] { run(*a, *cmd); });
 }
 

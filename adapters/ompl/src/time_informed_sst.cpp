@@ -21,7 +21,7 @@
 #include <optional>
 
 #include "tie/engine/input_error.hpp"
-#include "tie/planners/exploration_strategy.hpp"
+#include "tie/planners/plan_setup.hpp"
 
 namespace ob = ::ompl::base;
 namespace oc = ::ompl::control;
@@ -94,10 +94,6 @@ class OmplValidity final : public StateValidityChecker {
   mutable std::mutex mutex_;
 };
 
-bool sameMatrix(const Eigen::MatrixXd& a, const Eigen::MatrixXd& b) {
-  return a.rows() == b.rows() && a.cols() == b.cols() && (a.array() == b.array()).all();
-}
-
 }  // namespace
 
 struct TimeInformedSST::Impl {
@@ -117,21 +113,17 @@ struct TimeInformedSST::Impl {
   PlannerParams planner_params;  // step and durations are overwritten from the SpaceInformation
   TieParams tie_params;
   std::string strategy_name = "tie";
+  StrategyOptions strategy_options;
   int batch = 1, threads = 1;
   ::ompl::RNG rng;  // per-run seeds when none is fixed
 
-  // The library and what it was built from (start, goal, model, options).
-  std::shared_ptr<const ReachLibrary> library;
-  Problem library_problem;
-  ReachOptions library_options;
+  // What every run is assembled by. It keeps the reachability library across runs while the
+  // model, start, goal and library parameters stay the same (Benchmark's repeated runs pay once).
+  std::optional<PlanSetup> setup;
+  std::shared_ptr<const ReachLibrary> library;  // the "tie" strategy's, once built
 
-  // The current run. Members are destroyed in reverse order: the planner before what it refers to.
+  // The current run (its planner lives in `setup`).
   struct Run {
-    std::unique_ptr<Problem> problem;
-    std::shared_ptr<const ReachLibrary> library;
-    std::unique_ptr<ExplorationStrategy> strategy;
-    std::unique_ptr<OmplValidity> validity;
-    std::unique_ptr<BatchSST> sst;
     std::uint64_t seed = 0;
     PlanResult result;
     bool objective_satisfied = false;
@@ -264,71 +256,63 @@ struct TimeInformedSST::Impl {
     return ob::PlannerStatus::UNKNOWN;
   }
 
-  bool libraryMatches(const Problem& p, const ReachOptions& o) const {
-    const Problem& q = library_problem;
-    const ControlSet &a = p.system.controls, &b = q.system.controls;
-    return library && sameMatrix(p.system.A, q.system.A) && sameMatrix(p.system.B, q.system.B) &&
-           sameMatrix(p.system.c, q.system.c) && sameMatrix(a.lower, b.lower) &&
-           sameMatrix(a.upper, b.upper) && sameMatrix(p.start, q.start) &&
-           sameMatrix(p.goal.center, q.goal.center) && p.goal.radius == q.goal.radius &&
-           o.delta == library_options.delta && o.horizon == library_options.horizon &&
-           o.directions == library_options.directions;
-  }
-
-  void ensureLibrary(const Problem& p) {
-    const ReachOptions options = ReachOptions::fromProblem(p);
-    if (libraryMatches(p, options)) return;
-    library.reset();
-    try {
-      library = std::make_shared<const ReachLibrary>(ReachLibrary::build(p, options));
-    } catch (const std::exception& e) {
-      fail(std::string("cannot build the reachability library: ") + e.what());
+  // The plan setup for `p` (kept from the previous run where it can be); builds the library
+  // when the strategy needs one (ompl::Exception if that fails).
+  PlanSetup& assemble(Problem p) {
+    if (!setup) {
+      setup.emplace(std::move(p));
+    } else {
+      setup->setProblem(std::move(p));
     }
-    library_problem = p;
-    library_options = options;
+    setup->setStrategy(strategy_name, strategy_options);
+    if (setup->strategyInfo().uses_library) {
+      try {
+        library = setup->library();
+      } catch (const std::exception& e) {
+        fail(std::string("cannot build the reachability library: ") + e.what());
+      }
+    }
+    return *setup;
   }
 
   // Starts a run; a status other than UNKNOWN is a failure.
   ob::PlannerStatus startRun() {
     auto r = std::make_unique<Run>();
-    r->problem = std::make_unique<Problem>(problemFromSpaces());
-    if (const auto status = addQuery(*r->problem, true); status != ob::PlannerStatus::UNKNOWN)
+    Problem problem = problemFromSpaces();
+    if (const auto status = addQuery(problem, true); status != ob::PlannerStatus::UNKNOWN)
       return status;
-    if (strategy_name == "tie") {
-      ensureLibrary(*r->problem);
-      r->library = library;
-    }
-    r->strategy = makeStrategy(strategy_name, *r->problem, r->library.get());
-    r->validity =
-        std::make_unique<OmplValidity>(self.getSpaceInformation(), modelDimension(), thread_safe);
-    SstSettings settings;
-    settings.planner = r->problem->planner;
+    PlanSetup& ps = assemble(std::move(problem));
+    ps.setValidityChecker(
+        std::make_shared<OmplValidity>(self.getSpaceInformation(), modelDimension(), thread_safe));
+    SstSettings& settings = ps.settings();
     settings.batch = batch;
     settings.threads = threads;
     // 31 random bits are plenty for a seed, and fit every log's INTEGER column.
     r->seed = fixed_seed ? *fixed_seed
                          : std::uint64_t(rng.uniformInt(0, std::numeric_limits<int>::max()));
     settings.seed = r->seed;
+    settings.iterations.reset();
     if (iteration_limit > 0) settings.iterations = iteration_limit;
     Run* raw = r.get();
     settings.stop = [this, raw] { return raw->objective_satisfied || (ptc && (*ptc)()); };
     try {
-      r->sst = std::make_unique<BatchSST>(*r->problem, *r->validity, *r->strategy, settings);
+      ps.setup();
     } catch (const InputError& e) {  // the start state is invalid
       omplError(name(), e.what());
       return ob::PlannerStatus::INVALID_START;
     }
-    r->sst->onImprovement([this, raw](const PlanResult& result) { improved(*raw, result); });
-    r->sst->onRound([this, raw](std::uint64_t, double, double) { publish(*raw); });
+    ps.planner().onImprovement([this, raw](const PlanResult& result) { improved(*raw, result); });
+    ps.planner().onRound([this, raw](std::uint64_t, double, double) { publish(*raw); });
     run = std::move(r);
     return ob::PlannerStatus::UNKNOWN;
   }
 
-  void publish(const Run& r) {
-    const double calls = double(r.strategy->samplerCalls());
-    fallback_ratio.store(calls > 0 ? double(r.strategy->fallbacks()) / calls : 0.0,
+  void publish(const Run&) {
+    ExplorationStrategy& strategy = setup->strategy();
+    const double calls = double(strategy.samplerCalls());
+    fallback_ratio.store(calls > 0 ? double(strategy.fallbacks()) / calls : 0.0,
                          std::memory_order_relaxed);
-    vertices.store(r.sst->tree().size(), std::memory_order_relaxed);
+    vertices.store(setup->planner().tree().size(), std::memory_order_relaxed);
   }
 
   // The states at the ends of the plan's controls (the start first), time = cost-to-come.
@@ -378,15 +362,16 @@ struct TimeInformedSST::Impl {
   }
 
   // The tree path to vertex v as a plan (states at every step, re-simulated like the planner's).
-  PlanResult planTo(const Run& r, VertexId v) const {
-    const SearchTree& tree = r.sst->tree();
+  PlanResult planTo(VertexId v) const {
+    const SearchTree& tree = setup->planner().tree();
+    const Problem& problem = setup->problem();
     std::vector<VertexId> chain;
     for (VertexId u = v; tree.parent(u) != kNoVertex; u = tree.parent(u)) chain.push_back(u);
     PlanResult plan;
-    plan.step = r.problem->planner.step;
-    plan.states.push_back(r.problem->start);
-    const LinearPropagator propagator(r.problem->system, plan.step);
-    Eigen::VectorXd a = r.problem->start, b(a.size());
+    plan.step = problem.planner.step;
+    plan.states.push_back(problem.start);
+    const LinearPropagator propagator(problem.system, plan.step);
+    Eigen::VectorXd a = problem.start, b(a.size());
     for (auto it = chain.rbegin(); it != chain.rend(); ++it) {
       plan.controls.push_back({tree.control(*it), tree.steps(*it)});
       for (int s = 0; s < tree.steps(*it); ++s) {
@@ -428,7 +413,7 @@ struct TimeInformedSST::Impl {
       return {true, !exact};
     }
     // No solution yet: the tree vertex nearest the goal, as OMPL's SST reports.
-    const SearchTree& tree = r.sst->tree();
+    const SearchTree& tree = setup->planner().tree();
     const auto* region = dynamic_cast<const ob::GoalRegion*>(goal);  // checked by startRun
     const StatePtr s = allocState();
     VertexId nearest = kNoVertex;
@@ -441,7 +426,7 @@ struct TimeInformedSST::Impl {
     }
     if (nearest == kNoVertex) return ob::PlannerStatus::TIMEOUT;
     if (nearest_distance < r.reported_difference || pdef->getSolutionCount() == 0) {
-      addSolution(planTo(r, nearest), true, nearest_distance);
+      addSolution(planTo(nearest), true, nearest_distance);
       r.reported_difference = nearest_distance;
     }
     return {true, true};
@@ -463,8 +448,21 @@ TimeInformedSST::TimeInformedSST(const oc::SpaceInformationPtr& si)
                        &TimeInformedSST::getPruningRadius, "0.:.1:100");
   declareParam<double>("goal_bias", this, &TimeInformedSST::setGoalBias,
                        &TimeInformedSST::getGoalBias, "0.:.05:1.");
+  // The strategy and its options, with their values from the registry.
+  std::string names;
+  for (const std::string& n : strategyNames()) names += (names.empty() ? "" : ",") + n;
   declareParam<std::string>("strategy", this, &TimeInformedSST::setStrategy,
-                            &TimeInformedSST::getStrategy);
+                            &TimeInformedSST::getStrategy, names);
+  for (const StrategyOption& option : strategyOptionTable()) {
+    const std::string key(option.key);
+    std::string values;
+    for (const std::string_view v : option.values)
+      values += (values.empty() ? "" : ",") + std::string(v);
+    params_.declareParam<std::string>(
+        key, [this, key](const std::string& v) { setStrategyOption(key, v); },
+        [this, key] { return getStrategyOption(key); });
+    params_[key].setRangeSuggestion(values);
+  }
   declareParam<int>("n_s", this, &TimeInformedSST::setNs, &TimeInformedSST::getNs, "1:1:1000");
   declareParam<double>("delta", this, &TimeInformedSST::setDelta, &TimeInformedSST::getDelta,
                        "0.:.01:10.");
@@ -541,13 +539,31 @@ double TimeInformedSST::getGoalBias() const {
   return impl_->planner_params.goal_bias;
 }
 void TimeInformedSST::setStrategy(std::string name) {
-  const bool known = std::find(std::begin(kStrategyNames), std::end(kStrategyNames), name) !=
-                     std::end(kStrategyNames);
-  require(known, getName(), "unknown strategy '" + name + "' (expected uniform, ip or tie)");
+  try {
+    findStrategy(name);
+  } catch (const InputError& e) {
+    require(false, getName(), e.what());
+  }
   impl_->strategy_name = std::move(name);
 }
 std::string TimeInformedSST::getStrategy() const {
   return impl_->strategy_name;
+}
+void TimeInformedSST::setStrategyOption(const std::string& key, const std::string& value) {
+  try {
+    const StrategyOption& option = findStrategyOption(key);
+    option.set(impl_->strategy_options, option.parse(value));
+  } catch (const InputError& e) {
+    require(false, getName(), e.what());
+  }
+}
+std::string TimeInformedSST::getStrategyOption(const std::string& key) const {
+  try {
+    return std::string(findStrategyOption(key).format(impl_->strategy_options));
+  } catch (const InputError& e) {
+    require(false, getName(), e.what());
+  }
+  return {};
 }
 void TimeInformedSST::setNs(int n_s) {
   require(n_s >= 1, getName(), "n_s must be >= 1");
@@ -597,9 +613,10 @@ void TimeInformedSST::setup() {
   Problem p = impl_->problemFromSpaces();  // configuration errors surface here, as in OMPL
   // Build the library now when the query is known, so that solve()'s budget is spent planning
   // (tie plan builds it before its clock starts, too).
-  if (impl_->strategy_name == "tie" && pdef_ && pdef_->getGoal() &&
+  // A run in progress keeps its setup (setup() may be called again between solve() calls).
+  if (!impl_->run && pdef_ && pdef_->getGoal() &&
       impl_->addQuery(p, false) == ob::PlannerStatus::UNKNOWN)
-    impl_->ensureLibrary(p);
+    impl_->assemble(std::move(p));
 }
 
 ob::PlannerStatus TimeInformedSST::solve(const ob::PlannerTerminationCondition& ptc) {
@@ -613,13 +630,14 @@ ob::PlannerStatus TimeInformedSST::solve(const ob::PlannerTerminationCondition& 
     const ob::PlannerTerminationCondition*& p;
     ~Reset() { p = nullptr; }
   } reset{impl_->ptc};
-  r.result = r.sst->solve();
+  r.result = impl_->setup->solve();
   impl_->publish(r);
   return impl_->report(r);
 }
 
 void TimeInformedSST::clear() {
   ob::Planner::clear();
+  if (impl_->setup) impl_->setup->clear();  // the planner first: its callbacks point into the run
   impl_->run.reset();
   impl_->data_states.clear();
   impl_->data_controls.clear();
@@ -632,7 +650,8 @@ void TimeInformedSST::getPlannerData(ob::PlannerData& data) const {
   ob::Planner::getPlannerData(data);
   if (!impl_->run) return;
   const Impl::Run& r = *impl_->run;
-  const SearchTree& tree = r.sst->tree();
+  const BatchSST& sst = impl_->setup->planner();
+  const SearchTree& tree = sst.tree();
   const ob::Goal* goal = pdef_ ? pdef_->getGoal().get() : nullptr;
   std::vector<unsigned> index(std::size_t(tree.capacity()), ob::PlannerData::INVALID_INDEX);
   for (VertexId v = 0; v < tree.capacity(); ++v) {
@@ -649,7 +668,7 @@ void TimeInformedSST::getPlannerData(ob::PlannerData& data) const {
       index[v] = data.addVertex(vertex);
     }
   }
-  const double step = r.problem->planner.step;
+  const double step = impl_->setup->problem().planner.step;
   for (VertexId v = 1; v < tree.capacity(); ++v) {
     if (!tree.alive(v)) continue;
     const unsigned from = index[tree.parent(v)], to = index[v];
@@ -664,7 +683,7 @@ void TimeInformedSST::getPlannerData(ob::PlannerData& data) const {
     }
   }
   // Extra per-run columns of a Benchmark log.
-  const PlanStats stats = r.sst->stats();
+  const PlanStats stats = sst.stats();
   data.properties["iterations INTEGER"] = std::to_string(stats.iterations);
   data.properties["candidates INTEGER"] = std::to_string(stats.candidates);
   data.properties["rejected by inclusion INTEGER"] = std::to_string(stats.rejected_by_inclusion);
@@ -680,14 +699,14 @@ double TimeInformedSST::bestCost() const {
 PlanResult TimeInformedSST::lastResult() const {
   if (!impl_->run) return {};
   PlanResult result = impl_->run->result;
-  result.stats = impl_->run->sst->stats();
+  result.stats = impl_->setup->planner().stats();
   return result;
 }
 std::shared_ptr<const ReachLibrary> TimeInformedSST::library() const {
   return impl_->library;
 }
 const Problem* TimeInformedSST::problem() const {
-  return impl_->run ? impl_->run->problem.get() : nullptr;
+  return impl_->run ? &impl_->setup->problem() : nullptr;
 }
 
 std::shared_ptr<TimeInformedSST> makeTimeInformedSST(const oc::SpaceInformationPtr& si,

@@ -15,9 +15,7 @@
 #include "tie/engine/reach_library.hpp"
 #include "tie/ompl/ompl_problem.hpp"
 #include "tie/ompl/time_informed_state_sampler.hpp"
-#include "tie/planners/batch_sst.hpp"
-#include "tie/planners/problem_validity_checker.hpp"
-#include "tie/planners/time_informed_exploration.hpp"
+#include "tie/planners/plan_setup.hpp"
 
 namespace tie::cli::study {
 namespace {
@@ -88,21 +86,15 @@ void reachSettings(const Problem& p, const ReachOptions& o, TrialRecord& r) {
   r.settings.emplace_back("directions", std::to_string(o.directions));
 }
 
-void runOurs(const Problem& p, const std::shared_ptr<const ReachLibrary>& library,
-             const TrialSpec& spec, const TrialSettings& settings, TrialRecord& r) {
+// Our SST through PlanSetup; the library (if the strategy needs one) is built by setup(), before
+// the budget starts, and counted in the trial's setup time.
+void runOurs(const Problem& p, const ReachOptions& reach, const TrialSpec& spec,
+             const TrialSettings& settings, TrialRecord& r, const std::function<void()>& set_up) {
   const PlannerConfig& c = spec.planner;
-  std::unique_ptr<ExplorationStrategy> strategy;
-  if (c.base == "tie") {  // the study's tie axes are its options (unset = the defaults)
-    strategy = std::make_unique<TimeInformedExploration>(
-        p, *library,
-        TimeInformedExploration::Options{
-            .grid = c.tau_grid == "paper" ? TauGrid::paper : TauGrid::sound,
-            .recheck_tree = c.tree_recheck != "off"});
-  } else {
-    strategy = makeStrategy(c.base, p, library.get());
-  }
-  SstSettings s;
-  s.planner = p.planner;
+  PlanSetup setup(p);
+  setup.setReachOptions(reach);
+  setup.setStrategy(c.base, c.options);
+  SstSettings& s = setup.settings();
   s.batch = c.batch.value_or(1);
   s.threads = c.threads.value_or(1);
   s.seed = spec.seed;
@@ -111,19 +103,19 @@ void runOurs(const Problem& p, const std::shared_ptr<const ReachLibrary>& librar
   r.settings.emplace_back("strategy", c.base);
   r.settings.emplace_back("batch", std::to_string(s.batch));
   r.settings.emplace_back("threads", std::to_string(s.threads));
-  if (c.base == "tie") {
-    r.settings.emplace_back("tau_grid", c.tau_grid.value_or("sound"));
-    r.settings.emplace_back("tree_recheck", c.tree_recheck.value_or("on"));
+  for (const StrategyOption& o : strategyOptionTable()) {
+    if (setup.strategyInfo().reads(o.key))
+      r.settings.emplace_back(std::string(o.key), std::string(o.format(c.options)));
   }
-
-  const ProblemValidityChecker validity(p);
-  BatchSST sst(p, validity, *strategy, s);
+  setup.setup();
+  set_up();
+  BatchSST& sst = setup.planner();
   SnapshotRecorder recorder(settings.record_every, settings.time_limit);
   sst.onRound([&](std::uint64_t, double t, double best) {
     r.planning_seconds = t;
     recorder.observe(t, [&] { return snapshotOf(sst.stats(), best); });
   });
-  const PlanResult result = sst.solve();
+  const PlanResult result = setup.solve();
   r.final = snapshotOf(result.stats, result.cost);
   r.final.time = settings.time_limit;
   recorder.finish(r.final);
@@ -227,18 +219,18 @@ TrialRecord runTrial(const TrialSpec& spec, const TrialSettings& settings) {
   r.problem = p.name;
   if (spec.planner.n_s) p.tie.n_s = *spec.planner.n_s;
   commonSettings(p, r);
-  std::shared_ptr<const ReachLibrary> library;
-  if (spec.planner.usesReachLibrary()) {
-    ReachOptions options = ReachOptions::fromProblem(p);
-    if (spec.planner.directions) options.directions = *spec.planner.directions;
-    library = std::make_shared<const ReachLibrary>(ReachLibrary::build(p, options));
-    reachSettings(p, options, r);
-  }
-  r.setup_seconds = std::chrono::duration<double>(Wall::now() - start).count();
+  ReachOptions options = ReachOptions::fromProblem(p);
+  if (spec.planner.directions) options.directions = *spec.planner.directions;
+  if (spec.planner.usesReachLibrary()) reachSettings(p, options, r);
   if (spec.planner.isOmpl()) {
+    std::shared_ptr<const ReachLibrary> library;
+    if (spec.planner.usesReachLibrary())
+      library = std::make_shared<const ReachLibrary>(ReachLibrary::build(p, options));
+    r.setup_seconds = std::chrono::duration<double>(Wall::now() - start).count();
     runOmpl(p, library, spec, settings, r);
   } else {
-    runOurs(p, library, spec, settings, r);
+    runOurs(p, options, spec, settings, r,
+            [&] { r.setup_seconds = std::chrono::duration<double>(Wall::now() - start).count(); });
   }
   r.wall_seconds = std::chrono::duration<double>(Wall::now() - start).count();
   return r;

@@ -1,6 +1,20 @@
 #include "study_config.hpp"
 
+#include <algorithm>
+
 namespace tie::cli::study {
+
+std::vector<std::string> studyPlannerNames() {
+  std::vector<std::string> names = strategyNames();
+  for (const OmplPlannerInfo& o : kOmplPlanners) names.emplace_back(o.name);
+  return names;
+}
+
+bool PlannerConfig::usesReachLibrary() const {
+  for (const OmplPlannerInfo& o : kOmplPlanners)
+    if (base == o.name) return o.uses_library;
+  return findStrategy(base).uses_library;
+}
 
 std::string PlannerConfig::label() const {
   std::string s = base;
@@ -8,8 +22,10 @@ std::string PlannerConfig::label() const {
   if (directions) s += " directions=" + std::to_string(*directions);
   if (batch) s += " batch=" + std::to_string(*batch);
   if (threads) s += " threads=" + std::to_string(*threads);
-  if (tau_grid) s += " grid=" + *tau_grid;
-  if (tree_recheck) s += " recheck=" + *tree_recheck;
+  for (const StrategyOption& o : strategyOptionTable()) {
+    if (std::find(varied.begin(), varied.end(), o.key) != varied.end())
+      s += " " + std::string(o.label) + "=" + std::string(o.format(options));
+  }
   return s;
 }
 
@@ -46,21 +62,35 @@ std::vector<PlannerConfig> expandPlanners(const std::vector<std::string>& bases,
     PlannerConfig proto;
     proto.base = base;
     const bool ours = !proto.isOmpl(), reach = proto.usesReachLibrary();
+    std::vector<PlannerConfig> configs;
     for (const auto& n_s : axisValues(axes.n_s, reach))
       for (const auto& dirs : axisValues(axes.directions, reach))
         for (const auto& batch : axisValues(axes.batch, ours))
-          for (const auto& threads : axisValues(axes.threads, ours))
-            for (const auto& grid : axisValues(axes.tau_grid, base == "tie"))
-              for (const auto& recheck : axisValues(axes.tree_recheck, base == "tie")) {
-                PlannerConfig c = proto;
-                c.n_s = n_s;
-                c.directions = dirs;
-                c.batch = batch;
-                c.threads = threads;
-                c.tau_grid = grid;
-                c.tree_recheck = recheck;
-                out.push_back(c);
-              }
+          for (const auto& threads : axisValues(axes.threads, ours)) {
+            PlannerConfig c = proto;
+            c.n_s = n_s;
+            c.directions = dirs;
+            c.batch = batch;
+            c.threads = threads;
+            configs.push_back(c);
+          }
+    // Then every registry option the strategy reads, in table order (the last varies fastest).
+    for (const StrategyOption& option : strategyOptionTable()) {
+      const auto it = axes.options.find(std::string(option.key));
+      if (!ours || it == axes.options.end() || it->second.empty() ||
+          !findStrategy(base).reads(option.key))
+        continue;
+      std::vector<PlannerConfig> expanded;
+      for (const PlannerConfig& c : configs)
+        for (const int value : it->second) {
+          PlannerConfig v = c;
+          option.set(v.options, value);
+          v.varied.emplace_back(option.key);
+          expanded.push_back(v);
+        }
+      configs = std::move(expanded);
+    }
+    out.insert(out.end(), configs.begin(), configs.end());
   }
   return out;
 }

@@ -3,38 +3,52 @@
 // the trial list (problem x planner x trial). A configuration's label names it everywhere: the
 // `strategy` column of results.csv, the planner name in the OMPL logs, the record file names.
 #include <cstdint>
+#include <map>
 #include <optional>
 #include <string>
 #include <vector>
 
 #include "tie/planners/plan_clock.hpp"
+#include "tie/planners/strategy_registry.hpp"
 
 namespace tie::cli::study {
 
-// The planners a study can run: our batch-aware SST with each exploration strategy, OMPL 1.5.2's
-// control::SST, and OMPL's SST drawing its samples from tie's TimeInformedStateSampler.
-inline constexpr const char* kPlannerNames[] = {"uniform", "ip", "tie", "ompl-sst",
-                                                "ompl-sst+tie-sampler"};
+// The planners a study can run: our batch-aware SST with each strategy of the registry
+// (tie/planners/strategy_registry.hpp), OMPL 1.5.2's control::SST, and OMPL's SST drawing its
+// samples from tie's TimeInformedStateSampler.
+struct OmplPlannerInfo {
+  const char* name;
+  const char* description;
+  bool uses_library;
+};
+inline constexpr OmplPlannerInfo kOmplPlanners[] = {
+    {"ompl-sst", "OMPL 1.5.2's control::SST on the same propagation, validity and time cost",
+     false},
+    {"ompl-sst+tie-sampler", "the same OMPL SST drawing its samples from tie's Alg. 1", true},
+};
+// The registry's strategies, then the OMPL planners.
+std::vector<std::string> studyPlannerNames();
 
 struct PlannerConfig {
-  std::string base;                         // one of kPlannerNames
-  std::optional<int> n_s;                   // Alg. 1 attempts (planners that sample with Alg. 1)
-  std::optional<int> directions;            // direction-tight ellipsoids per grid point (idem)
-  std::optional<int> batch;                 // samples per round (our SST only)
-  std::optional<int> threads;               // worker threads (our SST only)
-  std::optional<std::string> tau_grid;      // "sound" or "paper" (tie only)
-  std::optional<std::string> tree_recheck;  // "on" or "off" (tie only)
+  std::string base;                 // one of studyPlannerNames()
+  std::optional<int> n_s;           // Alg. 1 attempts (planners that sample with Alg. 1)
+  std::optional<int> directions;    // direction-tight ellipsoids per grid point (idem)
+  std::optional<int> batch;         // samples per round (our SST only)
+  std::optional<int> threads;       // worker threads (our SST only)
+  StrategyOptions options;          // the strategy's options (its defaults where not varied)
+  std::vector<std::string> varied;  // keys of the registry options this configuration varies
 
-  bool usesReachLibrary() const { return base == "tie" || base == "ompl-sst+tie-sampler"; }
   bool isOmpl() const { return base.rfind("ompl-", 0) == 0; }
-  // "tie", or "tie n_s=5 batch=64": the base and every axis the study varies.
+  bool usesReachLibrary() const;
+  // "tie", or "tie n_s=5 batch=64 grid=paper": the base and every axis the study varies.
   std::string label() const;
 };
 
 // The study axes given on the command line; an unset axis is not varied (and not in labels).
 struct StudyAxes {
   std::vector<int> n_s, directions, batch, threads;
-  std::vector<std::string> tau_grid, tree_recheck;
+  // Registry option key -> the values to vary it over (indices into StrategyOption::values).
+  std::map<std::string, std::vector<int>> options;
 };
 
 // Every planner x every applicable combination of the axes, in command-line order.

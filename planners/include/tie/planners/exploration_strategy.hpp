@@ -8,16 +8,21 @@
 #include <Eigen/Dense>
 #include <cstdint>
 #include <limits>
-#include <memory>
 #include <span>
 #include <string>
 
 #include "tie/engine/problem.hpp"
-#include "tie/engine/reach_library.hpp"
 
 namespace tie {
 
 inline constexpr double kNoSolution = std::numeric_limits<double>::infinity();
+
+// A batch of B states as an n x B matrix whose columns are contiguous (the storage of an
+// Eigen::MatrixXd, or of its leftCols()): strategies hand .data() to the batched kernels, which
+// read and write state j at data() + j n. A Map cannot be made from a strided block by accident
+// (an Eigen::Ref could, and a kernel would then read or write the wrong entries).
+using StateBatch = Eigen::Map<Eigen::MatrixXd>;
+using ConstStateBatch = Eigen::Map<const Eigen::MatrixXd>;
 
 class ExplorationStrategy {
  public:
@@ -27,7 +32,7 @@ class ExplorationStrategy {
   // Fills the columns of `samples` (n x B). Column i must depend only on (seed, first_index + i)
   // and best_cost, so that a run does not depend on the thread count.
   virtual void sampleBatch(double best_cost, std::uint64_t seed, std::uint64_t first_index,
-                           Eigen::Ref<Eigen::MatrixXd> samples) = 0;
+                           StateBatch samples) = 0;
 
   // Longest duration a vertex with cost-to-come t may be propagated for; <= 0: do not expand it.
   virtual double propagationLimit(double /*t*/, double /*best_cost*/) const {
@@ -36,8 +41,8 @@ class ExplorationStrategy {
 
   // keep[i] = whether candidate vertex i (column i of states, cost-to-come costs[i]) may join the
   // tree.
-  virtual void includeBatch(double best_cost, const Eigen::Ref<const Eigen::MatrixXd>& states,
-                            std::span<const double> costs, std::span<std::uint8_t> keep) {
+  virtual void includeBatch(double best_cost, ConstStateBatch states, std::span<const double> costs,
+                            std::span<std::uint8_t> keep) {
     (void)best_cost, (void)states, (void)costs;
     std::fill(keep.begin(), keep.end(), std::uint8_t{1});
   }
@@ -51,13 +56,5 @@ class ExplorationStrategy {
   virtual std::uint64_t samplerCalls() const { return 0; }
   virtual std::uint64_t fallbacks() const { return 0; }
 };
-
-// Names accepted by makeStrategy (and `tie plan --strategy`).
-inline constexpr const char* kStrategyNames[] = {"uniform", "ip", "tie"};
-
-// "uniform", "ip" or "tie"; throws InputError otherwise. `library` is needed by "tie" only (it
-// must outlive the strategy); it may be null for the others.
-std::unique_ptr<ExplorationStrategy> makeStrategy(const std::string& name, const Problem& problem,
-                                                  const ReachLibrary* library);
 
 }  // namespace tie

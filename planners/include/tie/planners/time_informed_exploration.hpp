@@ -4,17 +4,14 @@
 // bounded as in IP. Before the first solution it is uniform exploration.
 // Both algorithms run through the batched kernels (kernels/), which give exactly the answers of
 // the engine's scalar TimeInformedSampler and VertexInclusion, in parallel over the batch (in the
-// caller's oneTBB arena).
+// caller's oneTBB arena). The kernels live behind a pointer, so that this header (and everything
+// that includes it) needs neither the kernels' nor oneTBB's headers.
 // TauGrid::paper swaps Alg. 2 for the paper's literal tau grid (scalar reference, for the study
 // that measures what the sound grid changes); it may reject improving vertices.
-#include <optional>
-#include <vector>
+#include <memory>
 
+#include "tie/engine/reach_library.hpp"
 #include "tie/engine/vertex_inclusion.hpp"
-
-#include "tie/kernels/batched_inclusion.hpp"
-#include "tie/kernels/batched_sampler.hpp"
-#include "tie/kernels/packed_library.hpp"
 #include "tie/planners/informed_propagation.hpp"
 
 namespace tie {
@@ -28,41 +25,28 @@ class TimeInformedExploration : public InformedPropagation {
     // new candidates.
     bool recheck_tree = true;
   };
+  // `library` must outlive the strategy.
   TimeInformedExploration(const Problem& problem, const ReachLibrary& library)
       : TimeInformedExploration(problem, library, Options{}) {}
   TimeInformedExploration(const Problem& problem, const ReachLibrary& library, Options options);
+  ~TimeInformedExploration() override;
+
   std::string name() const override { return "tie"; }
   void sampleBatch(double best_cost, std::uint64_t seed, std::uint64_t first_index,
-                   Eigen::Ref<Eigen::MatrixXd> samples) override;
-  void includeBatch(double best_cost, const Eigen::Ref<const Eigen::MatrixXd>& states,
-                    std::span<const double> costs, std::span<std::uint8_t> keep) override;
+                   StateBatch samples) override;
+  void includeBatch(double best_cost, ConstStateBatch states, std::span<const double> costs,
+                    std::span<std::uint8_t> keep) override;
   // A vertex outside the shrunken time-informed set cannot be on an improving trajectory.
-  bool recheckTreeOnImprovement() const override { return recheck_tree_; }
+  bool recheckTreeOnImprovement() const override { return options_.recheck_tree; }
   std::uint64_t samplerCalls() const override { return calls_; }
   std::uint64_t fallbacks() const override { return fallbacks_; }
+  const Options& options() const { return options_; }
 
  private:
-  kernels::PackedLibrary packed_;
-  kernels::BatchedSampler sampler_;
-  kernels::BatchedInclusion inclusion_;
-  std::optional<VertexInclusion> paper_grid_;  // set for TauGrid::paper only
-  bool recheck_tree_;
+  struct Kernels;  // the packed library, the batched sampler and inclusion, the draw-ahead cache
+  std::unique_ptr<Kernels> kernels_;
+  Options options_;
   std::uint64_t calls_ = 0, fallbacks_ = 0;
-  // Per-batch outputs of the sampler, grown once to the batch size.
-  std::vector<double> t_;
-  std::vector<std::uint8_t> fallback_;
-  std::vector<std::int32_t> attempts_;
-  // Batches smaller than kAhead (B = 1 is classic SST) are served from samples drawn kAhead at a
-  // time: sample i is a function of (T, seed, i) only, so drawing ahead changes no sample, and
-  // the cache is dropped when T or the seed changes. The kernels' fixed cost per call is paid
-  // once per kAhead samples instead of once per iteration.
-  static constexpr std::size_t kAhead = 64;
-  Eigen::MatrixXd ahead_;
-  std::vector<double> ahead_t_;
-  std::vector<std::uint8_t> ahead_fallback_;
-  std::vector<std::int32_t> ahead_attempts_;
-  double ahead_T_ = kNoSolution;
-  std::uint64_t ahead_seed_ = 0, ahead_first_ = 0;
 };
 
 }  // namespace tie

@@ -9,7 +9,7 @@ class UniformExploration : public ExplorationStrategy {
   explicit UniformExploration(const Problem& problem) : bounds_(problem.state_bounds) {}
   std::string name() const override { return "uniform"; }
   void sampleBatch(double best_cost, std::uint64_t seed, std::uint64_t first_index,
-                   Eigen::Ref<Eigen::MatrixXd> samples) override;
+                   StateBatch samples) override;
 
  protected:
   Box bounds_;

@@ -59,6 +59,7 @@
 #include "tie/engine/problem.hpp"
 #include "tie/engine/reach_library.hpp"
 #include "tie/planners/batch_sst.hpp"
+#include "tie/planners/strategy_registry.hpp"
 
 namespace tie::ompl {
 
@@ -88,8 +89,12 @@ class TimeInformedSST : public ::ompl::base::Planner {
   double getPruningRadius() const;
   void setGoalBias(double bias);
   double getGoalBias() const;
-  void setStrategy(std::string name);  // uniform | ip | tie (default tie)
+  void setStrategy(std::string name);  // a name of the strategy registry (default tie)
   std::string getStrategy() const;
+  // A strategy option of the registry by key ("tau_grid", "tree_recheck"), value as a string;
+  // also declared as OMPL parameters of the same names.
+  void setStrategyOption(const std::string& key, const std::string& value);
+  std::string getStrategyOption(const std::string& key) const;
   void setNs(int n_s);  // Alg. 1 draws per sample
   int getNs() const;
   void setDelta(double delta);  // library grid spacing [s]

@@ -1,0 +1,80 @@
+#include "strategy_flags.hpp"
+
+#include "tie/engine/input_error.hpp"
+
+namespace tie::cli {
+namespace {
+
+// A CLI11 validator from a registry lookup: the registry's own message when it throws.
+template <class Lookup>
+CLI::Validator registryValidator(std::string description, Lookup lookup) {
+  return CLI::Validator(
+      [lookup](std::string& value) {
+        try {
+          lookup(value);
+          return std::string();
+        } catch (const InputError& e) {
+          return std::string(e.what());
+        }
+      },
+      std::move(description));
+}
+
+// The strategies an option applies to, "tie" or "a, b".
+std::string readers(const StrategyOption& option) {
+  std::string s;
+  for (const StrategyInfo& info : strategyTable()) {
+    if (!info.reads(option.key)) continue;
+    s += (s.empty() ? "" : ", ") + info.name;
+  }
+  return s;
+}
+
+}  // namespace
+
+std::string strategyHelp() {
+  std::string s;
+  for (const StrategyInfo& info : strategyTable())
+    s += (s.empty() ? "" : "; ") + info.name + ": " + info.description;
+  return s;
+}
+
+CLI::Option* addStrategyFlag(CLI::App& cmd, std::string& name) {
+  return cmd.add_option("--strategy", name, "Exploration strategy (" + strategyHelp() + ")")
+      ->check(registryValidator("STRATEGY", [](const std::string& v) { findStrategy(v); }));
+}
+
+void addStrategyOptionFlags(CLI::App& cmd, StrategyOptionFlags& flags, bool lists) {
+  for (const StrategyOption& option : strategyOptionTable()) {
+    std::string help = std::string(option.description) + ": " + option.valueList() + " (for " +
+                       readers(option) + "; default " + std::string(option.values.front()) + ")";
+    if (lists) help = "Vary: " + help + ", a comma list";
+    CLI::Option* o =
+        cmd.add_option(option.flag(), flags.values[std::string(option.key)], help)
+            ->check(registryValidator(std::string(option.key), [&option](const std::string& v) {
+              option.parse(v);
+            }));
+    if (lists) {
+      o->delimiter(',');
+    } else {
+      o->expected(1);
+    }
+  }
+}
+
+StrategyOptions strategyOptionsFrom(const StrategyInfo& strategy,
+                                    const StrategyOptionFlags& flags) {
+  StrategyOptions options;
+  for (const StrategyOption& option : strategyOptionTable()) {
+    const auto it = flags.values.find(std::string(option.key));
+    if (it == flags.values.end() || it->second.empty()) continue;
+    if (!strategy.reads(option.key)) {
+      throw InputError(option.flag() + ": strategy '" + strategy.name + "' has no option " +
+                       std::string(option.key) + " (it applies to " + readers(option) + ")");
+    }
+    option.set(options, option.parse(it->second.back()));
+  }
+  return options;
+}
+
+}  // namespace tie::cli
