@@ -51,6 +51,7 @@ find_package(nlohmann_json 3 REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(ompl REQUIRED)
 find_package(fcl REQUIRED)
+find_package(nanoflann REQUIRED)  # header-only, used in planners/ sources only
 
 list(APPEND CMAKE_MODULE_PATH ${PROJECT_SOURCE_DIR}/cmake)
 include(TieLibrary)

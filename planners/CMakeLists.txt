@@ -1,6 +1,7 @@
 # planners: the batch-aware SST, its exploration strategies and their registry, PlanSetup, FCL
-# collision checking. Depends on engine; the kernels, oneTBB, FCL and OMPL (its GNAT) are used in
-# sources only, so users of the public headers need none of their headers.
+# collision checking, nanoflann's k-d tree for nearest neighbours. Depends on engine; the kernels,
+# oneTBB, FCL and nanoflann are used in sources only, so users of the public headers need none of
+# their headers.
 tie_add_library(planners
   src/search_tree.cpp
   src/propagator.cpp
@@ -13,5 +14,5 @@ tie_add_library(planners
   src/batch_sst.cpp
   src/plan_clock.cpp
 )
-target_include_directories(tie_planners PRIVATE ${OMPL_INCLUDE_DIRS})
-target_link_libraries(tie_planners PUBLIC tie::engine PRIVATE tie::kernels TBB::tbb fcl ${OMPL_LIBRARIES})
+target_link_libraries(tie_planners PUBLIC tie::engine PRIVATE tie::kernels TBB::tbb fcl
+                                                          $<BUILD_INTERFACE:nanoflann::nanoflann>)

@@ -1,6 +1,5 @@
 #include "tie/planners/batch_sst.hpp"
 
-#include <ompl/datastructures/NearestNeighborsGNAT.h>
 #include <tbb/blocked_range.h>
 #include <tbb/enumerable_thread_specific.h>
 #include <tbb/parallel_for.h>
@@ -9,6 +8,7 @@
 
 #include <cmath>
 
+#include "point_index.hpp"
 #include "tie/engine/ball_sampler.hpp"
 #include "tie/engine/input_error.hpp"
 
@@ -26,6 +26,19 @@ std::uint64_t domainSeed(std::uint64_t seed, std::uint64_t domain) {
 
 enum class SlotStatus : std::uint8_t { skipped, invalid, candidate };
 
+// The points the two neighbour indexes search: tree vertices, witnesses.
+struct VertexPoints {
+  const SearchTree* tree;
+  int dimension() const { return tree->stateDimension(); }
+  const double* point(VertexId v) const { return tree->state(v).data(); }
+};
+struct WitnessPoints {
+  const std::vector<double>* states;
+  int n;
+  int dimension() const { return n; }
+  const double* point(VertexId w) const { return states->data() + std::size_t(w) * n; }
+};
+
 }  // namespace
 
 struct BatchSST::Impl {
@@ -38,10 +51,13 @@ struct BatchSST::Impl {
   std::uint64_t sample_seed, extend_seed;
 
   SearchTree tree;
-  // Nearest-neighbour structures hold ids; a negative id -1 - i names query slot i.
-  ompl::NearestNeighborsGNAT<VertexId> active_nn;
-  ompl::NearestNeighborsGNAT<VertexId> witness_nn;
   std::vector<double> witness_states;
+  // Exact neighbour indexes over the tree's and the witnesses' flat arrays; their queries write
+  // nothing, so the round's extensions query them in parallel (point_index.hpp).
+  VertexPoints vertex_points{&tree};
+  WitnessPoints witness_points{&witness_states, n};
+  PointIndex<VertexPoints> active_nn{vertex_points};
+  PointIndex<WitnessPoints> witness_nn{witness_points};
   std::vector<VertexId> witness_rep;     // witness -> the vertex representing it, or kNoVertex
   std::vector<VertexId> vertex_witness;  // vertex -> the witness it represents, or kNoVertex
 
@@ -67,7 +83,6 @@ struct BatchSST::Impl {
 
   // Per-thread work buffers of extend(), kept across rounds (no allocation per iteration).
   struct Scratch {
-    std::vector<VertexId> near;
     Eigen::VectorXd a, b;
   };
   tbb::enumerable_thread_specific<Scratch> scratch;
@@ -92,7 +107,7 @@ struct BatchSST::Impl {
         extend_seed(domainSeed(st.seed, 1)),
         tree(n, m),
         scratch([dim = p.dimension()] {
-          return Scratch{{}, Eigen::VectorXd(dim), Eigen::VectorXd(dim)};
+          return Scratch{Eigen::VectorXd(dim), Eigen::VectorXd(dim)};
         }) {
     samples.resize(n, B);
     ends.resize(n, B);
@@ -106,24 +121,14 @@ struct BatchSST::Impl {
     pre_witness.resize(B);
     pre_witness_distance.resize(B);
     keep.resize(B);
-    active_nn.setDistanceFunction(
-        [this](VertexId a, VertexId b) { return (point(a) - point(b)).norm(); });
-    witness_nn.setDistanceFunction(
-        [this](VertexId a, VertexId b) { return (witnessPoint(a) - witnessPoint(b)).norm(); });
     const VertexId root = tree.add(kNoVertex, p.start, Eigen::VectorXd::Zero(m), 0, 0.0);
     active_nn.add(root);
     addWitness(p.start, root, true);
     result.step = st.planner.step;
   }
 
-  Eigen::Map<const Eigen::VectorXd> point(VertexId id) const {
-    return id >= 0 ? tree.state(id)
-                   : Eigen::Map<const Eigen::VectorXd>(samples.col(-1 - id).data(), n);
-  }
   Eigen::Map<const Eigen::VectorXd> witnessPoint(VertexId id) const {
-    return id >= 0
-               ? Eigen::Map<const Eigen::VectorXd>(witness_states.data() + std::size_t(id) * n, n)
-               : Eigen::Map<const Eigen::VectorXd>(ends.col(-1 - id).data(), n);
+    return Eigen::Map<const Eigen::VectorXd>(witness_points.point(id), n);
   }
 
   // A new witness; it joins witness_nn now (`index` true) or with the round's updates.
@@ -155,14 +160,12 @@ struct BatchSST::Impl {
     }
   }
 
-  // Applies the round's updates: new witnesses to witness_nn; new vertices to active_nn, whose
-  // deactivated entries are not removed one by one (a GNAT removal costs a query, and removing a
-  // pivot rebuilds the whole structure) but left in place, skipped by select(), and dropped by a
-  // rebuild once they reach a quarter of the active ones. The two structures are updated at once.
+  // Applies the round's updates: new witnesses to witness_nn; new vertices to active_nn, and the
+  // deactivated ones out of it (lazily: their slots stay, skipped by every query, until a rebuild
+  // once they reach a quarter of the active ones). Only then are pruned ids recycled, so an id in
+  // a slot always names the vertex it was added as. The two indexes are updated at once.
   void applyNearestNeighbourUpdates(tbb::task_arena& arena) {
-    auto witnesses = [&] {
-      for (VertexId w : round_witnesses) witness_nn.add(w);
-    };
+    auto witnesses = [&] { witness_nn.add(round_witnesses); };
     auto vertices = [&] {
       stale_in_nn += nn_remove.size();
       if (stale_in_nn > std::max<std::size_t>(256, tree.activeCount() / 4)) {
@@ -170,13 +173,13 @@ struct BatchSST::Impl {
         live.reserve(tree.activeCount());
         for (VertexId v = 0; v < tree.capacity(); ++v)
           if (selectable(v)) live.push_back(v);
-        active_nn.clear();
-        active_nn.add(live);
+        active_nn.rebuild(live);
         stale_in_nn = 0;
         tree.recycle();  // ids pruned before the rebuild are no longer in any structure
       } else {
-        for (VertexId v : nn_add)
-          if (selectable(v)) active_nn.add(v);
+        for (VertexId v : nn_remove) active_nn.remove(v);
+        std::erase_if(nn_add, [&](VertexId v) { return !selectable(v); });
+        active_nn.add(nn_add);
       }
     };
     if (settings.threads > 1 && !round_witnesses.empty()) {
@@ -190,40 +193,35 @@ struct BatchSST::Impl {
   }
 
   // BestNear: the cheapest active vertex within the selection radius of sample i, else the
-  // nearest active vertex. Ties in cost go to the lower id, so the choice is deterministic.
-  // active_nn may still hold vertices deactivated (or pruned) since its last rebuild; they are
-  // skipped here, as OMPL's SST skips inactive motions.
+  // nearest active vertex. Ties in cost (and in distance) go to the lower id, so the choice does
+  // not depend on the order the index visits its points. Vertices deactivated during this round
+  // leave active_nn only with the round's updates; they are skipped here, as OMPL's SST skips
+  // inactive motions.
   bool selectable(VertexId v) const { return tree.alive(v) && tree.active(v); }
 
-  VertexId select(int i, std::vector<VertexId>& near) const {
-    const VertexId query = -1 - i;
-    active_nn.nearestR(query, settings.planner.selection_radius, near);
+  VertexId select(int i) const {
+    const double* query = samples.col(i).data();
     VertexId best_v = kNoVertex;
-    for (VertexId v : near) {
-      if (!selectable(v)) continue;
+    active_nn.within(query, settings.planner.selection_radius, [&](VertexId v, double) {
+      if (!selectable(v)) return;
       if (best_v == kNoVertex || tree.cost(v) < tree.cost(best_v) ||
           (tree.cost(v) == tree.cost(best_v) && v < best_v))
         best_v = v;
-    }
+    });
     if (best_v != kNoVertex) return best_v;
-    // The nearest selectable vertex: widen k until one turns up (the root never leaves).
-    for (std::size_t k = 1;; k = 2 * k + 4) {
-      active_nn.nearestK(query, k, near);
-      for (VertexId v : near)
-        if (selectable(v)) return v;
-      if (near.size() < k) return 0;
-    }
+    // The nearest selectable vertex (there is one: the root never leaves).
+    const VertexId v = active_nn.nearest(query, [&](VertexId u) { return selectable(u); });
+    return v == kNoVertex ? 0 : v;
   }
 
   // Selection, control, duration, propagation and validity for slot i (runs in parallel).
-  void extend(int i, std::uint64_t index, std::vector<VertexId>& near, Eigen::VectorXd& a,
-              Eigen::VectorXd& b) {
+  void extend(int i, std::uint64_t index, Eigen::VectorXd& a, Eigen::VectorXd& b) {
     RandomStream rng(extend_seed, index);
     const auto& pp = settings.planner;
     if (rng.uniform() < pp.goal_bias) {
       samples.col(i) = problem.goal.center + problem.goal.radius * sampleUnitBall(rng, n);
     }
-    const VertexId parent = select(i, near);
+    const VertexId parent = select(i);
     parents[i] = parent;
     const double t = tree.cost(parent);
     const double limit = strategy.propagationLimit(t, best);
@@ -257,7 +255,7 @@ struct BatchSST::Impl {
     if (witness_rep.empty()) {
       pre_witness[i] = kNoVertex;
     } else {
-      pre_witness[i] = witness_nn.nearest(-1 - i);
+      pre_witness[i] = witness_nn.nearest(ends.col(i).data(), [](VertexId) { return true; });
       pre_witness_distance[i] = (witnessPoint(pre_witness[i]) - ends.col(i)).norm();
     }
   }
@@ -375,7 +373,7 @@ struct BatchSST::Impl {
       inArena([&] { strategy.sampleBatch(best, sample_seed, iteration, batch); });
       auto run = [&](int lo, int hi) {
         Scratch& sc = scratch.local();
-        for (int i = lo; i < hi; ++i) extend(i, iteration + std::uint64_t(i), sc.near, sc.a, sc.b);
+        for (int i = lo; i < hi; ++i) extend(i, iteration + std::uint64_t(i), sc.a, sc.b);
       };
       if (settings.threads <= 1 || count == 1) {
         run(0, count);
