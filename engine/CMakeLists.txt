@@ -5,6 +5,10 @@ tie_add_library(engine
   src/zero_order_hold.cpp
   src/problem.cpp
   src/problem_file.cpp
+  src/problem_checks.cpp
+  src/input_reporter.cpp
+  src/yaml_reader.cpp
+  src/yaml_document.cpp
   src/ellipsoid.cpp
   src/reach_set.cpp
   src/reach_library.cpp
