@@ -1,7 +1,7 @@
 // Problem files: the shipped problems hold exactly the documented values (docs/problems.md), every
 // kind of bad input gets its exact one-line message (docs/problem-files.md; users script against
-// these strings), and no edit of a valid file makes the reader fail in any other way than with
-// InputError.
+// these strings; the cases are the tables of problem_file_cases.hpp), and no edit of a valid file
+// makes the reader fail in any other way than with InputError.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -13,19 +13,24 @@
 #include <string>
 #include <vector>
 
+#include "problem_file_cases.hpp"
+#include "test_support.hpp"
 #include "tie/engine/input_error.hpp"
 #include "tie/engine/problem.hpp"
 #include "tie/engine/problem_file.hpp"
 
 namespace fs = std::filesystem;
+using problem_file_cases::appended;
+using problem_file_cases::edit;
+using problem_file_cases::integrator;
+using problem_file_cases::kBase;
+using problem_file_cases::whole;
 using tie::InputError;
 using tie::Problem;
+using tie::test::kShippedProblems;
+using tie::test::problemPath;
 
 namespace {
-
-std::string problemPath(const std::string& name) {
-  return std::string(TIE_SOURCE_DIR) + "/problems/" + name + ".yaml";
-}
 
 std::string readText(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
@@ -39,9 +44,10 @@ class TempDir {
  public:
   TempDir() {
     const auto* info = testing::UnitTest::GetInstance()->current_test_info();
-    path_ = fs::path(testing::TempDir()) /
-            ("tie_problem_file_" + std::string(info->test_suite_name()) + "_" + info->name() + "_" +
-             std::to_string(std::random_device{}()));
+    std::string name = "tie_problem_file_" + std::string(info->test_suite_name()) + "_" +
+                       info->name() + "_" + std::to_string(std::random_device{}());
+    std::replace(name.begin(), name.end(), '/', '_');  // parameterised tests: "Keys/Suite"
+    path_ = fs::path(testing::TempDir()) / name;
     fs::create_directories(path_);
   }
   ~TempDir() {
@@ -79,64 +85,6 @@ std::string loadError(const std::string& text) {
   }
   ADD_FAILURE() << "no error for:\n" << text;
   return "";
-}
-
-// A small valid problem; the comments are the line numbers the messages below refer to.
-const std::string kBase =
-    "name: t\n"                                         // 1
-    "dynamics:\n"                                       // 2
-    "  A: [[0.0, 0.5], [-0.1, 0.2]]\n"                  // 3
-    "  B: [[0.0], [1.0]]\n"                             // 4
-    "controls:\n"                                       // 5
-    "  box: {lower: [-0.5], upper: [0.5]}\n"            // 6
-    "state_bounds: {lower: [-5, -3], upper: [5, 3]}\n"  // 7
-    "start: [-3, 0]\n"                                  // 8
-    "goal: {center: [3, 0], radius: 0.5}\n";            // 9
-
-// kBase with the one occurrence of `from` replaced by `to`.
-std::string edit(const std::string& from, const std::string& to, const std::string& base = kBase) {
-  const auto pos = base.find(from);
-  EXPECT_NE(pos, std::string::npos) << from;
-  EXPECT_EQ(base.find(from, pos + 1), std::string::npos) << "ambiguous: " << from;
-  if (pos == std::string::npos) return base;
-  return base.substr(0, pos) + to + base.substr(pos + from.size());
-}
-
-std::string baseError(const std::string& from, const std::string& to) {
-  return loadError(edit(from, to));
-}
-
-// kBase plus lines 10, 11, ...
-std::string appended(const std::string& lines) {
-  return kBase + lines;
-}
-
-std::string vectorText(int n, double value) {
-  std::string s = "[";
-  for (int i = 0; i < n; ++i) s += (i ? ", " : "") + std::to_string(value);
-  return s + "]";
-}
-
-// An n-dimensional single integrator with m inputs (m <= n): x_i' = u_i.
-std::string integrator(int n, int m) {
-  std::string a = "[", b = "[";
-  for (int i = 0; i < n; ++i) {
-    a += (i ? ", " : "") + vectorText(n, 0.0);
-    std::string row = "[";
-    for (int j = 0; j < m; ++j) row += (j ? ", " : "") + std::string(i == j ? "1" : "0");
-    b += (i ? ", " : "") + row + "]";
-  }
-  a += "]";
-  b += "]";
-  std::string text = "name: integrator\ndynamics:\n";
-  text += "  A: " + a + "\n";
-  text += "  B: " + b + "\n";
-  text += "controls:\n";
-  text += "  box: {lower: " + vectorText(m, -1) + ", upper: " + vectorText(m, 1) + "}\n";
-  text += "state_bounds: {lower: " + vectorText(n, -1) + ", upper: " + vectorText(n, 1) + "}\n";
-  text += "start: " + vectorText(n, 0) + "\n";
-  text += "goal: {center: " + vectorText(n, 0.5) + ", radius: 0.1}\n";
-  return text;
 }
 
 }  // namespace
@@ -322,14 +270,14 @@ TEST(ShippedProblems, QuadrotorFree) {
 }
 
 TEST(ShippedProblems, PassValidateProblem) {
-  for (const char* name : {"toy2d", "eightd", "moonlander", "quadrotor", "quadrotor_free"}) {
+  for (const std::string& name : kShippedProblems) {
     EXPECT_NO_THROW(tie::validateProblem(tie::loadProblem(problemPath(name)))) << name;
   }
 }
 
 TEST(ShippedProblems, OmitDirections) {
   // "directions" is written only where it differs from tie::kDefaultDirections.
-  for (const char* name : {"toy2d", "eightd", "moonlander", "quadrotor", "quadrotor_free"}) {
+  for (const std::string& name : kShippedProblems) {
     const std::string text = readText(problemPath(name));
     EXPECT_EQ(text.find("directions"), std::string::npos) << name;
     EXPECT_NE(text.find("description:"), std::string::npos) << name;
@@ -361,7 +309,7 @@ TEST(ProblemFile, Defaults) {
 
 TEST(ProblemFile, EveryOptionalField) {
   const Problem p = tie::parseProblem(
-      edit("  B: [[0.0], [1.0]]\n", "  B: [[0.0], [1.0]]\n  c: [0.25, -1e-3]\n") +
+      edit("  B: [[0.0], [1.0]]\n", "  B: [[0.0], [1.0]]\n  c: [0.25, -1e-3]\n").text() +
           "description: |\n"
           "  two lines\n"
           "  of text\n"
@@ -398,7 +346,8 @@ TEST(ProblemFile, EveryOptionalField) {
 
 TEST(ProblemFile, EllipsoidControls) {
   const Problem p = tie::parseProblem(
-      edit("  box: {lower: [-0.5], upper: [0.5]}", "  ellipsoid: {center: [0.1], shape: [[0.25]]}"),
+      edit("  box: {lower: [-0.5], upper: [0.5]}", "  ellipsoid: {center: [0.1], shape: [[0.25]]}")
+          .text(),
       "e.yaml");
   EXPECT_EQ(p.system.controls.kind, tie::ControlSet::Kind::ellipsoid);
   EXPECT_EQ(p.system.controls.center, Eigen::VectorXd::Constant(1, 0.1));
@@ -436,6 +385,21 @@ TEST(ProblemFile, Dimension64IsAllowed) {
   EXPECT_EQ(p.system.controlDimension(), 2);
 }
 
+TEST(ProblemFile, NameIsAnyScalar) {
+  EXPECT_EQ(tie::parseProblem(edit("name: t", "name: 2d").text(), "x").name, "2d");
+}
+
+TEST(ProblemFile, IntegerWithPlusSign) {
+  EXPECT_EQ(tie::parseProblem(appended("tie: {n_s: +7}\n").text(), "x").tie.n_s, 7);
+}
+
+TEST(ProblemFile, Utf8WithByteOrderMark) {
+  // UTF-8 text, with a byte-order mark, is fine.
+  const Problem p =
+      tie::parseProblem("\xef\xbb\xbf" + edit("name: t", "name: caf\xc3\xa9").text(), "u.yaml");
+  EXPECT_EQ(p.name, "caf\xc3\xa9");
+}
+
 TEST(ProblemFile, InStateBoxObstacle) {
   const Problem toy = tie::loadProblem(problemPath("toy2d"));
   EXPECT_TRUE(toy.inStateBoxObstacle(Eigen::Vector2d(0, 1)));
@@ -453,7 +417,49 @@ TEST(ProblemFile, InStateBoxObstacle) {
 }
 
 // ---------------------------------------------------------------------------------------------
-// Bad input: the bytes
+// Bad input: every case of problem_file_cases.hpp gets its exact message
+
+namespace {
+
+using problem_file_cases::AcceptedCase;
+using problem_file_cases::ErrorCase;
+using problem_file_cases::InCodeCase;
+
+template <class Case>
+std::string caseName(const testing::TestParamInfo<Case>& info) {
+  return info.param.name;
+}
+
+}  // namespace
+
+class BadProblemFile : public testing::TestWithParam<ErrorCase> {};
+
+TEST_P(BadProblemFile, ExactMessage) {
+  EXPECT_EQ(loadError(GetParam().yaml.text()), GetParam().message);
+}
+
+INSTANTIATE_TEST_SUITE_P(Bytes, BadProblemFile, testing::ValuesIn(problem_file_cases::kByteErrors),
+                         caseName<ErrorCase>);
+INSTANTIATE_TEST_SUITE_P(Keys, BadProblemFile, testing::ValuesIn(problem_file_cases::kKeyErrors),
+                         caseName<ErrorCase>);
+INSTANTIATE_TEST_SUITE_P(Types, BadProblemFile, testing::ValuesIn(problem_file_cases::kTypeErrors),
+                         caseName<ErrorCase>);
+INSTANTIATE_TEST_SUITE_P(Dimensions, BadProblemFile,
+                         testing::ValuesIn(problem_file_cases::kDimensionErrors),
+                         caseName<ErrorCase>);
+INSTANTIATE_TEST_SUITE_P(Values, BadProblemFile,
+                         testing::ValuesIn(problem_file_cases::kValueErrors), caseName<ErrorCase>);
+
+class EdgeProblemFile : public testing::TestWithParam<AcceptedCase> {};
+
+TEST_P(EdgeProblemFile, Loads) {
+  TempDir dir;
+  EXPECT_NO_THROW(tie::loadProblem(dir.write("ok.yaml", GetParam().yaml.text())));
+}
+
+INSTANTIATE_TEST_SUITE_P(Accepted, EdgeProblemFile,
+                         testing::ValuesIn(problem_file_cases::kAcceptedFiles),
+                         caseName<AcceptedCase>);
 
 TEST(ProblemFileErrors, MissingFile) {
   TempDir dir;
@@ -476,466 +482,9 @@ TEST(ProblemFileErrors, Directory) {
   }
 }
 
-TEST(ProblemFileErrors, EmptyFile) {
-  const std::string msg =
-      "bad.yaml: empty file (expected a mapping with the keys name, dynamics, controls, "
-      "state_bounds, start and goal)";
-  EXPECT_EQ(loadError(""), msg);
-  EXPECT_EQ(loadError("\n\n   \n"), msg);
-  EXPECT_EQ(loadError("# only a comment\n"), msg);
-}
-
-TEST(ProblemFileErrors, NotYaml) {
-  EXPECT_EQ(loadError("name: t\ndynamics: [1, 2\nstart: 3\n"),
-            "bad.yaml:3: not valid YAML: end of sequence flow not found (column 6)");
-  EXPECT_EQ(loadError("name: 't"), "bad.yaml:1: not valid YAML: illegal EOF in scalar (column 9)");
-  EXPECT_EQ(loadError("name: t\n a: b: c\n"),
-            "bad.yaml:2: not valid YAML: illegal map value (column 3)");
-  EXPECT_EQ(loadError(kBase + "start: [1, 2]]\n"),
-            "bad.yaml:10: not valid YAML: illegal flow end (column 14)");
-}
-
-TEST(ProblemFileErrors, StrayComma) {
-  // yaml-cpp 0.7 alone would loop forever on these (YAML::LoadAll) or read an empty document.
-  EXPECT_EQ(loadError(",name: t\n"), "bad.yaml:1: not valid YAML: unexpected ',' (column 1)");
-  EXPECT_EQ(loadError(",\n" + kBase), "bad.yaml:1: not valid YAML: unexpected ',' (column 1)");
-  EXPECT_EQ(loadError("'t'\n  ,\n"), "bad.yaml:2: not valid YAML: unexpected ',' (column 3)");
-  EXPECT_EQ(loadError(kBase + ",\n"),
-            "bad.yaml:10: not valid YAML: end of map not found (column 1)");
-}
-
-TEST(ProblemFileErrors, BadIndentation) {
-  EXPECT_EQ(loadError("  name: t\n dynamics: {}\n"),
-            "bad.yaml:2: not valid YAML: text after the end of the top-level node (check the "
-            "indentation)");
-}
-
-TEST(ProblemFileErrors, TwoDocuments) {
-  EXPECT_EQ(loadError(kBase + "---\nname: u\n"),
-            "bad.yaml:10: holds 2 YAML documents, expected one");
-  EXPECT_EQ(loadError(kBase + "---\n---\nname: u\n---\n"),
-            "bad.yaml:10: holds 3 YAML documents, expected one");
-  // A trailing document marker alone is harmless.
-  TempDir dir;
-  EXPECT_NO_THROW(tie::loadProblem(dir.write("ok.yaml", kBase + "---\n")));
-}
-
-TEST(ProblemFileErrors, BinaryJunk) {
-  EXPECT_EQ(loadError(std::string("name: t\ndynamics:\0\n", 19)),
-            "bad.yaml:2: not a text file (it contains a NUL byte)");
-  EXPECT_EQ(loadError("\x89PNG\r\n\x1a\n"), "bad.yaml:1: not a text file (it is not valid UTF-8)");
-  EXPECT_EQ(loadError("name: t\nname: \xc3\x28\n"),
-            "bad.yaml:2: not a text file (it is not valid UTF-8)");
-  EXPECT_EQ(loadError("name: \xed\xa0\x80\n"),  // a UTF-16 surrogate
-            "bad.yaml:1: not a text file (it is not valid UTF-8)");
-  EXPECT_EQ(loadError("name: \xc0\xaf\n"),  // overlong '/'
-            "bad.yaml:1: not a text file (it is not valid UTF-8)");
-  EXPECT_EQ(loadError("name: t\x07\n"),
-            "bad.yaml:1: not a text file (it contains the control character 0x07)");
-  // UTF-16 text has NUL bytes.
-  EXPECT_EQ(loadError(std::string("n\0a\0m\0e\0", 8)),
-            "bad.yaml:1: not a text file (it contains a NUL byte)");
-  // UTF-8 text, with a byte-order mark, is fine.
-  const Problem p =
-      tie::parseProblem("\xef\xbb\xbf" + edit("name: t", "name: caf\xc3\xa9"), "u.yaml");
-  EXPECT_EQ(p.name, "caf\xc3\xa9");
-}
-
-TEST(ProblemFileErrors, TopLevelNotAMapping) {
-  EXPECT_EQ(loadError("- name\n- t\n"),
-            "bad.yaml:1: expected a mapping at the top level, got a list");
-  EXPECT_EQ(loadError("toy2d\n"), "bad.yaml:1: expected a mapping at the top level, got 'toy2d'");
-  EXPECT_EQ(loadError("~\n"),
-            "bad.yaml:1: expected a mapping at the top level, got an empty value");
-}
-
-// ---------------------------------------------------------------------------------------------
-// Bad input: keys
-
-TEST(ProblemFileErrors, MissingRequiredKey) {
-  EXPECT_EQ(baseError("name: t\n", ""), "bad.yaml:1: missing required key 'name'");
-  EXPECT_EQ(baseError("  B: [[0.0], [1.0]]\n", ""),
-            "bad.yaml:2: dynamics: missing required key 'B'");
-  EXPECT_EQ(baseError("start: [-3, 0]\n", ""), "bad.yaml:1: missing required key 'start'");
-  EXPECT_EQ(baseError(", radius: 0.5}", "}"), "bad.yaml:9: goal: missing required key 'radius'");
-  EXPECT_EQ(baseError("{lower: [-5, -3], upper: [5, 3]}", "{lower: [-5, -3]}"),
-            "bad.yaml:7: state_bounds: missing required key 'upper'");
-  EXPECT_EQ(loadError(appended("obstacles:\n  workspace:\n    position: [0, 1]\n")),
-            "bad.yaml:11: obstacles.workspace: missing required key 'robot'");
-}
-
-TEST(ProblemFileErrors, UnknownKey) {
-  EXPECT_EQ(loadError(appended("tie:\n  horizn: 30\n")),
-            "bad.yaml:11: tie: unknown key 'horizn' (did you mean 'horizon'?)");
-  EXPECT_EQ(baseError("dynamics:", "dynamcs:"),
-            "bad.yaml:2: unknown key 'dynamcs' (did you mean 'dynamics'?)");
-  EXPECT_EQ(baseError("start:", "Start:"),
-            "bad.yaml:8: unknown key 'Start' (did you mean 'start'?)");
-  EXPECT_EQ(baseError("  B:", "  b:"), "bad.yaml:4: dynamics: unknown key 'b' (did you mean 'B'?)");
-  EXPECT_EQ(baseError("radius:", "raduis:"),
-            "bad.yaml:9: goal: unknown key 'raduis' (did you mean 'radius'?)");
-  EXPECT_EQ(loadError(appended("planner: {min_step: 2}\n")),
-            "bad.yaml:10: planner: unknown key 'min_step' (did you mean 'min_steps'?)");
-  EXPECT_EQ(loadError(appended("colour: red\n")),
-            "bad.yaml:10: unknown key 'colour' (expected one of: name, description, dynamics, "
-            "controls, state_bounds, start, goal, obstacles, planner, tie)");
-  EXPECT_EQ(baseError("  A:", "  D: [[1]]\n  A:"),
-            "bad.yaml:3: dynamics: unknown key 'D' (expected one of: A, B, c)");
-  EXPECT_EQ(
-      loadError(appended("obstacles:\n  state_boxes:\n    - {lower: [4, 2], uper: [5, 3]}\n")),
-      "bad.yaml:12: obstacles.state_boxes[0]: unknown key 'uper' (did you mean 'upper'?)");
-  EXPECT_EQ(loadError(appended("obstacles:\n  workspace:\n    position: [0, 1]\n"
-                               "    robot: {size: [1, 1]}\n    boxes:\n"
-                               "      - {center: [1, 1], size: [1, 1], angel: 1}\n")),
-            "bad.yaml:15: obstacles.workspace.boxes[0]: unknown key 'angel' (did you mean "
-            "'angle'?)");
-}
-
-TEST(ProblemFileErrors, DuplicateKey) {
-  EXPECT_EQ(loadError(appended("start: [-3, 0]\n")),
-            "bad.yaml:10: duplicate key 'start' (first given at line 8)");
-  EXPECT_EQ(baseError("upper: [0.5]", "lower: [1]"),
-            "bad.yaml:6: controls.box: duplicate key 'lower' (first given at line 6)");
-}
-
-TEST(ProblemFileErrors, KeyNotAName) {
-  EXPECT_EQ(loadError(appended("? [a, b]\n: 1\n")),
-            "bad.yaml:10: keys must be plain names, got a list");
-}
-
-// ---------------------------------------------------------------------------------------------
-// Bad input: types
-
-TEST(ProblemFileErrors, WrongType) {
-  EXPECT_EQ(baseError("radius: 0.5", "radius: big"),
-            "bad.yaml:9: goal.radius: expected a number, got 'big'");
-  EXPECT_EQ(baseError("radius: 0.5", "radius: \"0.5\""),
-            "bad.yaml:9: goal.radius: expected a number, got the string \"0.5\"");
-  EXPECT_EQ(baseError("radius: 0.5", "radius: true"),
-            "bad.yaml:9: goal.radius: expected a number, got 'true'");
-  EXPECT_EQ(baseError("radius: 0.5", "radius: [0.5]"),
-            "bad.yaml:9: goal.radius: expected a number, got a list");
-  EXPECT_EQ(baseError("radius: 0.5", "radius: 0x10"),
-            "bad.yaml:9: goal.radius: expected a number, got '0x10'");
-  EXPECT_EQ(baseError("start: [-3, 0]", "start: 3"),
-            "bad.yaml:8: start: expected a list of numbers, got '3'");
-  EXPECT_EQ(baseError("start: [-3, 0]", "start:"),
-            "bad.yaml:8: start: expected a list of numbers, got an empty value");
-  EXPECT_EQ(baseError("start: [-3, 0]", "start: [-3, [0]]"),
-            "bad.yaml:8: start[1]: expected a number, got a list");
-  EXPECT_EQ(baseError("start: [-3, 0]", "start: {x: -3}"),
-            "bad.yaml:8: start: expected a list of numbers, got a mapping");
-  EXPECT_EQ(baseError("goal: {center: [3, 0], radius: 0.5}", "goal: [3, 0]"),
-            "bad.yaml:9: goal: expected a mapping, got a list");
-  EXPECT_EQ(baseError("  B: [[0.0], [1.0]]", "  B: [0.0, 1.0]"),
-            "bad.yaml:4: dynamics.B[0]: expected a list of numbers (a matrix row), got '0.0'");
-  EXPECT_EQ(baseError("  A: [[0.0, 0.5], [-0.1, 0.2]]", "  A: 1"),
-            "bad.yaml:3: dynamics.A: expected a list of rows (a matrix), got '1'");
-  EXPECT_EQ(baseError("name: t", "name: [t]"), "bad.yaml:1: name: expected a string, got a list");
-  EXPECT_EQ(baseError("name: t", "name:"),
-            "bad.yaml:1: name: expected a string, got an empty value");
-  EXPECT_EQ(loadError(appended("obstacles:\n  state_boxes: {lower: [1, 1], upper: [2, 2]}\n")),
-            "bad.yaml:11: obstacles.state_boxes: expected a list of boxes, got a mapping");
-  EXPECT_EQ(loadError(appended("planner: 5\n")),
-            "bad.yaml:10: planner: expected a mapping, got '5'");
-}
-
-TEST(ProblemFileErrors, LinesInBlockStyle) {
-  EXPECT_EQ(baseError("  A: [[0.0, 0.5], [-0.1, 0.2]]\n",
-                      "  A:\n"
-                      "    - [0.0, 0.5]\n"
-                      "    - [-0.1, x]\n"),
-            "bad.yaml:5: dynamics.A[1][1]: expected a number, got 'x'");
-  EXPECT_EQ(baseError("start: [-3, 0]\n", "start:\n  - -3\n  - zero\n"),
-            "bad.yaml:10: start[1]: expected a number, got 'zero'");
-}
-
-TEST(ProblemFileErrors, NonFinite) {
-  EXPECT_EQ(baseError("[[0.0, 0.5]", "[[0.0, .nan]"),
-            "bad.yaml:3: dynamics.A[0][1]: must be a finite number, got .nan");
-  EXPECT_EQ(baseError("radius: 0.5", "radius: .inf"),
-            "bad.yaml:9: goal.radius: must be a finite number, got .inf");
-  EXPECT_EQ(baseError("start: [-3, 0]", "start: [-.Inf, 0]"),
-            "bad.yaml:8: start[0]: must be a finite number, got -.Inf");
-  EXPECT_EQ(baseError("upper: [0.5]", "upper: [nan]"),
-            "bad.yaml:6: controls.box.upper[0]: must be a finite number, got nan");
-  EXPECT_EQ(baseError("radius: 0.5", "radius: 1e999"),
-            "bad.yaml:9: goal.radius: is out of the range of a double, got 1e999");
-  EXPECT_EQ(loadError(appended("tie: {horizon: .NaN}\n")),
-            "bad.yaml:10: tie.horizon: must be a finite number, got .NaN");
-}
-
-TEST(ProblemFileErrors, IntegerFields) {
-  EXPECT_EQ(loadError(appended("planner: {min_steps: 1.5}\n")),
-            "bad.yaml:10: planner.min_steps: must be an integer, got 1.5");
-  EXPECT_EQ(loadError(appended("planner: {max_steps: 20.0}\n")),
-            "bad.yaml:10: planner.max_steps: must be an integer, got 20.0");
-  EXPECT_EQ(loadError(appended("tie: {n_s: ten}\n")),
-            "bad.yaml:10: tie.n_s: expected an integer, got 'ten'");
-  EXPECT_EQ(loadError(appended("tie: {directions: 1e1}\n")),
-            "bad.yaml:10: tie.directions: must be an integer, got 1e1");
-  EXPECT_EQ(loadError(appended("tie: {n_s: 99999999999}\n")),
-            "bad.yaml:10: tie.n_s: is out of range for an integer, got 99999999999");
-  EXPECT_EQ(loadError(appended("tie: {n_s: \"10\"}\n")),
-            "bad.yaml:10: tie.n_s: expected an integer, got the string \"10\"");
-  EXPECT_EQ(loadError(appended("tie: {n_s: .nan}\n")),
-            "bad.yaml:10: tie.n_s: must be a finite number, got .nan");
-  EXPECT_EQ(
-      loadError(appended("obstacles:\n  workspace: {position: [0, 1.0], robot: {size: [1, 1]}}\n")),
-      "bad.yaml:11: obstacles.workspace.position[1]: must be an integer, got 1.0");
-  EXPECT_EQ(tie::parseProblem(appended("tie: {n_s: +7}\n"), "x").tie.n_s, 7);
-}
-
-// ---------------------------------------------------------------------------------------------
-// Bad input: dimensions
-
-TEST(ProblemFileErrors, ANotSquare) {
-  EXPECT_EQ(baseError("[[0.0, 0.5], [-0.1, 0.2]]", "[[0.0, 0.5, 1.0], [-0.1, 0.2, 0.0]]"),
-            "bad.yaml:3: dynamics.A: is 2 x 3; it must be square (n x n)");
-}
-
-TEST(ProblemFileErrors, RaggedRows) {
-  EXPECT_EQ(baseError("[[0.0, 0.5], [-0.1, 0.2]]", "[[0.0, 0.5], [-0.1]]"),
-            "bad.yaml:3: dynamics.A[1]: has 1 entry, expected 2 (the length of dynamics.A[0])");
-  EXPECT_EQ(baseError("[[0.0], [1.0]]", "[[0.0], [1.0, 2.0]]"),
-            "bad.yaml:4: dynamics.B[1]: has 2 entries, expected 1 (the length of dynamics.B[0])");
-}
-
-TEST(ProblemFileErrors, BRows) {
-  EXPECT_EQ(
-      baseError("[[0.0], [1.0]]", "[[0.0], [1.0], [2.0]]"),
-      "bad.yaml:4: dynamics.B: has 3 rows, expected 2 (the state dimension, from dynamics.A)");
-  EXPECT_EQ(baseError("[[0.0], [1.0]]", "[[1.0]]"),
-            "bad.yaml:4: dynamics.B: has 1 row, expected 2 (the state dimension, from dynamics.A)");
-  EXPECT_EQ(
-      baseError("[[0.0], [1.0]]", "[]"),
-      "bad.yaml:4: dynamics.B: has 0 rows, expected 2 (the state dimension, from dynamics.A)");
-}
-
-TEST(ProblemFileErrors, BNoColumns) {
-  EXPECT_EQ(baseError("[[0.0], [1.0]]", "[[], []]"),
-            "bad.yaml:4: dynamics.B: has no columns; at least one control input is needed");
-}
-
-TEST(ProblemFileErrors, DimensionTooSmall) {
-  EXPECT_EQ(baseError("[[0.0, 0.5], [-0.1, 0.2]]", "[]"),
-            "bad.yaml:3: dynamics.A: is empty; the state dimension must be at least 1");
-  EXPECT_EQ(baseError("[[0.0, 0.5], [-0.1, 0.2]]", "[[]]"),
-            "bad.yaml:3: dynamics.A: is 1 x 0; it must be square (n x n)");
-}
-
-TEST(ProblemFileErrors, DimensionTooLarge) {
-  EXPECT_EQ(loadError(integrator(65, 1)),
-            "bad.yaml:3: dynamics.A: state dimension 65 is above the maximum of 64");
-  std::string wide = "[";  // (appends: GCC 12 warns falsely on "[" + std::string at -O3)
-  wide += vectorText(65, 1);
-  wide += ", ";
-  wide += vectorText(65, 0);
-  wide += "]";
-  EXPECT_EQ(baseError("[[0.0], [1.0]]", wide),
-            "bad.yaml:4: dynamics.B: control dimension 65 is above the maximum of 64");
-}
-
-TEST(ProblemFileErrors, VectorLengths) {
-  EXPECT_EQ(baseError("  B: [[0.0], [1.0]]\n", "  B: [[0.0], [1.0]]\n  c: [0, 0, 0]\n"),
-            "bad.yaml:5: dynamics.c: has 3 entries, expected 2 (the state dimension, from "
-            "dynamics.A)");
-  EXPECT_EQ(baseError("{lower: [-5, -3]", "{lower: [-5]"),
-            "bad.yaml:7: state_bounds.lower: has 1 entry, expected 2 (the state dimension, from "
-            "dynamics.A)");
-  EXPECT_EQ(baseError("upper: [5, 3]", "upper: [5, 3, 1]"),
-            "bad.yaml:7: state_bounds.upper: has 3 entries, expected 2 (the state dimension, from "
-            "dynamics.A)");
-  EXPECT_EQ(baseError("start: [-3, 0]", "start: [-3, 0, 0]"),
-            "bad.yaml:8: start: has 3 entries, expected 2 (the state dimension, from dynamics.A)");
-  EXPECT_EQ(baseError("center: [3, 0]", "center: [3]"),
-            "bad.yaml:9: goal.center: has 1 entry, expected 2 (the state dimension, from "
-            "dynamics.A)");
-  EXPECT_EQ(baseError("lower: [-0.5]", "lower: [-0.5, 0]"),
-            "bad.yaml:6: controls.box.lower: has 2 entries, expected 1 (the control dimension, "
-            "from dynamics.B)");
-  EXPECT_EQ(loadError(appended("obstacles:\n  state_boxes:\n    - {lower: [4], upper: [5, 3]}\n")),
-            "bad.yaml:12: obstacles.state_boxes[0].lower: has 1 entry, expected 2 (the state "
-            "dimension, from dynamics.A)");
-}
-
-// ---------------------------------------------------------------------------------------------
-// Bad input: values
-
-TEST(ProblemFileErrors, LowerNotBelowUpper) {
-  EXPECT_EQ(
-      baseError("{lower: [-5, -3]", "{lower: [-5, 3]"),
-      "bad.yaml:7: state_bounds.lower[1]: must be less than state_bounds.upper[1] = 3, got 3");
-  EXPECT_EQ(
-      baseError("{lower: [-0.5], upper: [0.5]}", "{lower: [0.5], upper: [-0.5]}"),
-      "bad.yaml:6: controls.box.lower[0]: must be less than controls.box.upper[0] = -0.5, got "
-      "0.5");
-  EXPECT_EQ(loadError(appended("obstacles:\n  state_boxes:\n"
-                               "    - {lower: [4, 2], upper: [5, 3]}\n"
-                               "    - {lower: [4, 2], upper: [5, 1.5]}\n")),
-            "bad.yaml:13: obstacles.state_boxes[1].lower[1]: must be less than "
-            "obstacles.state_boxes[1].upper[1] = 1.5, got 2");
-}
-
-TEST(ProblemFileErrors, ControlKinds) {
-  EXPECT_EQ(baseError("  box: {lower: [-0.5], upper: [0.5]}\n",
-                      "  box: {lower: [-0.5], upper: [0.5]}\n"
-                      "  ellipsoid: {center: [0], shape: [[1]]}\n"),
-            "bad.yaml:5: controls: give exactly one of 'box' or 'ellipsoid', not both");
-  EXPECT_EQ(baseError("controls:\n  box: {lower: [-0.5], upper: [0.5]}\n", "controls: {}\n"),
-            "bad.yaml:5: controls: missing 'box' or 'ellipsoid' (give exactly one)");
-  EXPECT_EQ(
-      baseError("  box: {lower: [-0.5], upper: [0.5]}\n", "  bx: {lower: [-0.5], upper: [0.5]}\n"),
-      "bad.yaml:6: controls: unknown key 'bx' (did you mean 'box'?)");
-}
-
-namespace {
-// kBase with two inputs and an ellipsoidal control set of the given shape.
-std::string twoInputEllipsoid(const std::string& center, const std::string& shape) {
-  return edit("  box: {lower: [-0.5], upper: [0.5]}",
-              "  ellipsoid: {center: " + center + ", shape: " + shape + "}",
-              edit("[[0.0], [1.0]]", "[[0.0, 0.0], [1.0, 0.5]]"));
-}
-}  // namespace
-
-TEST(ProblemFileErrors, Ellipsoid) {
-  EXPECT_NO_THROW(tie::parseProblem(twoInputEllipsoid("[0, 0]", "[[1, 0.5], [0.5, 1]]"), "x"));
-  EXPECT_EQ(loadError(twoInputEllipsoid("[0, 0]", "[[1, 0.5], [0.2, 1]]")),
-            "bad.yaml:6: controls.ellipsoid.shape: is not symmetric: shape[0][1] = 0.5 but "
-            "shape[1][0] = 0.2");
-  EXPECT_EQ(loadError(twoInputEllipsoid("[0, 0]", "[[1, 2], [2, 1]]")),
-            "bad.yaml:6: controls.ellipsoid.shape: is not positive definite (its Cholesky "
-            "factorisation fails)");
-  EXPECT_EQ(loadError(twoInputEllipsoid("[0, 0]", "[[0, 0], [0, 1]]")),
-            "bad.yaml:6: controls.ellipsoid.shape: is not positive definite (its Cholesky "
-            "factorisation fails)");
-  EXPECT_EQ(loadError(twoInputEllipsoid("[0, 0]", "[[1]]")),
-            "bad.yaml:6: controls.ellipsoid.shape: is 1 x 1, expected 2 x 2 (the control "
-            "dimension, from dynamics.B)");
-  EXPECT_EQ(loadError(twoInputEllipsoid("[0]", "[[1, 0], [0, 1]]")),
-            "bad.yaml:6: controls.ellipsoid.center: has 1 entry, expected 2 (the control "
-            "dimension, from dynamics.B)");
-  EXPECT_EQ(baseError("  box: {lower: [-0.5], upper: [0.5]}", "  ellipsoid: {shape: [[1]]}"),
-            "bad.yaml:6: controls.ellipsoid: missing required key 'center'");
-}
-
-TEST(ProblemFileErrors, GoalRadius) {
-  EXPECT_EQ(baseError("radius: 0.5", "radius: 0"),
-            "bad.yaml:9: goal.radius: must be positive, got 0");
-  EXPECT_EQ(baseError("radius: 0.5", "radius: -1"),
-            "bad.yaml:9: goal.radius: must be positive, got -1");
-}
-
-TEST(ProblemFileErrors, GoalOutsideBounds) {
-  EXPECT_EQ(baseError("center: [3, 0]", "center: [30, 0]"),
-            "bad.yaml:9: goal: the goal ball (radius 0.5) lies entirely outside the state bounds");
-  // A ball that only overlaps the bounds is fine.
-  EXPECT_NO_THROW(tie::parseProblem(edit("center: [3, 0]", "center: [5.4, 0]"), "x"));
-}
-
-TEST(ProblemFileErrors, StartOutsideBounds) {
-  EXPECT_EQ(baseError("start: [-3, 0]", "start: [6, 0]"),
-            "bad.yaml:8: start[0]: 6 is outside the state bounds [-5, 5]");
-  EXPECT_EQ(baseError("start: [-3, 0]", "start: [-3, -3.5]"),
-            "bad.yaml:8: start[1]: -3.5 is outside the state bounds [-3, 3]");
-  EXPECT_NO_THROW(tie::parseProblem(edit("start: [-3, 0]", "start: [-5, 3]"), "x"));  // closed
-}
-
-TEST(ProblemFileErrors, StartInObstacle) {
-  EXPECT_EQ(loadError(appended("obstacles:\n  state_boxes:\n"
-                               "    - {lower: [4, 2], upper: [5, 3]}\n"
-                               "    - {lower: [-3, -1], upper: [-2, 1]}\n")),
-            "bad.yaml:8: start: lies inside the state-space obstacle obstacles.state_boxes[1]");
-}
-
-TEST(ProblemFileErrors, Workspace) {
-  const auto ws = [](const std::string& position, const std::string& extra) {
-    return appended("obstacles:\n  workspace:\n    position: " + position +
-                    "\n    robot: {size: [0.5, 0.1]}\n" + extra);
-  };
-  EXPECT_NO_THROW(tie::parseProblem(ws("[0, 1]", ""), "x"));
-  EXPECT_EQ(
-      loadError(ws("[0, 2]", "")),
-      "bad.yaml:12: obstacles.workspace.position[1]: state index 2 is out of range (the state "
-      "dimension is 2, so indices are 0 to 1)");
-  EXPECT_EQ(loadError(ws("[-1, 1]", "")),
-            "bad.yaml:12: obstacles.workspace.position[0]: state index -1 is out of range (the "
-            "state dimension is 2, so indices are 0 to 1)");
-  EXPECT_EQ(loadError(ws("[1, 1]", "")),
-            "bad.yaml:12: obstacles.workspace.position: the two state indices must differ, got 1 "
-            "twice");
-  EXPECT_EQ(loadError(ws("[0, 1, 2]", "")),
-            "bad.yaml:12: obstacles.workspace.position: has 3 entries, expected 2 (the state "
-            "indices of the planar x and y)");
-  EXPECT_EQ(loadError(ws("[0, 1]", "    heading: 2\n")),
-            "bad.yaml:14: obstacles.workspace.heading: state index 2 is out of range (the state "
-            "dimension is 2, so indices are 0 to 1)");
-  EXPECT_EQ(loadError(ws("[0, 1]", "    heading: 1\n")),
-            "bad.yaml:14: obstacles.workspace.heading: state index 1 is already a position index "
-            "(obstacles.workspace.position)");
-  EXPECT_EQ(loadError(edit("size: [0.5, 0.1]", "size: [0.5, 0]", ws("[0, 1]", ""))),
-            "bad.yaml:13: obstacles.workspace.robot.size[1]: must be positive, got 0");
-  EXPECT_EQ(loadError(edit("size: [0.5, 0.1]", "size: [0.5]", ws("[0, 1]", ""))),
-            "bad.yaml:13: obstacles.workspace.robot.size: has 1 entry, expected 2 (width and "
-            "height)");
-  EXPECT_EQ(loadError(ws("[0, 1]",
-                         "    boxes:\n      - {center: [0, 1], size: [1, 1]}\n"
-                         "      - {center: [0, 1], size: [-1, 1]}\n")),
-            "bad.yaml:16: obstacles.workspace.boxes[1].size[0]: must be positive, got -1");
-  EXPECT_EQ(loadError(ws("[0, 1]", "    boxes:\n      - {center: [0, 1, 2], size: [1, 1]}\n")),
-            "bad.yaml:15: obstacles.workspace.boxes[0].center: has 3 entries, expected 2 (x and "
-            "y)");
-  EXPECT_EQ(
-      loadError(ws("[0, 1]", "    boxes:\n      - {center: [0, 1], size: [1, 1], angle: x}\n")),
-      "bad.yaml:15: obstacles.workspace.boxes[0].angle: expected a number, got 'x'");
-}
-
-TEST(ProblemFileErrors, PlannerParameters) {
-  EXPECT_EQ(loadError(appended("planner: {step: 0}\n")),
-            "bad.yaml:10: planner.step: must be positive, got 0");
-  EXPECT_EQ(loadError(appended("planner: {step: -0.05}\n")),
-            "bad.yaml:10: planner.step: must be positive, got -0.05");
-  EXPECT_EQ(loadError(appended("planner: {min_steps: 0}\n")),
-            "bad.yaml:10: planner.min_steps: must be at least 1, got 0");
-  EXPECT_EQ(loadError(appended("planner:\n  min_steps: 5\n  max_steps: 3\n")),
-            "bad.yaml:12: planner.max_steps: must be at least planner.min_steps = 5, got 3");
-  EXPECT_EQ(loadError(appended("planner: {min_steps: 25}\n")),  // max_steps defaults to 20
-            "bad.yaml:10: planner.max_steps: must be at least planner.min_steps = 25, got 20");
-  EXPECT_EQ(loadError(appended("planner: {selection_radius: 0}\n")),
-            "bad.yaml:10: planner.selection_radius: must be positive, got 0");
-  EXPECT_EQ(loadError(appended("planner: {pruning_radius: -0.1}\n")),
-            "bad.yaml:10: planner.pruning_radius: must be positive, got -0.1");
-  EXPECT_EQ(loadError(appended("planner: {goal_bias: 1.5}\n")),
-            "bad.yaml:10: planner.goal_bias: must be in [0, 1], got 1.5");
-  EXPECT_EQ(loadError(appended("planner: {goal_bias: -0.01}\n")),
-            "bad.yaml:10: planner.goal_bias: must be in [0, 1], got -0.01");
-}
-
-TEST(ProblemFileErrors, TieParameters) {
-  EXPECT_EQ(loadError(appended("tie: {delta: 0}\n")),
-            "bad.yaml:10: tie.delta: must be positive, got 0");
-  EXPECT_EQ(loadError(appended("tie: {delta: 0.5, horizon: 0.5}\n")),
-            "bad.yaml:10: tie.horizon: must be greater than tie.delta = 0.5, got 0.5");
-  EXPECT_EQ(loadError(appended("tie:\n  delta: 0.1\n  horizon: -3\n")),
-            "bad.yaml:12: tie.horizon: must be greater than tie.delta = 0.1, got -3");
-  EXPECT_EQ(loadError(appended("tie: {n_s: 0}\n")),
-            "bad.yaml:10: tie.n_s: must be at least 1, got 0");
-  EXPECT_EQ(loadError(appended("tie: {directions: -1}\n")),
-            "bad.yaml:10: tie.directions: must be at least 0, got -1");
-}
-
-TEST(ProblemFileErrors, Name) {
-  EXPECT_EQ(baseError("name: t", "name: \"\""), "bad.yaml:1: name: must not be empty");
-  EXPECT_EQ(baseError("name: t", "name: \"a\\0b\""),
-            "bad.yaml:1: name: contains the control character 0x00");
-  EXPECT_EQ(baseError("name: t", "name: \"a\\nb\""),
-            "bad.yaml:1: name: contains the control character 0x0a");
-  EXPECT_EQ(tie::parseProblem(edit("name: t", "name: 2d"), "x").name, "2d");
-}
-
 TEST(ProblemFileErrors, ParseProblemNamesTheSource) {
   try {
-    tie::parseProblem(edit("radius: 0.5", "radius: 0"), "in-memory");
+    tie::parseProblem(edit("radius: 0.5", "radius: 0").text(), "in-memory");
     FAIL() << "no error";
   } catch (const InputError& e) {
     EXPECT_EQ(std::string(e.what()), "in-memory:9: goal.radius: must be positive, got 0");
@@ -946,89 +495,37 @@ TEST(ProblemFileErrors, ParseProblemNamesTheSource) {
 // validateProblem: problems built in code (no line numbers)
 
 namespace {
-std::string validateError(const Problem& p) {
-  try {
-    tie::validateProblem(p);
-  } catch (const InputError& e) {
-    return e.what();
-  }
-  ADD_FAILURE() << "no error";
-  return "";
+Problem inCodeBase() {
+  Problem p = tie::parseProblem(kBase, "x");
+  p.source = "";
+  return p;
 }
 }  // namespace
 
-TEST(ValidateProblem, InCode) {
-  Problem p = tie::parseProblem(kBase, "x");
-  p.source = "";
+TEST(ValidateProblem, AcceptsValidProblemsInCode) {
+  Problem p = inCodeBase();
   EXPECT_NO_THROW(tie::validateProblem(p));
-  {
-    Problem q = p;
-    q.system.B = Eigen::MatrixXd::Zero(3, 1);
-    EXPECT_EQ(validateError(q),
-              "problem: dynamics.B: has 3 rows, expected 2 (the state dimension, from dynamics.A)");
-  }
-  {
-    Problem q = p;
-    q.system.A(1, 0) = std::nan("");
-    EXPECT_EQ(validateError(q), "problem: dynamics.A[1][0]: must be a finite number, got nan");
-  }
-  {
-    Problem q = p;
-    q.system.c.resize(0);
-    EXPECT_EQ(validateError(q),
-              "problem: dynamics.c: has 0 entries, expected 2 (the state dimension, from "
-              "dynamics.A)");
-  }
-  {
-    Problem q = p;
-    q.system.A = Eigen::MatrixXd::Zero(2, 3);
-    EXPECT_EQ(validateError(q), "problem: dynamics.A: is 2 x 3; it must be square (n x n)");
-  }
-  {
-    Problem q = p;
-    q.obstacles.state_boxes.push_back({Eigen::Vector2d(-4, -1), Eigen::Vector2d(-2, 1)});
-    EXPECT_EQ(validateError(q),
-              "problem: start: lies inside the state-space obstacle obstacles.state_boxes[0]");
-  }
-  {
-    Problem q = p;
-    q.tie.horizon = 0.05;
-    EXPECT_EQ(validateError(q),
-              "problem: tie.horizon: must be greater than tie.delta = 0.1, got 0.05");
-  }
-  {
-    Problem q = p;
-    q.system.controls.kind = tie::ControlSet::Kind::ellipsoid;
-    q.system.controls.center = Eigen::VectorXd::Zero(1);
-    q.system.controls.shape = -Eigen::MatrixXd::Identity(1, 1);
-    EXPECT_EQ(validateError(q),
-              "problem: controls.ellipsoid.shape: is not positive definite (its Cholesky "
-              "factorisation fails)");
-  }
-  {
-    Problem q = p;
-    q.source = "my.yaml";
-    q.goal.radius = 0;
-    EXPECT_EQ(validateError(q), "my.yaml: goal.radius: must be positive, got 0");
-  }
-  {
-    Problem q = p;
-    q.obstacles.workspace = tie::Workspace{};
-    q.obstacles.workspace->robot_size = Eigen::Vector2d(1, 1);
-    EXPECT_NO_THROW(tie::validateProblem(q));
-    q.obstacles.workspace->heading = 7;
-    EXPECT_EQ(validateError(q),
-              "problem: obstacles.workspace.heading: state index 7 is out of range (the state "
-              "dimension is 2, so indices are 0 to 1)");
-  }
-  {
-    Problem q;  // nothing filled in
-    EXPECT_EQ(validateError(q), "problem: name: must not be empty");
-    q.name = "empty";
-    EXPECT_EQ(validateError(q),
-              "problem: dynamics.A: is empty; the state dimension must be at least 1");
+  p.obstacles.workspace = tie::Workspace{};
+  p.obstacles.workspace->robot_size = Eigen::Vector2d(1, 1);
+  EXPECT_NO_THROW(tie::validateProblem(p));
+}
+
+class BadProblemInCode : public testing::TestWithParam<InCodeCase> {};
+
+TEST_P(BadProblemInCode, ExactMessage) {
+  Problem q = inCodeBase();
+  GetParam().change(q);
+  try {
+    tie::validateProblem(q);
+    ADD_FAILURE() << "no error";
+  } catch (const InputError& e) {
+    EXPECT_EQ(std::string(e.what()), GetParam().message);
   }
 }
+
+INSTANTIATE_TEST_SUITE_P(InCode, BadProblemInCode,
+                         testing::ValuesIn(problem_file_cases::kInCodeErrors),
+                         caseName<InCodeCase>);
 
 // ---------------------------------------------------------------------------------------------
 // Mutations of toy2d.yaml: every single edit either loads or throws InputError; the edits that
@@ -1251,7 +748,7 @@ TEST(Mutations, ReplacedValues) {
   for (const char* key : {"min_steps: 1", "max_steps: 20", "n_s: 10"}) {
     for (const char* r : {"1.5", "2.0", "1e1", "inf"}) {
       const std::string k = key;
-      const std::string mutant = edit(k, k.substr(0, k.find(':') + 2) + r, text);
+      const std::string mutant = whole(text).edit(k, k.substr(0, k.find(':') + 2) + r).text();
       EXPECT_EQ(tryParse(mutant), Outcome::input_error) << key << " -> " << r;
     }
   }
@@ -1283,7 +780,8 @@ TEST(Mutations, ReplacedValues) {
   }
   // The name: a list or a mapping.
   for (const std::string r : {"[toy2d]", "{a: b}", "\"\""}) {
-    EXPECT_EQ(tryParse(edit("name: toy2d", "name: " + r, text)), Outcome::input_error) << r;
+    EXPECT_EQ(tryParse(whole(text).edit("name: toy2d", "name: " + r).text()), Outcome::input_error)
+        << r;
   }
 }
 
