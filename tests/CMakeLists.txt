@@ -11,6 +11,9 @@ function(tie_add_test name)
 endfunction()
 
 tie_add_test(test_problem_file)
+# The YAML reading layer on its own; yaml-cpp for one exception type its wrapper must convert.
+tie_add_test(test_yaml_reader)
+target_link_libraries(test_yaml_reader PRIVATE yaml-cpp)
 tie_add_test(test_reach_soundness)
 tie_add_test(test_single_integrator)
 tie_add_test(test_vertex_inclusion)
