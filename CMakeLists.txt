@@ -24,6 +24,15 @@ option(TIE_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(TIE_BUILD_BENCH "Build the Google Benchmark binaries" ON)
 option(TIE_BUILD_EXAMPLES "Build the examples (examples/; the docs/api.md snippets)" ON)
 
+# Sanitizer builds (CI runs both): TIE_SANITIZE=address,undefined or TIE_SANITIZE=thread. Every
+# finding is fatal (no UBSan recovery), and frame pointers keep the reports' stacks whole. TSan
+# sees oneTBB's fork/join through tie/engine/fork_join.hpp, automatically in such a build.
+set(TIE_SANITIZE "" CACHE STRING "Sanitizers to build with (address,undefined or thread; empty: none)")
+if(TIE_SANITIZE)
+  add_compile_options(-fsanitize=${TIE_SANITIZE} -fno-omit-frame-pointer -fno-sanitize-recover=all)
+  add_link_options(-fsanitize=${TIE_SANITIZE})
+endif()
+
 add_compile_options(-Wall -Wextra)
 # GCC 12's flow-sensitive warnings misfire on Eigen's vectorised paths for small fixed-size
 # objects (dead 4-wide loads from a Vector2d) and on std::string concatenation (GCC bugs 105329,

@@ -19,6 +19,7 @@ tie_add_library(engine
   src/vertex_inclusion.cpp
   src/exact_reach.cpp
   src/text_file.cpp
+  src/instrumented_threads.cpp
 )
 target_link_libraries(tie_engine PUBLIC Eigen3::Eigen PRIVATE TBB::tbb yaml-cpp)
 # Eigen's object layout and heap alignment depend on the vector ISA it is compiled for. Debian's

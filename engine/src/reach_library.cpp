@@ -1,6 +1,7 @@
 #include "tie/engine/reach_library.hpp"
 
 #include <tbb/parallel_for.h>
+#include <tbb/task_arena.h>
 
 #include <cmath>
 #include <numbers>
@@ -8,6 +9,7 @@
 
 #include "ellipsoid_recursion.hpp"
 #include "tie/engine/input_error.hpp"
+#include "tie/engine/instrumented_threads.hpp"
 #include "tie/engine/random_stream.hpp"
 #include "tie/engine/zero_order_hold.hpp"
 
@@ -32,6 +34,18 @@ ReachOptions ReachOptions::fromProblem(const Problem& problem) {
 }
 
 namespace {
+
+// Calls job(k) for every k in [0, jobs) in parallel: oneTBB, or tie's instrumented threads in a
+// ThreadSanitizer build (instrumented_threads.hpp).
+template <class Job>
+void parallelJobs(int jobs, const Job& job) {
+  if constexpr (kInstrumentedThreads) {
+    runOnInstrumentedThreads(std::size_t(jobs), tbb::this_task_arena::max_concurrency(),
+                             [&](std::size_t k) { job(int(k)); });
+  } else {
+    tbb::parallel_for(0, jobs, job);
+  }
+}
 
 // (e^{a t} - 1) / a, and t when a = 0: the Gronwall growth factor.
 double growth(double a, double t) {
@@ -194,7 +208,7 @@ ReachLibrary ReachLibrary::build(const LinearSystem& sys, const Eigen::VectorXd&
     bwd_shapes.resize(families);
     // Every family is an independent recursion: run them in parallel (the result does not depend
     // on the schedule).
-    tbb::parallel_for(0, 2 * families, [&](int job) {
+    parallelJobs(2 * families, [&](int job) {
       const bool forward = job < families;
       const int f = forward ? job : job - families;
       const Eigen::VectorXd* l = f == 0 ? nullptr : &dirs[f - 1];
@@ -206,7 +220,7 @@ ReachLibrary ReachLibrary::build(const LinearSystem& sys, const Eigen::VectorXd&
   lib.forward_.resize(last + 1);
   lib.backward_.resize(last + 1);
   const int families = static_cast<int>(fwd_shapes.size());
-  tbb::parallel_for(0, 2 * (last + 1), [&](int job) {
+  parallelJobs(2 * (last + 1), [&](int job) {
     const bool forward = job <= last;
     const int k = forward ? job : job - (last + 1);
     const auto& shapes = forward ? fwd_shapes : bwd_shapes;

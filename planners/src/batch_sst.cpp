@@ -1,9 +1,6 @@
 #include "tie/planners/batch_sst.hpp"
 
-#include <tbb/blocked_range.h>
 #include <tbb/enumerable_thread_specific.h>
-#include <tbb/parallel_for.h>
-#include <tbb/parallel_invoke.h>
 #include <tbb/task_arena.h>
 
 #include <cmath>
@@ -11,6 +8,7 @@
 #include "point_index.hpp"
 #include "tie/engine/ball_sampler.hpp"
 #include "tie/engine/input_error.hpp"
+#include "tie/kernels/parallel.hpp"
 
 namespace tie {
 namespace {
@@ -164,7 +162,7 @@ struct BatchSST::Impl {
   // deactivated ones out of it (lazily: their slots stay, skipped by every query, until a rebuild
   // once they reach a quarter of the active ones). Only then are pruned ids recycled, so an id in
   // a slot always names the vertex it was added as. The two indexes are updated at once.
-  void applyNearestNeighbourUpdates(tbb::task_arena& arena) {
+  void applyNearestNeighbourUpdates() {
     auto witnesses = [&] { witness_nn.add(round_witnesses); };
     auto vertices = [&] {
       stale_in_nn += nn_remove.size();
@@ -182,8 +180,8 @@ struct BatchSST::Impl {
         active_nn.add(nn_add);
       }
     };
-    if (settings.threads > 1 && !round_witnesses.empty()) {
-      arena.execute([&] { tbb::parallel_invoke(witnesses, vertices); });
+    if (!round_witnesses.empty()) {
+      kernels::parallelInvoke(witnesses, vertices);
     } else {
       witnesses();
       vertices();
@@ -323,8 +321,7 @@ struct BatchSST::Impl {
   // After an improvement: the strategy re-decides every active vertex for the new best cost; those
   // it refuses become inactive and, once childless, leave the tree (freeing their witness). The
   // root stays.
-  template <class InArena>
-  void recheckTree(InArena&& inArena) {
+  void recheckTree() {
     recheck_ids.clear();
     for (VertexId v = 1; v < tree.capacity(); ++v)
       if (selectable(v)) recheck_ids.push_back(v);
@@ -337,10 +334,8 @@ struct BatchSST::Impl {
       recheck_states.col(i) = tree.state(recheck_ids[i]);
       recheck_costs[i] = tree.cost(recheck_ids[i]);
     }
-    inArena([&] {
-      strategy.includeBatch(best, ConstStateBatch(recheck_states.data(), n, count), recheck_costs,
-                            recheck_keep);
-    });
+    strategy.includeBatch(best, ConstStateBatch(recheck_states.data(), n, count), recheck_costs,
+                          recheck_keep);
     for (std::size_t i = 0; i < recheck_ids.size(); ++i) {
       if (recheck_keep[i]) continue;
       tree.markInactive(recheck_ids[i]);
@@ -350,39 +345,31 @@ struct BatchSST::Impl {
     }
   }
 
+  // The whole run happens inside an arena of settings.threads threads, so that every parallel
+  // region of a round (the extensions, the strategy's batched kernels, the index updates) uses
+  // exactly that many, and a run with one thread is serial.
   PlanResult solve() {
+    tbb::task_arena arena(std::max(1, settings.threads));
+    arena.execute([&] { run(); });
+    result.stats = stats();
+    return result;
+  }
+
+  void run() {
     PlanClock clock(settings.clock);
     auto seconds = [&] { return elapsed_before + clock.seconds(); };
     const std::uint64_t budget_end =
         settings.iterations ? iteration + *settings.iterations : ~std::uint64_t{0};
-    tbb::task_arena arena(std::max(1, settings.threads));
-    // With one thread the arena adds only overhead (several calls per iteration at B = 1).
-    auto inArena = [&](auto&& f) {
-      if (settings.threads > 1) {
-        arena.execute(f);
-      } else {
-        f();
-      }
-    };
     while (iteration < budget_end) {
       if (settings.time_limit && seconds() >= *settings.time_limit) break;
       if (settings.stop && settings.stop()) break;
       const int count = static_cast<int>(std::min<std::uint64_t>(B, budget_end - iteration));
       const StateBatch batch(samples.data(), n, count);
-      // Strategy calls run inside the planner's arena, so batched kernels use its threads.
-      inArena([&] { strategy.sampleBatch(best, sample_seed, iteration, batch); });
-      auto run = [&](int lo, int hi) {
+      strategy.sampleBatch(best, sample_seed, iteration, batch);
+      kernels::parallelJobs(std::size_t(count), 4, [&](std::size_t i) {
         Scratch& sc = scratch.local();
-        for (int i = lo; i < hi; ++i) extend(i, iteration + std::uint64_t(i), sc.a, sc.b);
-      };
-      if (settings.threads <= 1 || count == 1) {
-        run(0, count);
-      } else {
-        arena.execute([&] {
-          tbb::parallel_for(tbb::blocked_range<int>(0, count, 4),
-                            [&](const tbb::blocked_range<int>& r) { run(r.begin(), r.end()); });
-        });
-      }
+        extend(int(i), iteration + i, sc.a, sc.b);
+      });
       // Inclusion for the valid candidates, in one batch.
       int c = 0;
       for (int i = 0; i < count; ++i) {
@@ -392,11 +379,9 @@ struct BatchSST::Impl {
         ++c;
       }
       result.stats.candidates += std::uint64_t(c);
-      inArena([&] {
-        strategy.includeBatch(best, ConstStateBatch(candidate_states.data(), n, c),
-                              std::span<const double>(candidate_costs.data(), std::size_t(c)),
-                              std::span<std::uint8_t>(keep.data(), std::size_t(c)));
-      });
+      strategy.includeBatch(best, ConstStateBatch(candidate_states.data(), n, c),
+                            std::span<const double>(candidate_costs.data(), std::size_t(c)),
+                            std::span<std::uint8_t>(keep.data(), std::size_t(c)));
       const double now = seconds();
       const double best_before = best;
       round_witnesses.clear();
@@ -409,15 +394,13 @@ struct BatchSST::Impl {
           ++result.stats.rejected_by_inclusion;
         }
       }
-      if (best < best_before && strategy.recheckTreeOnImprovement()) recheckTree(inArena);
+      if (best < best_before && strategy.recheckTreeOnImprovement()) recheckTree();
       // Pruned ids are recycled only at a rebuild of active_nn (which may still hold them).
-      applyNearestNeighbourUpdates(arena);
+      applyNearestNeighbourUpdates();
       iteration += std::uint64_t(count);
       if (on_round) on_round(iteration, seconds(), best);
     }
     elapsed_before = seconds();
-    result.stats = stats();
-    return result;
   }
 
   PlanStats stats() const {

@@ -1,22 +1,71 @@
 #pragma once
-// Thread-count control shared by the batched kernels. Every parallel variant runs a oneTBB
-// parallel_for over blocks of kBlock items (simple_partitioner, grain = one block) inside `arena`
-// when one is given (e.g. a tbb::task_arena(1) or (2) built once by a benchmark), else in the
-// caller's arena. A batch of at most 2 kBlock items (a planner round) is cut into 4 blocks of a
+// Thread-count control shared by the batched kernels and the planner. Every parallel variant runs
+// a oneTBB parallel_for over blocks of kBlock items (simple_partitioner, grain = one block) inside
+// `arena` when one is given (e.g. a tbb::task_arena(1) or (2) built once by a benchmark), else in
+// the caller's arena; an arena of one thread runs the blocks on the calling thread without the
+// scheduler. A batch of at most 2 kBlock items (a planner round) is cut into 4 blocks of a
 // multiple of 8 instead, so that both cores share it; one of at most 8 items runs on the calling
 // thread without the scheduler (B = 1 planning calls this every round). Each item's result is a
 // pure function of its inputs (samples use their own counter-based stream), so the output is
 // bit-identical for any thread count, block size and batch size.
+//
+// In a ThreadSanitizer build the regions run on tie's instrumented std::thread pool instead of
+// oneTBB's scheduler (tie/engine/instrumented_threads.hpp), with the arena's thread count.
 #include <tbb/blocked_range.h>
 #include <tbb/parallel_for.h>
+#include <tbb/parallel_invoke.h>
 #include <tbb/partitioner.h>
 #include <tbb/task_arena.h>
 
 #include <cstddef>
 
+#include "tie/engine/instrumented_threads.hpp"
+
 namespace tie::kernels {
 
 inline constexpr std::size_t kBlock = 64;
+
+// Runs `region` in `arena` (null: the caller's arena).
+template <class Region>
+void inArena(tbb::task_arena* arena, const Region& region) {
+  if (arena) {
+    arena->execute(region);
+  } else {
+    region();
+  }
+}
+
+// Calls job(i) for every i in [0, jobs), in parallel within the current arena, `grain` jobs per
+// task. Jobs must be independent.
+template <class Job>
+void parallelJobs(std::size_t jobs, std::size_t grain, const Job& job) {
+  const int threads = tbb::this_task_arena::max_concurrency();
+  if (threads <= 1 || jobs <= 1) {
+    for (std::size_t i = 0; i < jobs; ++i) job(i);
+  } else if constexpr (kInstrumentedThreads) {
+    runOnInstrumentedThreads(jobs, threads, job);
+  } else {
+    tbb::parallel_for(
+        tbb::blocked_range<std::size_t>(0, jobs, grain),
+        [&](const tbb::blocked_range<std::size_t>& r) {
+          for (std::size_t i = r.begin(); i != r.end(); ++i) job(i);
+        },
+        tbb::simple_partitioner());
+  }
+}
+
+// a() and b() at once within the current arena.
+template <class A, class B>
+void parallelInvoke(const A& a, const B& b) {
+  if (tbb::this_task_arena::max_concurrency() <= 1) {
+    a();
+    b();
+  } else if constexpr (kInstrumentedThreads) {
+    runOnInstrumentedThreads(2, 2, [&](std::size_t i) { i == 0 ? a() : b(); });
+  } else {
+    tbb::parallel_invoke(a, b);
+  }
+}
 
 // Calls body(begin, end) for every block [begin, end) of [0, count), in parallel.
 template <class Body>
@@ -27,23 +76,13 @@ void forEachBlock(std::size_t count, tbb::task_arena* arena, const Body& body) {
   }
   const std::size_t size = count > 2 * kBlock ? kBlock : ((count + 3) / 4 + 7) / 8 * 8;
   const std::size_t blocks = (count + size - 1) / size;
-  auto run = [&] {
-    tbb::parallel_for(
-        tbb::blocked_range<std::size_t>(0, blocks, 1),
-        [&](const tbb::blocked_range<std::size_t>& r) {
-          for (std::size_t b = r.begin(); b != r.end(); ++b) {
-            const std::size_t begin = b * size;
-            const std::size_t end = begin + size < count ? begin + size : count;
-            body(begin, end);
-          }
-        },
-        tbb::simple_partitioner());
-  };
-  if (arena) {
-    arena->execute(run);
-  } else {
-    run();
-  }
+  inArena(arena, [&] {
+    parallelJobs(blocks, 1, [&](std::size_t b) {
+      const std::size_t begin = b * size;
+      const std::size_t end = begin + size < count ? begin + size : count;
+      body(begin, end);
+    });
+  });
 }
 
 }  // namespace tie::kernels
