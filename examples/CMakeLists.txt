@@ -37,8 +37,9 @@ target_link_libraries(tis_coverage PRIVATE tie::engine CLI11::CLI11 nlohmann_jso
 tie_checked_example(tis_coverage ${PROJECT_SOURCE_DIR}/problems)
 
 # The OMPL example (docs/api.md, "Using the OMPL adapters"): a user's own OMPL problem planned with
-# tie::ompl::TimeInformedSST and benchmarked against OMPL's SST for a few seconds; the check converts
-# the log with ompl_benchmark_statistics and inspects the database (ompl_quadrotor_check.py).
+# tie::ompl_adapter::TimeInformedSST and benchmarked against OMPL's SST for a few seconds; the
+# check converts the log with ompl_benchmark_statistics and inspects the database
+# (ompl_quadrotor_check.py).
 add_executable(ompl_quadrotor ompl_quadrotor.cpp)
 target_link_libraries(ompl_quadrotor PRIVATE tie::ompl)
 tie_checked_example(ompl_quadrotor ${CMAKE_CURRENT_BINARY_DIR}/ompl_quadrotor_check)

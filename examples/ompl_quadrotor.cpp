@@ -1,9 +1,10 @@
 // docs/api.md, "Using the OMPL adapters": a user's own OMPL control problem for the planar
 // quadrotor (problems/quadrotor.yaml, docs/problems.md) with their own state space, propagator,
-// validity checker, goal and time objective -- no tie problem file, no tie::ompl::makeSimpleSetup.
-// It is planned with tie::ompl::TimeInformedSST, then ompl::tools::Benchmark compares
-// TimeInformedSST (uniform and tie exploration) with OMPL's own control::SST and writes a log that
-// ompl_benchmark_statistics converts (CTest example_ompl_quadrotor does, and checks the database).
+// validity checker, goal and time objective -- no tie problem file, no
+// tie::ompl_adapter::makeSimpleSetup. It is planned with tie::ompl_adapter::TimeInformedSST, then
+// ompl::tools::Benchmark compares TimeInformedSST (uniform and tie exploration) with OMPL's own
+// control::SST and writes a log that ompl_benchmark_statistics converts (CTest
+// example_ompl_quadrotor does, and checks the database).
 //
 //   ompl_quadrotor [--plan-time S] [--plan-seed S] [--time S] [--runs N] [--log FILE] [--seed S]
 //
@@ -157,8 +158,8 @@ std::shared_ptr<oc::SimpleSetup> quadrotorSetup() {
 // TimeInformedSST needs the linear model x' = A x + B u + c the propagator integrates (for the
 // reachability library) and reads the rest from the setup: bounds, step, control durations, the
 // validity checker, the GoalState's centre and threshold.
-std::shared_ptr<tie::ompl::TimeInformedSST> timeInformedSST(const oc::SpaceInformationPtr& si,
-                                                            const std::string& strategy) {
+std::shared_ptr<tie::ompl_adapter::TimeInformedSST> timeInformedSST(
+    const oc::SpaceInformationPtr& si, const std::string& strategy) {
   Eigen::MatrixXd A = Eigen::MatrixXd::Zero(kModel, kModel), B = Eigen::MatrixXd::Zero(kModel, 2);
   A(0, 2) = 1;    // x' = u
   A(1, 3) = 1;    // z' = w
@@ -167,7 +168,7 @@ std::shared_ptr<tie::ompl::TimeInformedSST> timeInformedSST(const oc::SpaceInfor
   B(3, 0) = 1;    // w' = f_t / m
   B(4, 1) = 1;    // q' = tau_y / I_y
   auto planner =
-      std::make_shared<tie::ompl::TimeInformedSST>(si, A, B, Eigen::VectorXd::Zero(kModel));
+      std::make_shared<tie::ompl_adapter::TimeInformedSST>(si, A, B, Eigen::VectorXd::Zero(kModel));
   planner->setName("TimeInformedSST_" + strategy);
   planner->setStrategy(strategy);  // "uniform", "ip" or "tie"
   planner->setHorizon(20.0);       // library horizon [s] (problems/quadrotor.yaml)

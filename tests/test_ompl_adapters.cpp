@@ -1,5 +1,5 @@
-// tie::ompl::TimeInformedSST on a user's own OMPL control problem: it plans exactly what the
-// native BatchSST plans (same cost, path and validity calls), the PathControl it returns
+// tie::ompl_adapter::TimeInformedSST on a user's own OMPL control problem: it plans exactly what
+// the native BatchSST plans (same cost, path and validity calls), the PathControl it returns
 // re-simulates validly into the goal with the reported duration, the user's validity checker sees
 // every propagation step (serialised when it is not thread-safe), parameters and progress
 // properties are declared, clear() gives a reproducible fresh run, the intermediate-solution
@@ -27,8 +27,8 @@
 namespace tie {
 namespace {
 
-namespace ob = ::ompl::base;
-namespace oc = ::ompl::control;
+namespace ob = ompl::base;
+namespace oc = ompl::control;
 
 std::uint64_t hashState(const double* x, int n) {
   std::uint64_t h = 0x9e3779b97f4a7c15ULL;
@@ -107,7 +107,7 @@ class UserPropagator : public oc::StatePropagator {
 struct UserSetup {
   std::shared_ptr<oc::SimpleSetup> ss;
   std::shared_ptr<UserChecker> checker;
-  std::shared_ptr<tie::ompl::TimeInformedSST> planner;
+  std::shared_ptr<tie::ompl_adapter::TimeInformedSST> planner;
 };
 
 UserSetup userSetup(const Problem& p, const std::string& strategy, bool record = false) {
@@ -137,7 +137,8 @@ UserSetup userSetup(const Problem& p, const std::string& strategy, bool record =
   g->setState(goal);
   g->setThreshold(p.goal.radius);
   u.ss->setGoal(g);
-  u.planner = std::make_shared<tie::ompl::TimeInformedSST>(si, p.system.A, p.system.B, p.system.c);
+  u.planner =
+      std::make_shared<tie::ompl_adapter::TimeInformedSST>(si, p.system.A, p.system.B, p.system.c);
   u.planner->setSelectionRadius(p.planner.selection_radius);
   u.planner->setPruningRadius(p.planner.pruning_radius);
   u.planner->setGoalBias(p.planner.goal_bias);
@@ -281,7 +282,7 @@ TEST(TimeInformedSST, ParametersAndProgressPropertiesAreDeclared) {
   EXPECT_EQ(params.getParams().size(), 10u + strategyOptionTable().size());
   EXPECT_TRUE(u.planner->params().setParam("tau_grid", "paper"));
   EXPECT_EQ(u.planner->getStrategyOption("tau_grid"), "paper");
-  EXPECT_THROW(u.planner->params().setParam("tau_grid", "bogus"), ::ompl::Exception);
+  EXPECT_THROW(u.planner->params().setParam("tau_grid", "bogus"), ompl::Exception);
   EXPECT_EQ(u.planner->getStrategyOption("tau_grid"), "paper");
   EXPECT_EQ(params.getParam("strategy")->getRangeSuggestion(), "uniform,ip,tie");
   EXPECT_TRUE(u.planner->params().setParam("strategy", "ip"));
@@ -294,8 +295,8 @@ TEST(TimeInformedSST, ParametersAndProgressPropertiesAreDeclared) {
   params.getParams(values);
   EXPECT_EQ(values.at("strategy"), "ip");
   EXPECT_EQ(values.at("n_s"), "10");
-  EXPECT_THROW(u.planner->setStrategy("bogus"), ::ompl::Exception);
-  EXPECT_THROW(u.planner->setBatch(0), ::ompl::Exception);
+  EXPECT_THROW(u.planner->setStrategy("bogus"), ompl::Exception);
+  EXPECT_THROW(u.planner->setBatch(0), ompl::Exception);
 
   const auto& props = u.planner->getPlannerProgressProperties();
   ASSERT_EQ(props.count("best cost REAL"), 1u);
@@ -504,8 +505,8 @@ TEST(TimeInformedSST, PlannerDataHoldsTheTreeWithControlEdges) {
 // tie's own makeSimpleSetup space has a time coordinate (n + 1): the path carries elapsed time.
 TEST(TimeInformedSST, WorksOnASpaceWithATimeCoordinate) {
   const Problem p = test::shippedProblem("toy2d");
-  auto ss = tie::ompl::makeSimpleSetup(p);
-  auto planner = tie::ompl::makeTimeInformedSST(ss->getSpaceInformation(), p, "tie");
+  auto ss = tie::ompl_adapter::makeSimpleSetup(p);
+  auto planner = tie::ompl_adapter::makeTimeInformedSST(ss->getSpaceInformation(), p, "tie");
   planner->setSeed(1);
   planner->setIterationLimit(30000);
   ss->setPlanner(planner);
@@ -525,12 +526,12 @@ TEST(TimeInformedSST, ReportsConfigurationAndQueryErrors) {
   const Problem p = test::shippedProblem("toy2d");
   {  // no model
     UserSetup u = userSetup(p, "uniform");
-    auto bare = std::make_shared<tie::ompl::TimeInformedSST>(u.ss->getSpaceInformation());
+    auto bare = std::make_shared<tie::ompl_adapter::TimeInformedSST>(u.ss->getSpaceInformation());
     bare->setProblemDefinition(u.ss->getProblemDefinition());
-    EXPECT_THROW(bare->setup(), ::ompl::Exception);
+    EXPECT_THROW(bare->setup(), ompl::Exception);
     bare->setLinearModel(Eigen::MatrixXd::Zero(3, 3), Eigen::MatrixXd::Zero(3, 1),
                          Eigen::VectorXd::Zero(3));
-    EXPECT_THROW(bare->setup(), ::ompl::Exception) << "a 3-state model on a 2-D space";
+    EXPECT_THROW(bare->setup(), ompl::Exception) << "a 3-state model on a 2-D space";
   }
   {  // a goal region that is not a GoalState, without a centre
     UserSetup u = userSetup(p, "uniform");

@@ -2,8 +2,8 @@
 # Does the OMPL door cost anything? The quadrotor planned at equal wall time with TIE exploration
 # (a) by `tie plan problems/quadrotor.yaml --strategy tie` and (b) through OMPL, as a user's own
 # SimpleSetup (their propagator and validity checker, examples/ompl_quadrotor.cpp) planned with
-# tie::ompl::TimeInformedSST; same planner seed, one thread each, one run at a time (the two
-# alternate, so that load changes hit both). Prints both costs per seed and the medians; exit
+# tie::ompl_adapter::TimeInformedSST; same planner seed, one thread each, one run at a time (the
+# two alternate, so that load changes hit both). Prints both costs per seed and the medians; exit
 # status 1 if the OMPL median is more than 5% above tie plan's.
 #
 #   bash tools/compare_ompl_adapter.sh [SECONDS] [SEEDS] [BUILD_DIR]

@@ -2,6 +2,8 @@
 # so that users of the core libraries need no OMPL headers. Depends on engine, planners, OMPL.
 tie_add_library(ompl
   src/ompl_problem.cpp
+  src/solution_report.cpp
+  src/space_conversions.cpp
   src/time_informed_sst.cpp
   src/time_informed_state_sampler.cpp
 )

@@ -19,7 +19,7 @@
 #include "tie/planners/exploration_strategy.hpp"
 
 int main() {
-  ::ompl::msg::setLogLevel(::ompl::msg::LOG_WARN);
+  ompl::msg::setLogLevel(ompl::msg::LOG_WARN);
   // The double integrator (4 s to the goal point by bang-bang; a little less to the edge of the
   // goal ball).
   const tie::Problem problem = example::doubleIntegrator(12.0);
@@ -27,14 +27,14 @@ int main() {
   // doc:begin sampler
   // An OMPL control problem (here tie's own; any RealVectorStateSpace whose first n coordinates
   // are the model's works) whose state space draws its samples with Alg. 1.
-  auto setup = tie::ompl::makeSimpleSetup(problem);
+  auto setup = tie::ompl_adapter::makeSimpleSetup(problem);
   auto library = std::make_shared<const tie::ReachLibrary>(tie::ReachLibrary::build(problem));
-  auto counters = std::make_shared<tie::ompl::SamplerCounters>();
+  auto counters = std::make_shared<tie::ompl_adapter::SamplerCounters>();
   double best = tie::kNoSolution;  // the sampler reads the current best cost through this
-  setup->getStateSpace()->setStateSamplerAllocator(tie::ompl::timeInformedSamplerAllocator(
+  setup->getStateSpace()->setStateSamplerAllocator(tie::ompl_adapter::timeInformedSamplerAllocator(
       library, problem.state_bounds, problem.tie.n_s, [&best] { return best; }, /*seed=*/1,
       counters));
-  setup->setPlanner(tie::ompl::makeOmplSst(setup, problem));
+  setup->setPlanner(tie::ompl_adapter::makeOmplSst(setup, problem));
   // OMPL 1.5.2's SST reports no intermediate solutions, so plan in slices and pass the best cost
   // on between them (SST continues its tree on every solve()).
   for (int slice = 0; slice < 10; ++slice) {

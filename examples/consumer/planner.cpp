@@ -54,10 +54,10 @@ int main() {
   }
 
   // The same problem through OMPL: tie's state space, propagation and time objective.
-  ::ompl::msg::setLogLevel(::ompl::msg::LOG_WARN);  // no line per improvement
-  const auto setup = tie::ompl::makeSimpleSetup(problem);
-  setup->setPlanner(tie::ompl::makeOmplSst(setup, problem));
-  const bool exact = setup->solve(2.0) == ::ompl::base::PlannerStatus::EXACT_SOLUTION;
+  ompl::msg::setLogLevel(ompl::msg::LOG_WARN);  // no line per improvement
+  const auto setup = tie::ompl_adapter::makeSimpleSetup(problem);
+  setup->setPlanner(tie::ompl_adapter::makeOmplSst(setup, problem));
+  const bool exact = setup->solve(2.0) == ompl::base::PlannerStatus::EXACT_SOLUTION;
   const unsigned space = setup->getStateSpace()->getDimension();
   std::printf("OMPL SST through tie::ompl: state space dimension %u, exact solution %d\n", space,
               int(exact));

@@ -13,10 +13,10 @@
 #include "tie/engine/zero_order_hold.hpp"
 #include "tie/planners/problem_validity_checker.hpp"
 
-namespace ob = ::ompl::base;
-namespace oc = ::ompl::control;
+namespace ob = ompl::base;
+namespace oc = ompl::control;
 
-namespace tie::ompl {
+namespace tie::ompl_adapter {
 namespace {
 
 // R^(n+1) whose last coordinate is time: the distance uses the first n coordinates only.
@@ -174,4 +174,4 @@ ob::PlannerPtr makeOmplSst(const std::shared_ptr<oc::SimpleSetup>& setup, const 
   return sst;
 }
 
-}  // namespace tie::ompl
+}  // namespace tie::ompl_adapter

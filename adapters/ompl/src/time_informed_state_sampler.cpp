@@ -7,9 +7,9 @@
 
 #include "tie/engine/input_error.hpp"
 
-namespace ob = ::ompl::base;
+namespace ob = ompl::base;
 
-namespace tie::ompl {
+namespace tie::ompl_adapter {
 
 TimeInformedStateSampler::TimeInformedStateSampler(const ob::StateSpace* space,
                                                    std::shared_ptr<const ReachLibrary> library,
@@ -78,4 +78,4 @@ ob::StateSamplerAllocator timeInformedSamplerAllocator(
   };
 }
 
-}  // namespace tie::ompl
+}  // namespace tie::ompl_adapter

@@ -20,8 +20,8 @@
 namespace tie::cli::study {
 namespace {
 
-namespace ob = ::ompl::base;
-namespace oc = ::ompl::control;
+namespace ob = ompl::base;
+namespace oc = ompl::control;
 
 // Records a snapshot at every multiple of `every` up to the limit, and at the limit itself.
 class SnapshotRecorder {
@@ -142,19 +142,19 @@ class ObservedSst : public oc::SST {
 void runOmpl(const Problem& p, const std::shared_ptr<const ReachLibrary>& library,
              const TrialSpec& spec, const TrialSettings& settings, TrialRecord& r) {
   // OMPL draws every seed from one global generator: seeded before the first OMPL object exists.
-  ::ompl::RNG::setSeed(spec.seed);
-  ::ompl::msg::setLogLevel(::ompl::msg::LOG_WARN);
-  auto setup = tie::ompl::makeSimpleSetup(p);
+  ompl::RNG::setSeed(spec.seed);
+  ompl::msg::setLogLevel(ompl::msg::LOG_WARN);
+  auto setup = tie::ompl_adapter::makeSimpleSetup(p);
   const oc::SpaceInformationPtr& si = setup->getSpaceInformation();
   double best = kNoSolution;
-  std::shared_ptr<tie::ompl::SamplerCounters> counters;
+  std::shared_ptr<tie::ompl_adapter::SamplerCounters> counters;
   if (spec.planner.base == "ompl-sst+tie-sampler") {
-    counters = std::make_shared<tie::ompl::SamplerCounters>();
-    si->getStateSpace()->setStateSamplerAllocator(tie::ompl::timeInformedSamplerAllocator(
+    counters = std::make_shared<tie::ompl_adapter::SamplerCounters>();
+    si->getStateSpace()->setStateSamplerAllocator(tie::ompl_adapter::timeInformedSamplerAllocator(
         library, p.state_bounds, p.tie.n_s, [&best] { return best; }, spec.seed, counters));
   }
   auto sst = std::make_shared<ObservedSst>(si);
-  tie::ompl::configureOmplSst(*sst, p);
+  tie::ompl_adapter::configureOmplSst(*sst, p);
   setup->setPlanner(sst);
   setup->setup();
 

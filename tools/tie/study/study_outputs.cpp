@@ -45,7 +45,7 @@ std::string resultsCsv(std::vector<const TrialRecord*> records) {
 
 std::string omplLog(const std::string& problem, std::vector<const TrialRecord*> records,
                     const LogContext& c) {
-  namespace ob = ::ompl::base;
+  namespace ob = ompl::base;
   std::sort(records.begin(), records.end(), byKey);
   std::map<std::string, std::vector<const TrialRecord*>> planners;  // label -> runs
   for (const TrialRecord* r : records) planners[r->label].push_back(r);

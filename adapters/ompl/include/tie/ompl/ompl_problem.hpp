@@ -18,21 +18,21 @@
 
 #include "tie/engine/problem.hpp"
 
-namespace tie::ompl {
+namespace tie::ompl_adapter {
 
 // Builds the SimpleSetup (start, goal, propagation step and control durations from the
 // problem's planner parameters). The problem must outlive the setup.
-std::shared_ptr<::ompl::control::SimpleSetup> makeSimpleSetup(const Problem& problem);
+std::shared_ptr<ompl::control::SimpleSetup> makeSimpleSetup(const Problem& problem);
 
 // Gives an OMPL control::SST (or a subclass) the problem's selection radius, pruning radius and
 // goal bias.
-void configureOmplSst(::ompl::control::SST& sst, const Problem& problem);
+void configureOmplSst(ompl::control::SST& sst, const Problem& problem);
 
 // OMPL's control::SST configured with configureOmplSst.
-::ompl::base::PlannerPtr makeOmplSst(const std::shared_ptr<::ompl::control::SimpleSetup>& setup,
-                                     const Problem& problem);
+ompl::base::PlannerPtr makeOmplSst(const std::shared_ptr<ompl::control::SimpleSetup>& setup,
+                                   const Problem& problem);
 
 // The model coordinates of an OMPL state of the setup's space (drops the time coordinate).
-Eigen::VectorXd modelState(const ::ompl::base::State* state, int dimension);
+Eigen::VectorXd modelState(const ompl::base::State* state, int dimension);
 
-}  // namespace tie::ompl
+}  // namespace tie::ompl_adapter

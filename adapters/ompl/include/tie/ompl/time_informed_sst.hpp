@@ -2,7 +2,8 @@
 // tie's batch-aware SST (planners/, docs/planner.md) as an OMPL planner, for a user's own OMPL
 // control problem:
 //
-//   auto planner = std::make_shared<tie::ompl::TimeInformedSST>(setup.getSpaceInformation());
+//   auto planner =
+//       std::make_shared<tie::ompl_adapter::TimeInformedSST>(setup.getSpaceInformation());
 //   planner->setLinearModel(A, B, c);   // the dynamics the space's propagator integrates
 //   planner->setStrategy("tie");        // or "uniform", "ip"
 //   setup.setPlanner(planner);
@@ -10,8 +11,8 @@
 //
 // What it reads from OMPL:
 //   * states: a RealVectorStateSpace of dimension n (= rows of A), or n + 1 whose last coordinate
-//     is elapsed time (as tie::ompl::makeSimpleSetup's space). Its bounds (first n coordinates,
-//     finite) are the state bounds the strategies sample;
+//     is elapsed time (as tie::ompl_adapter::makeSimpleSetup's space). Its bounds (first n
+//     coordinates, finite) are the state bounds the strategies sample;
 //   * controls: a RealVectorControlSpace of dimension m (= columns of B) whose bounds are the
 //     control box U;
 //   * propagation: the step size and the min / max control duration (in steps) of the
@@ -61,12 +62,12 @@
 #include "tie/planners/batch_sst.hpp"
 #include "tie/planners/strategy_registry.hpp"
 
-namespace tie::ompl {
+namespace tie::ompl_adapter {
 
-class TimeInformedSST : public ::ompl::base::Planner {
+class TimeInformedSST : public ompl::base::Planner {
  public:
-  explicit TimeInformedSST(const ::ompl::control::SpaceInformationPtr& si);
-  TimeInformedSST(const ::ompl::control::SpaceInformationPtr& si, Eigen::MatrixXd A,
+  explicit TimeInformedSST(const ompl::control::SpaceInformationPtr& si);
+  TimeInformedSST(const ompl::control::SpaceInformationPtr& si, Eigen::MatrixXd A,
                   Eigen::MatrixXd B, Eigen::VectorXd c);
   ~TimeInformedSST() override;
 
@@ -109,11 +110,11 @@ class TimeInformedSST : public ::ompl::base::Planner {
   int getThreads() const;
 
   void setup() override;
-  ::ompl::base::PlannerStatus solve(const ::ompl::base::PlannerTerminationCondition& ptc) override;
+  ompl::base::PlannerStatus solve(const ompl::base::PlannerTerminationCondition& ptc) override;
   void clear() override;
   // Vertices (time coordinate = cost-to-come) and edges of the current tree; the states and
   // controls they point to are owned by the planner until clear() (as OMPL planners' own).
-  void getPlannerData(::ompl::base::PlannerData& data) const override;
+  void getPlannerData(ompl::base::PlannerData& data) const override;
 
   // The current run: best time (+infinity before a solution), its plan in tie's terms (controls,
   // every step's state) and counters. Empty / zero before a run.
@@ -132,8 +133,8 @@ class TimeInformedSST : public ::ompl::base::Planner {
 
 // A TimeInformedSST for a tie Problem set up with makeSimpleSetup (or any setup of the same
 // spaces): the problem's model, goal centre, planner and TIE parameters, and `strategy`.
-std::shared_ptr<TimeInformedSST> makeTimeInformedSST(const ::ompl::control::SpaceInformationPtr& si,
+std::shared_ptr<TimeInformedSST> makeTimeInformedSST(const ompl::control::SpaceInformationPtr& si,
                                                      const Problem& problem,
                                                      const std::string& strategy = "tie");
 
-}  // namespace tie::ompl
+}  // namespace tie::ompl_adapter

@@ -2,14 +2,14 @@
 // Time-informed sampling (Alg. 1) as an OMPL state sampler, so that OMPL's own planners
 // (control::SST above all) explore only the time-informed set:
 //
-//   space->setStateSamplerAllocator(tie::ompl::timeInformedSamplerAllocator(
+//   space->setStateSamplerAllocator(tie::ompl_adapter::timeInformedSamplerAllocator(
 //       library, bounds, n_s, [&] { return best_cost; }, seed));
 //
 // Before a solution (the cost getter returns +infinity) samples are uniform over the state
 // bounds; afterwards every sample is drawn by Alg. 1 for the current best cost T: a time
 // t ~ U[0, T] and a point of F(t) ∩ B(T - t), or, after n_s failed attempts, a uniform fallback.
 // The first n coordinates of an OMPL state are the model's; further coordinates (for instance the
-// time coordinate of tie::ompl::makeSimpleSetup's space) are set to 0.
+// time coordinate of tie::ompl_adapter::makeSimpleSetup's space) are set to 0.
 // Sample number i of a sampler comes from the counter-based stream (seed, i) (the engine's
 // TimeInformedSampler), so a run is reproducible for a fixed seed.
 #include <ompl/base/StateSampler.h>
@@ -23,7 +23,7 @@
 #include "tie/engine/reach_library.hpp"
 #include "tie/engine/time_informed_sampler.hpp"
 
-namespace tie::ompl {
+namespace tie::ompl_adapter {
 
 // Totals over every sampler an allocator made (OMPL planners allocate their own samplers).
 struct SamplerCounters {
@@ -36,27 +36,27 @@ struct SamplerCounters {
   }
 };
 
-class TimeInformedStateSampler : public ::ompl::base::StateSampler {
+class TimeInformedStateSampler : public ompl::base::StateSampler {
  public:
   using CostGetter = std::function<double()>;  // current best cost; +infinity before a solution
 
-  TimeInformedStateSampler(const ::ompl::base::StateSpace* space,
+  TimeInformedStateSampler(const ompl::base::StateSpace* space,
                            std::shared_ptr<const ReachLibrary> library, Box state_bounds, int n_s,
                            CostGetter best_cost, std::uint64_t seed,
                            std::shared_ptr<SamplerCounters> counters = nullptr);
 
-  void sampleUniform(::ompl::base::State* state) override;
+  void sampleUniform(ompl::base::State* state) override;
   // Near / Gaussian samples are a local refinement around `near`; they are not informed.
-  void sampleUniformNear(::ompl::base::State* state, const ::ompl::base::State* near,
+  void sampleUniformNear(ompl::base::State* state, const ompl::base::State* near,
                          double distance) override;
-  void sampleGaussian(::ompl::base::State* state, const ::ompl::base::State* mean,
+  void sampleGaussian(ompl::base::State* state, const ompl::base::State* mean,
                       double stdDev) override;
 
   std::uint64_t calls() const { return sampler_.calls(); }
   std::uint64_t fallbacks() const { return sampler_.fallbacks(); }
 
  private:
-  void write(const Eigen::VectorXd& x, ::ompl::base::State* state) const;
+  void write(const Eigen::VectorXd& x, ompl::base::State* state) const;
 
   std::shared_ptr<const ReachLibrary> library_;
   Box bounds_;
@@ -64,14 +64,14 @@ class TimeInformedStateSampler : public ::ompl::base::StateSampler {
   CostGetter best_cost_;
   std::uint64_t seed_, index_ = 0;
   std::shared_ptr<SamplerCounters> counters_;
-  ::ompl::base::StateSamplerPtr fallback_;  // the space's default sampler, for near / Gaussian
+  ompl::base::StateSamplerPtr fallback_;  // the space's default sampler, for near / Gaussian
 };
 
 // An allocator for StateSpace::setStateSamplerAllocator. The k-th sampler it makes uses seed
 // seed + k, so that several samplers of one planner draw different streams.
-::ompl::base::StateSamplerAllocator timeInformedSamplerAllocator(
+ompl::base::StateSamplerAllocator timeInformedSamplerAllocator(
     std::shared_ptr<const ReachLibrary> library, Box state_bounds, int n_s,
     TimeInformedStateSampler::CostGetter best_cost, std::uint64_t seed,
     std::shared_ptr<SamplerCounters> counters = nullptr);
 
-}  // namespace tie::ompl
+}  // namespace tie::ompl_adapter
