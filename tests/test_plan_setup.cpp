@@ -113,16 +113,16 @@ TEST(PlanSetup, UsesTheCallersValidityCheckerAndStrategy) {
   const auto checker = std::make_shared<Counting>();
   PlanSetup setup(test::shippedProblem("toy2d"));
   int made = 0;
-  setup.setStrategy(StrategyInfo{.name = "mine",
-                                 .description = "uniform, counted",
-                                 .uses_library = false,
-                                 .options = {},
-                                 .make = [&made](const Problem& p, const ReachLibrary* lib,
-                                                 const StrategyOptions&) {
-                                   EXPECT_EQ(lib, nullptr);
-                                   ++made;
-                                   return makeStrategy("uniform", p, nullptr);
-                                 }});
+  setup.setStrategy(StrategyInfo{
+      .name = "mine",
+      .description = "uniform, counted",
+      .uses_library = false,
+      .options = {},
+      .make = [&made](const Problem& p, const ReachLibrary* lib, const StrategyOptions&) {
+        EXPECT_EQ(lib, nullptr);
+        ++made;
+        return makeStrategy("uniform", p, nullptr);
+      }});
   setup.setValidityChecker(checker);
   setup.settings().iterations = 200;
   setup.solve();

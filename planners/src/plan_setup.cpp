@@ -17,9 +17,10 @@ bool same(const Eigen::MatrixXd& a, const Eigen::MatrixXd& b) {
 bool sameLibraryInputs(const Problem& p, const ReachOptions& po, const Problem& q,
                        const ReachOptions& qo) {
   const ControlSet &a = p.system.controls, &b = q.system.controls;
-  const bool controls = a.kind == b.kind && (a.kind == ControlSet::Kind::box
-                                                 ? same(a.lower, b.lower) && same(a.upper, b.upper)
-                                                 : same(a.center, b.center) && same(a.shape, b.shape));
+  const bool controls =
+      a.kind == b.kind &&
+      (a.kind == ControlSet::Kind::box ? same(a.lower, b.lower) && same(a.upper, b.upper)
+                                       : same(a.center, b.center) && same(a.shape, b.shape));
   return controls && same(p.system.A, q.system.A) && same(p.system.B, q.system.B) &&
          same(p.system.c, q.system.c) && same(p.start, q.start) &&
          same(p.goal.center, q.goal.center) && p.goal.radius == q.goal.radius &&

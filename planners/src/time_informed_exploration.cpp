@@ -35,9 +35,7 @@ struct TimeInformedExploration::Kernels {
   std::uint64_t ahead_seed = 0, ahead_first = 0;
 
   Kernels(const Problem& problem, const ReachLibrary& library, TauGrid grid)
-      : packed(library),
-        sampler(packed, problem.state_bounds, problem.tie.n_s),
-        inclusion(packed) {
+      : packed(library), sampler(packed, problem.state_bounds, problem.tie.n_s), inclusion(packed) {
     if (grid == TauGrid::paper) paper_grid.emplace(library, TauGrid::paper);
   }
 

@@ -51,9 +51,8 @@ void addStrategyOptionFlags(CLI::App& cmd, StrategyOptionFlags& flags, bool list
     if (lists) help = "Vary: " + help + ", a comma list";
     CLI::Option* o =
         cmd.add_option(option.flag(), flags.values[std::string(option.key)], help)
-            ->check(registryValidator(std::string(option.key), [&option](const std::string& v) {
-              option.parse(v);
-            }));
+            ->check(registryValidator(std::string(option.key),
+                                      [&option](const std::string& v) { option.parse(v); }));
     if (lists) {
       o->delimiter(',');
     } else {
