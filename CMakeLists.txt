@@ -62,6 +62,11 @@ add_subdirectory(adapters/ompl)
 add_subdirectory(tools/tie)
 include(TieInstall)
 
+# Workloads and the FMA peak kernel shared by the benchmarks and the kernels' tests (not installed).
+if(TIE_BUILD_BENCH OR TIE_BUILD_TESTS)
+  add_subdirectory(bench/support)
+endif()
+
 if(TIE_BUILD_BENCH)
   find_package(benchmark REQUIRED)
   add_subdirectory(bench)

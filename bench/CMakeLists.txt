@@ -9,4 +9,4 @@ target_compile_definitions(tie_bench PRIVATE TIE_SOURCE_DIR="${PROJECT_SOURCE_DI
 
 # Batched kernels vs the scalar reference (bench_kernels.cpp, docs/performance.md).
 target_sources(tie_bench PRIVATE bench_kernels.cpp)
-target_link_libraries(tie_bench PRIVATE tie::kernels)
+target_link_libraries(tie_bench PRIVATE tie::kernels tie_bench_support)

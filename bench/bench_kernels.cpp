@@ -9,8 +9,11 @@
 
 #include <map>
 #include <memory>
+#include <span>
 #include <string>
 
+#include "tie/bench/peak.hpp"
+#include "tie/bench/workload.hpp"
 #include "tie/engine/problem_file.hpp"
 #include "tie/engine/reach_library.hpp"
 #include "tie/engine/time_informed_sampler.hpp"
@@ -18,8 +21,6 @@
 #include "tie/kernels/batched_inclusion.hpp"
 #include "tie/kernels/batched_sampler.hpp"
 #include "tie/kernels/membership.hpp"
-#include "tie/kernels/peak.hpp"
-#include "tie/kernels/workload.hpp"
 
 namespace {
 
@@ -42,10 +43,17 @@ struct Setup {
   tie::ReachLibrary library;
   std::unique_ptr<tie::kernels::PackedLibrary> packed;
   double T = 0.0;
-  tie::kernels::VertexWorkload vertices;
+  tie::bench::VertexWorkload vertices;
   double inside = 0.0;
-  std::vector<double> points_soa;
   std::vector<tie::kernels::EllipsoidRef> ellipsoids;
+
+  tie::kernels::StatesView states() const {
+    return {vertices.states, library.dimension(), vertices.size()};
+  }
+  tie::kernels::StatesView points() const {  // the first kPoints vertices
+    const int n = library.dimension();
+    return {std::span(vertices.states).first(kPoints * n), n, kPoints};
+  }
 };
 
 const Setup& setup(const std::string& name) {
@@ -58,17 +66,14 @@ const Setup& setup(const std::string& name) {
     s->packed = std::make_unique<tie::kernels::PackedLibrary>(s->library);
     s->T = 1.2 * typicalBestCost(name);
     s->vertices =
-        tie::kernels::makeVertexWorkload(s->library, s->problem.state_bounds, s->T, kVertices, 1);
+        tie::bench::makeVertexWorkload(s->library, s->problem.state_bounds, s->T, kVertices, 1);
     std::vector<std::uint8_t> keep(kVertices);
     tie::kernels::BatchedInclusion(*s->packed)
-        .include(s->vertices.states, s->vertices.cost_to_come, s->T, keep);
+        .include(s->states(), s->vertices.cost_to_come, s->T, keep);
     for (auto k : keep) s->inside += k;
     s->inside /= double(kVertices);
     // Membership: the first kPoints vertices against every member of 32 backward sets spread
     // over the tested horizons.
-    const int n = s->library.dimension();
-    std::vector<double> rows(s->vertices.states.begin(), s->vertices.states.begin() + kPoints * n);
-    s->points_soa = tie::kernels::toSoa(rows, n);
     const int last =
         std::min(s->library.lastIndex(), static_cast<int>(std::ceil(s->T / s->library.delta())));
     for (int i = 0; i < 32; ++i) {
@@ -106,12 +111,13 @@ void inclusionScalar(benchmark::State& state, std::string name) {
 void inclusionBatched(benchmark::State& state, std::string name, bool parallel) {
   const Setup& s = setup(name);
   const tie::kernels::BatchedInclusion kernel(*s.packed);
+  const tie::kernels::StatesView states = s.states();
   std::vector<std::uint8_t> keep(kVertices);
   for (auto _ : state) {
     if (parallel) {
-      kernel.includeParallel(s.vertices.states, s.vertices.cost_to_come, s.T, keep, &arena2());
+      kernel.includeParallel(states, s.vertices.cost_to_come, s.T, keep, &arena2());
     } else {
-      kernel.include(s.vertices.states, s.vertices.cost_to_come, s.T, keep);
+      kernel.include(states, s.vertices.cost_to_come, s.T, keep);
     }
     benchmark::DoNotOptimize(keep.data());
   }
@@ -141,7 +147,7 @@ void sampleBatched(benchmark::State& state, std::string name, bool parallel) {
   std::vector<double> x(kSamples * n), t(kSamples);
   std::vector<std::uint8_t> fb(kSamples);
   std::vector<std::int32_t> att(kSamples);
-  const tie::kernels::SampleBatchView view{x.data(), t.data(), fb.data(), att.data(), kSamples};
+  const tie::kernels::SampleOutputView view(x, n, t, fb, att);
   std::uint64_t index = 0, fallbacks = 0;
   for (auto _ : state) {
     fallbacks += parallel ? sampler.sampleParallel(s.T, 42, index, view, &arena2())
@@ -156,9 +162,10 @@ void sampleBatched(benchmark::State& state, std::string name, bool parallel) {
 void membership(benchmark::State& state, std::string name) {
   const Setup& s = setup(name);
   const tie::kernels::MembershipKernel kernel(*s.packed);
+  const tie::kernels::StatesView points = s.points();
   std::vector<std::uint8_t> out(s.ellipsoids.size() * kPoints);
   for (auto _ : state) {
-    kernel.contains({s.points_soa.data(), kPoints, kPoints}, s.ellipsoids, out.data(), kPoints);
+    kernel.contains(points, s.ellipsoids, out);
     benchmark::DoNotOptimize(out.data());
   }
   const double tests = double(state.iterations()) * kPoints * double(s.ellipsoids.size());
@@ -171,11 +178,11 @@ void membership(benchmark::State& state, std::string name) {
 void peakFma(benchmark::State& state) {
   double sink = 0.0, flops = 0.0;
   for (auto _ : state) {
-    flops += tie::kernels::peakFma(1 << 20, &sink);
+    flops += tie::bench::peakFma(1 << 20, &sink);
     benchmark::DoNotOptimize(sink);
   }
   state.counters["flops"] = benchmark::Counter(flops, benchmark::Counter::kIsRate);
-  state.counters["simd_width"] = tie::kernels::simdWidth();
+  state.counters["simd_width"] = tie::bench::simdWidth();
 }
 
 const bool registered = [] {

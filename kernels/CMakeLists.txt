@@ -7,9 +7,10 @@
 option(TIE_KERNELS_SIMD "Explicit SIMD path in the batched kernels" ON)
 
 include(CheckCXXSourceRuns)
-set(_tie_avx512_flags -mavx512f -mavx512dq -mavx512vl -mavx512bw)
+set(TIE_KERNELS_AVX512_FLAGS -mavx512f -mavx512dq -mavx512vl -mavx512bw
+    CACHE INTERNAL "Compile options of the kernels' hot-loop sources with TIE_KERNELS_AVX512")
 if(NOT DEFINED TIE_KERNELS_AVX512)
-  set(CMAKE_REQUIRED_FLAGS "-mavx512f -mavx512dq -mavx512vl -mavx512bw")
+  list(JOIN TIE_KERNELS_AVX512_FLAGS " " CMAKE_REQUIRED_FLAGS)
   check_cxx_source_runs([=[
     #include <immintrin.h>
     int main() {
@@ -26,33 +27,46 @@ if(NOT DEFINED TIE_KERNELS_AVX512)
   option(TIE_KERNELS_AVX512 "Build the Eigen-free kernel sources for AVX-512" ${_tie_avx512_default})
 endif()
 
+# tie_simd_sources(<target> <source>...): builds <target> for the kernels' SIMD path
+# (TIE_KERNELS_SIMD=0/1) and the given Eigen-free sources with TIE_KERNELS_AVX512_FLAGS when
+# TIE_KERNELS_AVX512 is on. Also used by bench/support (the FMA peak kernel), whose width must be
+# the kernels' width.
+function(tie_simd_sources target)
+  if(TIE_KERNELS_SIMD)
+    target_compile_definitions(${target} PRIVATE TIE_KERNELS_SIMD=1)
+  else()
+    target_compile_definitions(${target} PRIVATE TIE_KERNELS_SIMD=0)
+  endif()
+  if(TIE_KERNELS_SIMD AND TIE_KERNELS_AVX512)
+    set_source_files_properties(${ARGN} PROPERTIES COMPILE_OPTIONS "${TIE_KERNELS_AVX512_FLAGS}")
+  endif()
+endfunction()
+
+# The hot loops live in Eigen-free translation units, so they may use AVX-512 even though GCC 12
+# + Eigen forces the rest of the project to AVX2 + FMA (see the top-level CMakeLists.txt). Every
+# source that includes simd.hpp (directly or through the private sampler_*.hpp, simd_math.hpp,
+# philox_streams.hpp and simd_ellipsoid.hpp headers) must be in this list.
+set(_tie_simd_sources
+  src/simd_membership.cpp
+  src/simd_inclusion.cpp
+  src/simd_sampler.cpp          # Alg. 1: dispatch by dimension
+  src/simd_sampler_lanes.cpp    # Alg. 1: group driver for n = 2, 4, 6, 8
+  src/simd_sampler_dynamic.cpp  # Alg. 1: group driver for any n <= 64
+  src/simd_sampler_slot.cpp     # Alg. 1: per-sample set-up
+  src/simd_math.cpp             # the prefilter's approximations, for the accuracy test
+)
 tie_add_library(kernels
   src/packed_library.cpp
+  src/batch.cpp
   src/exact_fallback.cpp
   src/exact_math.cpp
   src/membership.cpp
   src/batched_inclusion.cpp
   src/batched_sampler.cpp
-  src/simd_membership.cpp
-  src/simd_inclusion.cpp
-  src/simd_sampler.cpp
-  src/simd_peak.cpp
-  src/workload.cpp
+  ${_tie_simd_sources}
 )
 target_link_libraries(tie_kernels PUBLIC tie::engine TBB::tbb)
-if(TIE_KERNELS_SIMD)
-  target_compile_definitions(tie_kernels PRIVATE TIE_KERNELS_SIMD=1)
-else()
-  target_compile_definitions(tie_kernels PRIVATE TIE_KERNELS_SIMD=0)
-endif()
-
-# The hot loops live in Eigen-free translation units, so they may use AVX-512 even though GCC 12
-# + Eigen forces the rest of the project to AVX2 + FMA (see the top-level CMakeLists.txt).
-set(_tie_simd_sources src/simd_membership.cpp src/simd_inclusion.cpp src/simd_sampler.cpp
-    src/simd_peak.cpp)
-if(TIE_KERNELS_SIMD AND TIE_KERNELS_AVX512)
-  set_source_files_properties(${_tie_simd_sources} PROPERTIES COMPILE_OPTIONS "${_tie_avx512_flags}")
-endif()
+tie_simd_sources(tie_kernels ${_tie_simd_sources})
 # Bit-identical Alg. 1 draws: no FMA contraction in the exact arithmetic (see exact_math.cpp).
 set_source_files_properties(src/exact_math.cpp PROPERTIES COMPILE_OPTIONS "-ffp-contract=off")
 message(STATUS "tie_kernels: SIMD=${TIE_KERNELS_SIMD} AVX512=${TIE_KERNELS_AVX512}")

@@ -23,12 +23,16 @@ target_link_libraries(test_planner PRIVATE tie::planners)
 add_dependencies(test_cli tie)
 target_link_libraries(test_cli PRIVATE nlohmann_json::nlohmann_json)
 
-# Batched kernels (kernels/): same answers as the engine's scalar reference, deterministic.
+# Batched kernels (kernels/): same answers as the engine's scalar reference, deterministic; the
+# batch views' checks.
 foreach(_tie_kernel_test test_kernels_inclusion test_kernels_sampler test_kernels_membership
-        test_kernels_determinism)
+        test_kernels_determinism test_kernels_batch)
   tie_add_test(${_tie_kernel_test})
   target_link_libraries(${_tie_kernel_test} PRIVATE tie::kernels)
 endforeach()
+# Those on the realistic vertex workloads of bench/support.
+target_link_libraries(test_kernels_inclusion PRIVATE tie_bench_support)
+target_link_libraries(test_kernels_determinism PRIVATE tie_bench_support)
 
 # tie study end to end (child processes, OMPL logs through ompl_benchmark_statistics, resume).
 tie_add_test(test_study)
@@ -37,7 +41,7 @@ target_link_libraries(test_study PRIVATE nlohmann_json::nlohmann_json)
 
 # The batched kernels make no heap allocation per call (docs/api.md): malloc calls counted.
 tie_add_test(test_kernels_allocation)
-target_link_libraries(test_kernels_allocation PRIVATE tie::kernels)
+target_link_libraries(test_kernels_allocation PRIVATE tie::kernels tie_bench_support)
 
 # The installed package: cmake --install into a fresh prefix, examples/consumer configured, built
 # and run against it, and the installed `tie` with its problems and scripts (tools/test_consumer.sh).

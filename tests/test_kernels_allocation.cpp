@@ -14,10 +14,10 @@
 #include <vector>
 
 #include "test_support.hpp"
+#include "tie/bench/workload.hpp"
 #include "tie/engine/reach_library.hpp"
 #include "tie/kernels/batched_inclusion.hpp"
 #include "tie/kernels/batched_sampler.hpp"
-#include "tie/kernels/workload.hpp"
 
 // glibc's allocator under its internal names: the replacements below count and forward, so every
 // allocation of the process still comes from (and is freed by) glibc's malloc.
@@ -103,26 +103,27 @@ KernelCounts countKernelAllocations(const Problem& p, tbb::task_arena* arena, in
   const kernels::BatchedSampler sampler(packed, p.state_bounds, p.tie.n_s);
   const kernels::BatchedInclusion inclusion(packed);
   const int n = lib.dimension();
-  const std::vector<double> start(p.start.data(), p.start.data() + n);
-  const double lower = kernels::libraryLowerBound(lib, start);
+  const double lower = lib.lowerBound(p.start);
   EXPECT_GT(lower, 0.0) << p.name;
   const double T = 1.5 * lower;
   const std::size_t B = 512;
-  const kernels::VertexWorkload boundary =
-      kernels::makeVertexWorkload(lib, p.state_bounds, T, B * (rounds + 1), 11);
+  const bench::VertexWorkload boundary =
+      bench::makeVertexWorkload(lib, p.state_bounds, T, B * (rounds + 1), 11);
   std::vector<double> x(2 * B * n), t(2 * B);  // samples first, then the uniform states
   std::vector<std::uint8_t> fallback(B), keep(2 * B);
   std::vector<std::int32_t> attempts(B);
-  const kernels::SampleBatchView out{x.data(), t.data(), fallback.data(), attempts.data(), B};
+  const kernels::SampleOutputView out{std::span(x).first(B * n), n, std::span(t).first(B), fallback,
+                                      attempts};
   RandomStream rng(99, 0);
 
   KernelCounts run;
   auto include = [&](std::span<const double> states, std::span<const double> costs) {
+    const kernels::StatesView view(states, n, costs.size());
     return allocationsOf([&] {
       if (arena) {
-        inclusion.includeParallel(states, costs, T, std::span(keep.data(), costs.size()), arena);
+        inclusion.includeParallel(view, costs, T, std::span(keep.data(), costs.size()), arena);
       } else {
-        inclusion.include(states, costs, T, std::span(keep.data(), costs.size()));
+        inclusion.include(view, costs, T, std::span(keep.data(), costs.size()));
       }
     });
   };

@@ -3,13 +3,14 @@
 #include <gtest/gtest.h>
 
 #include <cstring>
+#include <span>
 #include <string>
 
+#include "tie/bench/workload.hpp"
 #include "tie/engine/problem_file.hpp"
 #include "tie/engine/reach_library.hpp"
 #include "tie/kernels/batched_inclusion.hpp"
 #include "tie/kernels/batched_sampler.hpp"
-#include "tie/kernels/workload.hpp"
 
 namespace tie {
 namespace {
@@ -19,9 +20,9 @@ struct Samples {
   std::vector<std::uint8_t> fb;
   std::vector<std::int32_t> att;
   explicit Samples(std::size_t count, int n) : x(count * n), t(count), fb(count), att(count) {}
-  kernels::SampleBatchView view(std::size_t offset, std::size_t count, int n) {
-    return {x.data() + offset * n, t.data() + offset, fb.data() + offset, att.data() + offset,
-            count};
+  kernels::SampleOutputView view(std::size_t offset, std::size_t count, int n) {
+    return {std::span(x).subspan(offset * n, count * n), n, std::span(t).subspan(offset, count),
+            std::span(fb).subspan(offset, count), std::span(att).subspan(offset, count)};
   }
   bool operator==(const Samples& o) const {
     return std::memcmp(x.data(), o.x.data(), x.size() * sizeof(double)) == 0 &&
@@ -37,8 +38,7 @@ TEST_P(KernelDeterminism, SameBitsForAnyThreadCountAndBatchSize) {
   const ReachLibrary lib = ReachLibrary::build(p);
   const kernels::PackedLibrary packed(lib);
   const int n = lib.dimension();
-  const std::vector<double> start(p.start.data(), p.start.data() + p.start.size());
-  const double T = 1.5 * kernels::libraryLowerBound(lib, start);
+  const double T = 1.5 * lib.lowerBound(p.start);
   tbb::task_arena one(1), two(2);
   const std::size_t count = 64 * 96;
 
@@ -57,14 +57,15 @@ TEST_P(KernelDeterminism, SameBitsForAnyThreadCountAndBatchSize) {
   EXPECT_TRUE(serial == pieces);
 
   const kernels::BatchedInclusion inclusion(packed);
-  const kernels::VertexWorkload w = kernels::makeVertexWorkload(lib, p.state_bounds, T, count, 5);
+  const bench::VertexWorkload w = bench::makeVertexWorkload(lib, p.state_bounds, T, count, 5);
+  const kernels::StatesView states(w.states, n, count);
   std::vector<std::uint8_t> k0(count), k1(count), k2(count), k3(count);
-  inclusion.include(w.states, w.cost_to_come, T, k0);
-  inclusion.includeParallel(w.states, w.cost_to_come, T, k1, &one);
-  inclusion.includeParallel(w.states, w.cost_to_come, T, k2, &two);
+  inclusion.include(states, w.cost_to_come, T, k0);
+  inclusion.includeParallel(states, w.cost_to_come, T, k1, &one);
+  inclusion.includeParallel(states, w.cost_to_come, T, k2, &two);
   for (std::size_t off = 0; off < count; off += 640) {
     const std::size_t m = std::min<std::size_t>(640, count - off);
-    inclusion.includeParallel(std::span(w.states).subspan(off * n, m * n),
+    inclusion.includeParallel({std::span(w.states).subspan(off * n, m * n), n, m},
                               std::span(w.cost_to_come).subspan(off, m), T,
                               std::span(k3).subspan(off, m), &two);
   }

@@ -7,11 +7,11 @@
 #include <cmath>
 #include <string>
 
+#include "tie/bench/workload.hpp"
 #include "tie/engine/problem_file.hpp"
 #include "tie/engine/reach_library.hpp"
 #include "tie/engine/vertex_inclusion.hpp"
 #include "tie/kernels/batched_inclusion.hpp"
-#include "tie/kernels/workload.hpp"
 
 namespace tie {
 namespace {
@@ -41,13 +41,13 @@ void compare(const ReachLibrary& lib, const Problem& p, double T, std::size_t co
   const kernels::PackedLibrary packed(lib);
   const kernels::BatchedInclusion batched(packed);
   const VertexInclusion oracle(lib);
-  kernels::VertexWorkload w = kernels::makeVertexWorkload(lib, p.state_bounds, T, count, seed);
+  bench::VertexWorkload w = bench::makeVertexWorkload(lib, p.state_bounds, T, count, seed);
   if (flip_some_beyond_T) {
     for (std::size_t i = 0; i < w.size(); i += 97) w.cost_to_come[i] = T + 1e-3 * (i % 7);
   }
   std::vector<std::uint8_t> keep(w.size());
-  batched.include(w.states, w.cost_to_come, T, keep);
   const int n = lib.dimension();
+  batched.include({w.states, n, w.size()}, w.cost_to_come, T, keep);
   std::size_t kept = 0, mismatches = 0, tolerated = 0;
   for (std::size_t i = 0; i < w.size(); ++i) {
     const Eigen::VectorXd x = Eigen::Map<const Eigen::VectorXd>(&w.states[i * n], n);
@@ -73,8 +73,7 @@ void compare(const ReachLibrary& lib, const Problem& p, double T, std::size_t co
 TEST_P(KernelInclusion, SameVerdictsAsVertexInclusion) {
   const Problem p = shipped(GetParam());
   const ReachLibrary lib = ReachLibrary::build(p);
-  const std::vector<double> start(p.start.data(), p.start.data() + p.start.size());
-  const double lower = kernels::libraryLowerBound(lib, start);
+  const double lower = lib.lowerBound(p.start);
   ASSERT_GT(lower, 0.0);
   // A realistic bound (the benchmarks' T) and one whose horizons reach past the library.
   compare(lib, p, 1.5 * lower, 100000, 11, true);

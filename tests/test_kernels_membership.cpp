@@ -8,7 +8,6 @@
 #include "tie/engine/problem_file.hpp"
 #include "tie/engine/reach_library.hpp"
 #include "tie/kernels/membership.hpp"
-#include "tie/kernels/workload.hpp"
 
 namespace tie {
 namespace {
@@ -45,9 +44,9 @@ TEST_P(KernelMembership, SameAnswersAsEllipsoidContains) {
     }
     for (int d = 0; d < n; ++d) rows[i * n + d] = x[d];
   }
-  const std::vector<double> soa = kernels::toSoa(rows, n);
+  const kernels::StatesView points(rows, n, count);
   std::vector<std::uint8_t> out(ids.size() * count, 7);
-  kernel.contains({soa.data(), count, count}, ids, out.data(), count);
+  kernel.contains(points, ids, out);
   std::size_t bad = 0, inside = 0;
   for (std::size_t e = 0; e < ids.size(); ++e) {
     const auto& id = ids[e];
@@ -64,7 +63,7 @@ TEST_P(KernelMembership, SameAnswersAsEllipsoidContains) {
   // The parallel variant writes the same bytes.
   std::vector<std::uint8_t> par(out.size(), 9);
   tbb::task_arena two(2);
-  kernel.containsParallel({soa.data(), count, count}, ids, par.data(), count, &two);
+  kernel.containsParallel(points, ids, par, &two);
   EXPECT_EQ(par, out);
 }
 

@@ -14,7 +14,6 @@
 #include "test_support.hpp"
 #include "tie/engine/time_informed_sampler.hpp"
 #include "tie/kernels/batched_sampler.hpp"
-#include "tie/kernels/workload.hpp"
 
 namespace tie {
 namespace {
@@ -36,8 +35,7 @@ void expectIdentical(const ReachLibrary& lib, const Box& bounds, int n_s, double
   std::vector<std::uint8_t> fb(count);
   std::vector<std::int32_t> att(count);
   const std::uint64_t first = 1000;
-  const std::size_t fallbacks =
-      batched.sample(T, seed, first, {x.data(), t.data(), fb.data(), att.data(), count});
+  const std::size_t fallbacks = batched.sample(T, seed, first, {x, n, t, fb, att});
   std::size_t bad = 0;
   for (std::size_t i = 0; i < count; ++i) {
     const InformedSample s = oracle.sample(T, seed, first + i);
@@ -60,8 +58,7 @@ class KernelSampler : public ::testing::TestWithParam<std::string> {};
 TEST_P(KernelSampler, IdenticalToTimeInformedSampler) {
   const Problem p = test::shippedProblem(GetParam());
   const ReachLibrary lib = ReachLibrary::build(p);
-  const std::vector<double> start(p.start.data(), p.start.data() + p.start.size());
-  const double lower = kernels::libraryLowerBound(lib, start);
+  const double lower = lib.lowerBound(p.start);
   ASSERT_GT(lower, 0.0);
   expectIdentical(lib, p.state_bounds, p.tie.n_s, 1.5 * lower, 60000, 7, p.name);
   expectIdentical(lib, p.state_bounds, p.tie.n_s, 1.02 * lower, 20000, 8, p.name + " (tight T)");
@@ -79,8 +76,7 @@ TEST(KernelSampler, IdenticalInOddAndOtherDimensions) {
     opt.horizon = 8.0;
     opt.directions = 3;
     const ReachLibrary lib = ReachLibrary::build(p, opt);
-    const std::vector<double> start(p.start.data(), p.start.data() + p.start.size());
-    const double lower = kernels::libraryLowerBound(lib, start);
+    const double lower = lib.lowerBound(p.start);
     if (lower <= 0.0 || lower > 5.0) continue;
     const std::string what = p.name + " n=" + std::to_string(p.dimension());
     expectIdentical(lib, p.state_bounds, 6, 1.5 * lower, 6000, seed, what);

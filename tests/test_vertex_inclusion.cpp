@@ -3,6 +3,9 @@
 // inflation, tau in {t + delta, ..., T}) drops some of the former; ours drops none.
 #include <gtest/gtest.h>
 
+#include <stdexcept>
+#include <string>
+
 #include "test_support.hpp"
 #include "tie/engine/reach_library.hpp"
 #include "tie/engine/vertex_inclusion.hpp"
@@ -127,6 +130,36 @@ TEST(VertexInclusion, HorizonsBeyondTheLibraryAreKept) {
   EXPECT_TRUE(beyond);
   EXPECT_EQ(last, lib.lastIndex());
   EXPECT_TRUE(inclusion.include(Eigen::Vector2d(-4.9, 2.9), 0.0, lib.horizon() + 1.0));
+}
+
+// ReachLibrary::lowerBound is the first grid point whose backward set holds the start, i.e. the
+// smallest cost bound at which Alg. 2 keeps the start itself (one grid step and a half less
+// rejects it); -1 for a state no backward set holds.
+TEST(ReachLibraryLowerBound, IsTheFirstBackwardSetHoldingTheStart) {
+  for (const std::string name : {"toy2d", "eightd", "quadrotor"}) {
+    const Problem p = test::shippedProblem(name);
+    const ReachLibrary lib = ReachLibrary::build(p);
+    const double bound = lib.lowerBound(p.start);
+    const int k = lib.nearestIndex(bound);
+    ASSERT_GE(k, 2) << name;
+    EXPECT_EQ(bound, k * lib.delta()) << name;
+    EXPECT_TRUE(lib.backward(k).contains(p.start)) << name;
+    for (int j = 0; j < k; ++j) EXPECT_FALSE(lib.backward(j).contains(p.start)) << name << " " << j;
+    const VertexInclusion inclusion(lib);
+    EXPECT_TRUE(inclusion.include(p.start, 0.0, bound)) << name;
+    EXPECT_FALSE(inclusion.include(p.start, 0.0, bound - 1.5 * lib.delta())) << name;
+  }
+  const Problem p = test::shippedProblem("toy2d");
+  const ReachLibrary lib = ReachLibrary::build(p);
+  Eigen::VectorXd far = p.state_bounds.upper;
+  far.array() += 1e6;
+  EXPECT_EQ(lib.lowerBound(far), -1.0);
+  try {
+    lib.lowerBound(Eigen::VectorXd::Zero(3));
+    ADD_FAILURE() << "no exception for a start of the wrong dimension";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_STREQ(e.what(), "ReachLibrary::lowerBound: the start has 3 coordinates, the library 2");
+  }
 }
 
 }  // namespace

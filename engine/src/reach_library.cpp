@@ -5,6 +5,8 @@
 #include <cmath>
 #include <numbers>
 #include <sstream>
+#include <stdexcept>
+#include <string>
 
 #include "ellipsoid_recursion.hpp"
 #include "tie/engine/input_error.hpp"
@@ -141,6 +143,19 @@ double goalInflation(const LinearSystem& sys, const GoalRegion& goal, double del
 int ReachLibrary::nearestIndex(double t) const {
   const int k = static_cast<int>(std::lround(t / options_.delta));
   return std::clamp(k, 0, lastIndex());
+}
+
+double ReachLibrary::lowerBound(const Eigen::Ref<const Eigen::VectorXd>& start) const {
+  if (start.size() != dimension_) {
+    throw std::invalid_argument("ReachLibrary::lowerBound: the start has " +
+                                std::to_string(start.size()) + " coordinates, the library " +
+                                std::to_string(dimension_));
+  }
+  const Eigen::VectorXd x = start;
+  for (int k = 0; k <= lastIndex(); ++k) {
+    if (backward(k).contains(x)) return k * delta();
+  }
+  return -1.0;
 }
 
 ReachLibrary ReachLibrary::build(const Problem& problem, const ReachOptions& options) {

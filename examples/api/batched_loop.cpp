@@ -99,8 +99,7 @@ int main() {
   for (std::uint64_t round = 0; round < rounds; ++round) {
     // Alg. 1: sample j of this batch is sample number round * B + j of the seeded run, whatever
     // the batch size (sampleParallel: the same, over the caller's oneTBB arena).
-    const tie::kernels::SampleBatchView out{samples.data(), sample_time.data(), fallback.data(),
-                                            attempts.data(), B};
+    const tie::kernels::SampleOutputView out(samples, n, sample_time, fallback, attempts);
     fallbacks += sampler.sample(best_cost, seed, round * B, out);
 
     // Your planner: extend the tree towards the samples, c candidate vertices.
@@ -110,8 +109,9 @@ int main() {
     }
 
     // Alg. 2: keep[i] = 1 iff candidate i may still improve a solution of cost best_cost.
-    inclusion.include(std::span(candidates.data(), c * n), std::span(candidate_cost.data(), c),
-                      best_cost, std::span(keep.data(), c));
+    const tie::kernels::StatesView batch{std::span(candidates).first(c * n), n, c};
+    inclusion.include(batch, std::span(candidate_cost).first(c), best_cost,
+                      std::span(keep).first(c));
     for (std::size_t i = 0; i < c; ++i) {
       if (!keep[i]) continue;  // cannot lie on a path shorter than best_cost: never add it
       tree.states.insert(tree.states.end(), &candidates[i * n], &candidates[(i + 1) * n]);
@@ -145,8 +145,7 @@ int main() {
   std::vector<double> x(total * n), t(total);
   std::vector<std::uint8_t> fb(total);
   std::vector<std::int32_t> at(total);
-  const std::size_t total_fallbacks =
-      sampler.sampleParallel(best_cost, seed, 0, {x.data(), t.data(), fb.data(), at.data(), total});
+  const std::size_t total_fallbacks = sampler.sampleParallel(best_cost, seed, 0, {x, n, t, fb, at});
   check(x == all_samples && total_fallbacks == fallbacks,
         "one parallel batch draws exactly the samples of the rounds");
   tie::TimeInformedSampler scalar_sampler(library, bounds, n_s);

@@ -12,7 +12,6 @@
 #include <stdexcept>
 #include <string>
 #include <utility>
-#include <vector>
 
 #include "example_support.hpp"
 #include "tie/engine/problem.hpp"
@@ -21,7 +20,6 @@
 #include "tie/engine/zero_order_hold.hpp"
 #include "tie/kernels/batched_inclusion.hpp"
 #include "tie/kernels/packed_library.hpp"
-#include "tie/kernels/workload.hpp"
 #include "tie/planners/batch_sst.hpp"
 #include "tie/planners/exploration_strategy.hpp"
 #include "tie/planners/state_validity_checker.hpp"
@@ -62,11 +60,13 @@ class PruningExploration : public tie::ExplorationStrategy {
       std::fill(keep.begin(), keep.end(), std::uint8_t{1});
       return;
     }
-    // BatchedInclusion reads vertex i at states.data() + i * n: contiguous columns, as in the
-    // batches BatchSST passes.
+    // The kernels read state i at states.data() + i * n: contiguous columns, as in the batches
+    // BatchSST passes.
     if (states.outerStride() != states.rows()) throw std::logic_error("non-contiguous batch");
-    const std::span<const double> flat(states.data(), static_cast<std::size_t>(states.size()));
-    inclusion_.includeParallel(flat, costs, best_cost, keep);  // in BatchSST's thread arena
+    const tie::kernels::StatesView batch{
+        std::span(states.data(), static_cast<std::size_t>(states.size())),
+        static_cast<int>(states.rows()), static_cast<std::size_t>(states.cols())};
+    inclusion_.includeParallel(batch, costs, best_cost, keep);  // in BatchSST's thread arena
   }
 
  private:
@@ -151,8 +151,7 @@ int main() {
   check(problem.goal.contains(x), "the re-simulated path ends in the goal");
   // The start is in B_k for some k <= ceil(cost / delta) (Alg. 2 keeps the start of any
   // solution), so no real path beats the library's lower bound by a grid step or more.
-  const double bound = tie::kernels::libraryLowerBound(
-      library, std::vector<double>(problem.start.data(), problem.start.data() + 2));
+  const double bound = library.lowerBound(problem.start);
   check(bound > 0.0 && result.cost > bound - library.delta(),
         "the cost respects the library's lower bound");
   check(result.stats.rejected_by_inclusion > 0, "the strategy's Alg. 2 pruned candidates");

@@ -68,8 +68,7 @@ int main() {
   std::vector<double> x(count * n), t(count);
   std::vector<std::uint8_t> fallback(count);
   std::vector<std::int32_t> attempts(count);
-  const std::size_t fallbacks = sampler.sampleParallel(
-      T, seed, 0, {x.data(), t.data(), fallback.data(), attempts.data(), count});
+  const std::size_t fallbacks = sampler.sampleParallel(T, seed, 0, {x, n, t, fallback, attempts});
 
   // Every sample is the scalar engine's sample of the same index, bit for bit, and every
   // non-fallback sample lies in F(t) and B(T - t) at the grid points it was drawn for. (The
@@ -108,7 +107,7 @@ int main() {
     cost_to_come.push_back(t[j]);
   }
   std::vector<std::uint8_t> keep(cost_to_come.size());
-  inclusion.include(states, cost_to_come, T, keep);
+  inclusion.include({states, n, cost_to_come.size()}, cost_to_come, T, keep);
   std::size_t kept = 0;
   for (std::uint8_t k : keep) kept += k;
   std::printf("inclusion of the samples at their own t: %zu of %zu kept\n", kept, keep.size());
@@ -125,7 +124,7 @@ int main() {
     cost_to_come[i] = rng.uniform(0.0, T);
   }
   keep.assign(m, 0);
-  inclusion.includeParallel(states, cost_to_come, T, keep);
+  inclusion.includeParallel({states, n, m}, cost_to_come, T, keep);
   std::size_t agree = 0;
   kept = 0;
   for (std::size_t i = 0; i < m; ++i) {

@@ -5,11 +5,9 @@
 
 #include <Eigen/Dense>
 #include <cstdio>
-#include <vector>
 
 #include "tie/engine/problem.hpp"
 #include "tie/engine/reach_library.hpp"
-#include "tie/kernels/workload.hpp"
 #include "tie/ompl/ompl_problem.hpp"
 #include "tie/planners/batch_sst.hpp"
 #include "tie/planners/exploration_strategy.hpp"
@@ -44,8 +42,7 @@ int main() {
 
   // The library's lower bound: the start is in B_k for some k <= ceil(cost / delta) (Alg. 2 keeps
   // the start of any solution), so a real solution cannot beat it by a grid step or more.
-  const double bound = tie::kernels::libraryLowerBound(
-      library, std::vector<double>(problem.start.data(), problem.start.data() + 2));
+  const double bound = library.lowerBound(problem.start);
   int failures = 0;
   std::printf("BatchSST + tie: solved %d, cost %.3f s, library lower bound %.3f s, %llu vertices\n",
               int(result.solved), result.cost, bound,

@@ -25,17 +25,19 @@ BatchedSampler::BatchedSampler(const PackedLibrary& library, const Box& state_bo
 }
 
 std::size_t BatchedSampler::sample(double T, std::uint64_t seed, std::uint64_t first_index,
-                                   const SampleBatchView& out) const {
+                                   const SampleOutputView& out) const {
+  detail::checkDimension("BatchedSampler", out.x(), *lib_);
   const detail::SamplerParams p{lib_, lower_.data(), upper_.data(), n_s_, doomed_.get()};
-  return detail::samplerRange(p, T, seed, first_index, 0, out.count, out);
+  return detail::samplerRange(p, T, seed, first_index, 0, out.count(), out);
 }
 
 std::size_t BatchedSampler::sampleParallel(double T, std::uint64_t seed, std::uint64_t first_index,
-                                           const SampleBatchView& out,
+                                           const SampleOutputView& out,
                                            tbb::task_arena* arena) const {
+  detail::checkDimension("BatchedSampler", out.x(), *lib_);
   const detail::SamplerParams p{lib_, lower_.data(), upper_.data(), n_s_, doomed_.get()};
   std::atomic<std::size_t> fallbacks{0};
-  forEachBlock(out.count, arena, [&](std::size_t begin, std::size_t end) {
+  forEachBlock(out.count(), arena, [&](std::size_t begin, std::size_t end) {
     fallbacks.fetch_add(detail::samplerRange(p, T, seed, first_index, begin, end, out),
                         std::memory_order_relaxed);
   });

@@ -5,11 +5,20 @@
 #include <cstddef>
 #include <cstdint>
 
-#include "tie/kernels/batched_sampler.hpp"
+#include <span>
+
+#include "tie/kernels/batch.hpp"
 #include "tie/kernels/membership.hpp"
 #include "tie/kernels/packed_library.hpp"
 
 namespace tie::kernels::detail {
+
+// ---- batch.cpp: a kernel's checks of the views it is given (std::invalid_argument) ----
+// The states have the library's dimension.
+void checkDimension(const char* kernel, const StatesView& states, const PackedLibrary& lib);
+// A span has `expected` entries (`per`: what one entry stands for, for the message).
+void checkEntries(const char* kernel, const char* name, std::size_t size, std::size_t expected,
+                  const char* per);
 
 // ---- exact_fallback.cpp (Eigen, the engine's own code) ----
 // Ellipsoid::contains of member m of forward/backward set k at x (n values). Used only for points
@@ -32,12 +41,13 @@ double scaleToBall(double w, double inv_n, double norm2);  // pow(w, 1/n) / sqrt
 void exactAffineEven(const double* q, const double* L, int n, int P, const double* z, double* x);
 
 // ---- simd_*.cpp ----
-int simdWidth();  // doubles per vector register in the hot loops (1 = scalar build)
-void membershipRange(const PackedLibrary& lib, const SoaPoints& points, std::size_t begin,
-                     std::size_t end, const EllipsoidRef* ids, std::size_t nids, std::uint8_t* out,
-                     std::size_t out_ld);
-void inclusionRange(const PackedLibrary& lib, const double* states, const double* t, double T,
-                    std::size_t begin, std::size_t end, std::uint8_t* keep);
+// Points [begin, end) of `points` against every ellipsoid of ids: out[e * points.count() + i].
+void membershipRange(const PackedLibrary& lib, const StatesView& points, std::size_t begin,
+                     std::size_t end, std::span<const EllipsoidRef> ids,
+                     std::span<std::uint8_t> out);
+// keep[i] for the vertices [begin, end) (state i of states, cost-to-come t[i]).
+void inclusionRange(const PackedLibrary& lib, const StatesView& states, std::span<const double> t,
+                    double T, std::size_t begin, std::size_t end, std::span<std::uint8_t> keep);
 struct SamplerParams {
   const PackedLibrary* lib;
   const double* lower;
@@ -51,7 +61,7 @@ struct SamplerParams {
 };
 // Samples [begin, end) of the batch (global stream index first + j); returns the fallback count.
 std::size_t samplerRange(const SamplerParams& p, double T, std::uint64_t seed, std::uint64_t first,
-                         std::size_t begin, std::size_t end, const SampleBatchView& out);
+                         std::size_t begin, std::size_t end, const SampleOutputView& out);
 
 // Approximations used by the sampler's prefilter, exposed for the accuracy test:
 // log(u) for u in (0, 1]; (rho cos, rho sin) of 2 pi u2 with rho = sqrt(-2 log u1); w^(1/n).

@@ -4,16 +4,26 @@
 
 namespace tie::kernels {
 
-void MembershipKernel::contains(const SoaPoints& points, std::span<const EllipsoidRef> ids,
-                                std::uint8_t* out, std::size_t out_ld) const {
-  detail::membershipRange(*lib_, points, 0, points.count, ids.data(), ids.size(), out, out_ld);
+namespace {
+void check(const PackedLibrary& lib, const StatesView& points, std::span<const EllipsoidRef> ids,
+           std::span<std::uint8_t> out) {
+  detail::checkDimension("MembershipKernel", points, lib);
+  detail::checkEntries("MembershipKernel", "out", out.size(), ids.size() * points.count(),
+                       "one per ellipsoid and point");
+}
+}  // namespace
+
+void MembershipKernel::contains(const StatesView& points, std::span<const EllipsoidRef> ids,
+                                std::span<std::uint8_t> out) const {
+  check(*lib_, points, ids, out);
+  detail::membershipRange(*lib_, points, 0, points.count(), ids, out);
 }
 
-void MembershipKernel::containsParallel(const SoaPoints& points, std::span<const EllipsoidRef> ids,
-                                        std::uint8_t* out, std::size_t out_ld,
-                                        tbb::task_arena* arena) const {
-  forEachBlock(points.count, arena, [&](std::size_t begin, std::size_t end) {
-    detail::membershipRange(*lib_, points, begin, end, ids.data(), ids.size(), out, out_ld);
+void MembershipKernel::containsParallel(const StatesView& points, std::span<const EllipsoidRef> ids,
+                                        std::span<std::uint8_t> out, tbb::task_arena* arena) const {
+  check(*lib_, points, ids, out);
+  forEachBlock(points.count(), arena, [&](std::size_t begin, std::size_t end) {
+    detail::membershipRange(*lib_, points, begin, end, ids, out);
   });
 }
 

@@ -66,19 +66,18 @@ bool includeOne(const PackedLibrary& lib, const double* x, double t, double T, d
 }
 
 template <int N>
-void inclusionImpl(const PackedLibrary& lib, const double* states, const double* t, double T,
-                   std::size_t begin, std::size_t end, std::uint8_t* keep) {
-  const std::size_t n = std::size_t(lib.dimension());
+void inclusionImpl(const PackedLibrary& lib, const StatesView& states, std::span<const double> t,
+                   double T, std::size_t begin, std::size_t end, std::span<std::uint8_t> keep) {
   alignas(64) double d[64];
   for (std::size_t i = begin; i < end; ++i) {
-    keep[i] = includeOne<N>(lib, states + i * n, t[i], T, d) ? 1 : 0;
+    keep[i] = includeOne<N>(lib, states.state(i), t[i], T, d) ? 1 : 0;
   }
 }
 
 }  // namespace
 
-void inclusionRange(const PackedLibrary& lib, const double* states, const double* t, double T,
-                    std::size_t begin, std::size_t end, std::uint8_t* keep) {
+void inclusionRange(const PackedLibrary& lib, const StatesView& states, std::span<const double> t,
+                    double T, std::size_t begin, std::size_t end, std::span<std::uint8_t> keep) {
   switch (lib.dimension()) {
     case 2:
       return inclusionImpl<2>(lib, states, t, T, begin, end, keep);
@@ -91,10 +90,6 @@ void inclusionRange(const PackedLibrary& lib, const double* states, const double
     default:
       return inclusionImpl<0>(lib, states, t, T, begin, end, keep);
   }
-}
-
-int simdWidth() {
-  return W;
 }
 
 }  // namespace tie::kernels::detail

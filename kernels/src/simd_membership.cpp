@@ -1,5 +1,6 @@
 // Membership of N points against a list of library ellipsoids, SIMD over points (Eigen-free; may
-// be compiled for AVX-512). Two vectors of W points per pass share every broadcast of L^-1.
+// be compiled for AVX-512). The points of a block of 2 W are transposed once into structure of
+// arrays; two vectors of W points per pass share every broadcast of L^-1.
 #include <cmath>
 
 #include "simd_ellipsoid.hpp"
@@ -43,23 +44,20 @@ inline unsigned passOne(const double* x, std::size_t ld, const double* q, const 
 }
 
 template <int N>
-void membershipImpl(const PackedLibrary& lib, const SoaPoints& pts, std::size_t begin,
-                    std::size_t end, const EllipsoidRef* ids, std::size_t nids, std::uint8_t* out,
-                    std::size_t out_ld) {
-  const int n = lib.dimension(), P = lib.paddedDimension();
+void membershipImpl(const PackedLibrary& lib, const StatesView& pts, std::size_t begin,
+                    std::size_t end, std::span<const EllipsoidRef> ids,
+                    std::span<std::uint8_t> out) {
+  const int n = N > 0 ? N : lib.dimension(), P = lib.paddedDimension();
   const double thr = lib.threshold(), win = lib.exactWindow();
-  alignas(64) double tail[64 * kLanes];
-  alignas(64) double point[64];
+  const std::size_t nids = ids.size(), out_ld = pts.count();
+  alignas(64) double x[64 * kLanes];  // the block, component j of lane l at x[j * kLanes + l]
+  constexpr std::size_t ld = kLanes;
   for (std::size_t i0 = begin; i0 < end; i0 += kLanes) {
     const std::size_t lanes = std::min<std::size_t>(kLanes, end - i0);
-    const double* x = pts.data + i0;
-    std::size_t ld = pts.ld;
-    if (lanes < std::size_t(kLanes)) {  // tail: copy into a padded block
-      for (int j = 0; j < n; ++j)
-        for (int l = 0; l < kLanes; ++l)
-          tail[j * kLanes + l] = std::size_t(l) < lanes ? pts.data[j * pts.ld + i0 + l] : 0.0;
-      x = tail;
-      ld = kLanes;
+    // Structure of arrays for the passes; lanes past the end are zeros.
+    for (std::size_t l = 0; l < std::size_t(kLanes); ++l) {
+      const double* p = l < lanes ? pts.state(i0 + l) : nullptr;
+      for (int j = 0; j < n; ++j) x[j * ld + l] = p ? p[j] : 0.0;
     }
     for (std::size_t e = 0; e < nids; ++e) {
       const EllipsoidRef& r = ids[e];
@@ -71,14 +69,13 @@ void membershipImpl(const PackedLibrary& lib, const SoaPoints& pts, std::size_t 
       while (near) {  // rare: the engine decides
         const int l = __builtin_ctz(near);
         near &= near - 1;
-        for (int j = 0; j < n; ++j) point[j] = x[j * ld + l];
-        if (engineContains(lib.library(), r.forward, r.k, r.member, point)) {
+        if (engineContains(lib.library(), r.forward, r.k, r.member, pts.state(i0 + l))) {
           in |= 1u << l;
         } else {
           in &= ~(1u << l);
         }
       }
-      std::uint8_t* o = out + e * out_ld + i0;
+      std::uint8_t* o = out.data() + e * out_ld + i0;
 #if TIE_KERNELS_SIMD && defined(__AVX512BW__) && defined(__AVX512VL__)
       if (lanes == 16) {
         _mm_storeu_si128(reinterpret_cast<__m128i*>(o), _mm_maskz_set1_epi8(__mmask16(in), 1));
@@ -92,20 +89,20 @@ void membershipImpl(const PackedLibrary& lib, const SoaPoints& pts, std::size_t 
 
 }  // namespace
 
-void membershipRange(const PackedLibrary& lib, const SoaPoints& points, std::size_t begin,
-                     std::size_t end, const EllipsoidRef* ids, std::size_t nids, std::uint8_t* out,
-                     std::size_t out_ld) {
+void membershipRange(const PackedLibrary& lib, const StatesView& points, std::size_t begin,
+                     std::size_t end, std::span<const EllipsoidRef> ids,
+                     std::span<std::uint8_t> out) {
   switch (lib.dimension()) {
     case 2:
-      return membershipImpl<2>(lib, points, begin, end, ids, nids, out, out_ld);
+      return membershipImpl<2>(lib, points, begin, end, ids, out);
     case 4:
-      return membershipImpl<4>(lib, points, begin, end, ids, nids, out, out_ld);
+      return membershipImpl<4>(lib, points, begin, end, ids, out);
     case 6:
-      return membershipImpl<6>(lib, points, begin, end, ids, nids, out, out_ld);
+      return membershipImpl<6>(lib, points, begin, end, ids, out);
     case 8:
-      return membershipImpl<8>(lib, points, begin, end, ids, nids, out, out_ld);
+      return membershipImpl<8>(lib, points, begin, end, ids, out);
     default:
-      return membershipImpl<0>(lib, points, begin, end, ids, nids, out, out_ld);
+      return membershipImpl<0>(lib, points, begin, end, ids, out);
   }
 }
 

@@ -47,8 +47,9 @@ void TimeInformedExploration::sampleBatch(double best_cost, std::uint64_t seed,
         ahead_fallback_.resize(kAhead);
         ahead_attempts_.resize(kAhead);
       }
-      const kernels::SampleBatchView out{ahead_.data(), ahead_t_.data(), ahead_fallback_.data(),
-                                         ahead_attempts_.data(), kAhead};
+      const kernels::SampleOutputView out{std::span(ahead_.data(), std::size_t(ahead_.size())),
+                                          int(ahead_.rows()), ahead_t_, ahead_fallback_,
+                                          ahead_attempts_};
       sampler_.sampleParallel(best_cost, seed, first_index, out);
       ahead_T_ = best_cost;
       ahead_seed_ = seed;
@@ -67,8 +68,10 @@ void TimeInformedExploration::sampleBatch(double best_cost, std::uint64_t seed,
     attempts_.resize(count);
   }
   // Column j of the (column-major, contiguous) sample matrix is sample first_index + j.
-  const kernels::SampleBatchView out{samples.data(), t_.data(), fallback_.data(), attempts_.data(),
-                                     count};
+  const kernels::SampleOutputView out{std::span(samples.data(), std::size_t(samples.size())),
+                                      int(samples.rows()), std::span(t_).first(count),
+                                      std::span(fallback_).first(count),
+                                      std::span(attempts_).first(count)};
   fallbacks_ += sampler_.sampleParallel(best_cost, seed, first_index, out);
   calls_ += count;
 }
@@ -88,8 +91,8 @@ void TimeInformedExploration::includeBatch(double best_cost,
     return;
   }
   inclusion_.includeParallel(
-      std::span<const double>(states.data(), std::size_t(states.rows() * states.cols())), costs,
-      best_cost, keep);
+      {std::span(states.data(), std::size_t(states.size())), int(states.rows()), costs.size()},
+      costs, best_cost, keep);
 }
 
 std::unique_ptr<ExplorationStrategy> makeStrategy(const std::string& name, const Problem& problem,

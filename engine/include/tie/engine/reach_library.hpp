@@ -58,6 +58,11 @@ class ReachLibrary {
   const ReachSet& backward(int k) const { return backward_[k]; }
   // Nearest grid index to time t, clamped to [0, K].
   int nearestIndex(double t) const;
+  // The library's lower bound on the cost from `start` to the goal: delta * min{k : start in
+  // backward(k)} (the smallest T for which Alg. 2 keeps `start` itself, as a vertex of
+  // cost-to-come 0); -1 if no backward set contains it. Throws std::invalid_argument unless start
+  // has dimension() entries.
+  double lowerBound(const Eigen::Ref<const Eigen::VectorXd>& start) const;
 
  private:
   int dimension_ = 0;

@@ -1,6 +1,6 @@
 #pragma once
 // Batched Algorithm 2 (sound tau grid), same verdicts as tie::VertexInclusion(library).include:
-// vertex i (state states[i*n .. i*n+n), cost-to-come t[i]) is kept iff t <= T and it lies in
+// vertex i (state i of the view, cost-to-come t[i]) is kept iff t <= T and it lies in
 // backward(k) for some k = 0 .. ceil((T - t)/delta); a range past the library keeps the vertex.
 // Per vertex, horizons are scanned in chunks of W grid points (structure of arrays over k) with the
 // cheapest tests first: the distance to W centres at once (inner ball: accept; bounding ball of the
@@ -12,6 +12,7 @@
 #include <cstdint>
 #include <span>
 
+#include "tie/kernels/batch.hpp"
 #include "tie/kernels/packed_library.hpp"
 #include "tie/kernels/parallel.hpp"
 
@@ -21,12 +22,12 @@ class BatchedInclusion {
  public:
   explicit BatchedInclusion(const PackedLibrary& library) : lib_(&library) {}
 
-  // keep[i] = 1 (keep) or 0, for i < cost_to_come.size(); states has size() * n entries.
-  void include(std::span<const double> states, std::span<const double> cost_to_come, double T,
+  // keep[i] = 1 (keep) or 0 for state i of `states`. Throws std::invalid_argument unless the
+  // states have the library's dimension and cost_to_come and keep one entry per state.
+  void include(const StatesView& states, std::span<const double> cost_to_come, double T,
                std::span<std::uint8_t> keep) const;
-  void includeParallel(std::span<const double> states, std::span<const double> cost_to_come,
-                       double T, std::span<std::uint8_t> keep,
-                       tbb::task_arena* arena = nullptr) const;
+  void includeParallel(const StatesView& states, std::span<const double> cost_to_come, double T,
+                       std::span<std::uint8_t> keep, tbb::task_arena* arena = nullptr) const;
 
   const PackedLibrary& library() const { return *lib_; }
 

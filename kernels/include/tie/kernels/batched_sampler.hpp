@@ -19,6 +19,7 @@
 #include <memory>
 #include <vector>
 
+#include "tie/kernels/batch.hpp"
 #include "tie/kernels/packed_library.hpp"
 #include "tie/kernels/parallel.hpp"
 
@@ -28,24 +29,17 @@ struct Box;
 
 namespace tie::kernels {
 
-// Caller-provided output for `count` samples: x is count * n (sample j at x + j * n).
-struct SampleBatchView {
-  double* x = nullptr;
-  double* t = nullptr;
-  std::uint8_t* fallback = nullptr;  // 1: uniform over the state bounds after n_s failures
-  std::int32_t* attempts = nullptr;  // successful attempt (1-based), n_s for a fallback
-  std::size_t count = 0;
-};
-
 class BatchedSampler {
  public:
   BatchedSampler(const PackedLibrary& library, const Box& state_bounds, int n_s);
 
-  // Returns the number of fallbacks in the batch.
+  // Sample j of out is sample first_index + j of the seeded run. Returns the number of fallbacks
+  // in the batch. Throws std::invalid_argument if out's states are not of the library's
+  // dimension.
   std::size_t sample(double T, std::uint64_t seed, std::uint64_t first_index,
-                     const SampleBatchView& out) const;
+                     const SampleOutputView& out) const;
   std::size_t sampleParallel(double T, std::uint64_t seed, std::uint64_t first_index,
-                             const SampleBatchView& out, tbb::task_arena* arena = nullptr) const;
+                             const SampleOutputView& out, tbb::task_arena* arena = nullptr) const;
 
   int attemptsPerSample() const { return n_s_; }
   const PackedLibrary& library() const { return *lib_; }

@@ -1,12 +1,14 @@
 #pragma once
-// Membership of N points against any list of library ellipsoids: out[e * out_ld + i] = 1 iff
-// point i is in ellipsoid ids[e], exactly Ellipsoid::contains (d2 <= 1 + kMembershipSlack; the
-// engine re-decides the rare points whose d2 lies within PackedLibrary::exactWindow() of the
-// threshold). SIMD over points: the points come as structure of arrays.
+// Membership of N points against any list of library ellipsoids: out[e * N + i] = 1 iff point i
+// is in ellipsoid ids[e], exactly Ellipsoid::contains (d2 <= 1 + kMembershipSlack; the engine
+// re-decides the rare points whose d2 lies within PackedLibrary::exactWindow() of the threshold).
+// SIMD over points: each block of 2 W points is transposed once into structure of arrays and
+// tested against every ellipsoid.
 #include <cstddef>
 #include <cstdint>
 #include <span>
 
+#include "tie/kernels/batch.hpp"
 #include "tie/kernels/packed_library.hpp"
 #include "tie/kernels/parallel.hpp"
 
@@ -18,22 +20,16 @@ struct EllipsoidRef {
   int member = 0;
 };
 
-// Component d of point i is data[d * ld + i], i < count, ld >= count.
-struct SoaPoints {
-  const double* data = nullptr;
-  std::size_t count = 0;
-  std::size_t ld = 0;
-};
-
 class MembershipKernel {
  public:
   explicit MembershipKernel(const PackedLibrary& library) : lib_(&library) {}
 
-  void contains(const SoaPoints& points, std::span<const EllipsoidRef> ids, std::uint8_t* out,
-                std::size_t out_ld) const;
-  void containsParallel(const SoaPoints& points, std::span<const EllipsoidRef> ids,
-                        std::uint8_t* out, std::size_t out_ld,
-                        tbb::task_arena* arena = nullptr) const;
+  // Throws std::invalid_argument unless the points have the library's dimension and out has
+  // ids.size() * points.count() entries.
+  void contains(const StatesView& points, std::span<const EllipsoidRef> ids,
+                std::span<std::uint8_t> out) const;
+  void containsParallel(const StatesView& points, std::span<const EllipsoidRef> ids,
+                        std::span<std::uint8_t> out, tbb::task_arena* arena = nullptr) const;
 
   // Floating-point operations of one point-ellipsoid test as this kernel does it: n subtractions,
   // the triangular product L^-1 d (row i: one multiply and i fused multiply-adds, i.e. 2i + 1),

@@ -1,4 +1,5 @@
-#include "tie/kernels/workload.hpp"
+// Realistic vertex workloads (workload.hpp).
+#include "tie/bench/workload.hpp"
 
 #include <cmath>
 
@@ -7,7 +8,7 @@
 #include "tie/engine/random_stream.hpp"
 #include "tie/engine/reach_library.hpp"
 
-namespace tie::kernels {
+namespace tie::bench {
 
 VertexWorkload makeVertexWorkload(const ReachLibrary& lib, const Box& bounds, double T,
                                   std::size_t count, std::uint64_t seed) {
@@ -44,21 +45,4 @@ VertexWorkload makeVertexWorkload(const ReachLibrary& lib, const Box& bounds, do
   return w;
 }
 
-double libraryLowerBound(const ReachLibrary& lib, const std::vector<double>& start) {
-  const Eigen::Map<const Eigen::VectorXd> x(start.data(), static_cast<Eigen::Index>(start.size()));
-  const Eigen::VectorXd xs = x;
-  for (int k = 0; k <= lib.lastIndex(); ++k) {
-    if (lib.backward(k).contains(xs)) return k * lib.delta();
-  }
-  return -1.0;
-}
-
-std::vector<double> toSoa(const std::vector<double>& states, int n) {
-  const std::size_t count = states.size() / n;
-  std::vector<double> soa(states.size());
-  for (std::size_t i = 0; i < count; ++i)
-    for (int d = 0; d < n; ++d) soa[d * count + i] = states[i * n + d];
-  return soa;
-}
-
-}  // namespace tie::kernels
+}  // namespace tie::bench

@@ -1,12 +1,14 @@
-#include "tie/kernels/peak.hpp"
+// The FMA peak kernel (peak.hpp). Eigen-free, built with the kernels' hot-loop flags
+// (tie_simd_sources in kernels/CMakeLists.txt) and their SIMD layer (kernels/src/simd.hpp), so
+// that its vector width is the kernels' width.
+#include "tie/bench/peak.hpp"
 
-#include "detail.hpp"
 #include "simd.hpp"
 
-namespace tie::kernels {
+namespace tie::bench {
 
 namespace {
-using namespace simd;
+using namespace kernels::simd;
 constexpr int kChains = 16;
 }  // namespace
 
@@ -36,7 +38,7 @@ double peakFma(std::int64_t iterations, double* sink) {
 }
 
 int simdWidth() {
-  return detail::simdWidth();
+  return W;
 }
 
-}  // namespace tie::kernels
+}  // namespace tie::bench

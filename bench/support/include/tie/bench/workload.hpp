@@ -1,5 +1,7 @@
 #pragma once
-// Realistic inputs for the oracle tests and the benchmarks (not used by the kernels themselves).
+// Realistic inputs for the kernels' oracle tests and the benchmarks (tie_bench_support; not part
+// of the installed libraries).
+#include <cstddef>
 #include <cstdint>
 #include <vector>
 
@@ -8,7 +10,7 @@ class ReachLibrary;
 struct Box;
 }  // namespace tie
 
-namespace tie::kernels {
+namespace tie::bench {
 
 // Candidate vertices (row-major states, cost-to-come) for Alg. 2 at cost bound T: t uniform over
 // [0, T]; states mixed: 40% uniform in the forward set F(t) (the sets tree vertices with cost t lie
@@ -25,11 +27,4 @@ struct VertexWorkload {
 VertexWorkload makeVertexWorkload(const ReachLibrary& library, const Box& bounds, double T,
                                   std::size_t count, std::uint64_t seed);
 
-// The library's lower bound on the cost from the start x_s to the goal: delta * min{k : x_s in
-// backward(k)} (the smallest T for which Alg. 2 keeps the start itself); -1 if none.
-double libraryLowerBound(const ReachLibrary& library, const std::vector<double>& start);
-
-// Structure-of-arrays copy (n x count) of row-major states.
-std::vector<double> toSoa(const std::vector<double>& states, int n);
-
-}  // namespace tie::kernels
+}  // namespace tie::bench

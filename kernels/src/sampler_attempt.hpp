@@ -1,0 +1,197 @@
+#pragma once
+// Batched Alg. 1, one attempt of one sample after the vectorised pass 1: the margin tests of the
+// approximate point against the member ellipsoids (classify), the exact attempt in the engine's
+// arithmetic (exactAttempt), and the decision that combines them (decideAttempt). A file of its
+// own because both drivers run exactly this per surviving sample; only how pass 1 is laid out
+// differs between them. N is the compile-time dimension (2, 4, 6, 8) or 0 for the dynamic
+// driver. Eigen-free, included only by hot-loop sources.
+#include <algorithm>
+#include <cmath>
+
+#include "sampler_slot.hpp"
+#include "simd_ellipsoid.hpp"
+
+namespace tie::kernels::detail {
+
+// x_approx = q + L z for the dynamic path (rows padded to P, a multiple of W); any column order,
+// the result only feeds margins. (The lane path does this across samples, in groupRunLanes.)
+inline void affineApprox(const double* q, const double* L, const double* z, int n, int P,
+                         double* x) {
+  using namespace simd;
+  for (int r0 = 0; r0 < P; r0 += W) {
+    vd acc = load<W>(q + r0);
+    for (int j = 0; j < n; ++j) acc += load<W>(L + std::size_t(j) * P + r0) * splat<W>(z[j]);
+    store<W>(x + r0, acc);
+  }
+}
+
+// Certainly outside set k (some member's engine d2 > 1 + slack), from the approximate point xa
+// (P padded rows). d receives xa - q (padded). `hint` is the member that rejected this sample's
+// previous attempt: tested first (the verdict does not depend on the order, only the time does).
+// Returns kOutside, kInside (every member except skip certainly contains the exact point, so the
+// exact path need not test this set) or kUnsure.
+enum Verdict { kOutside, kInside, kUnsure };
+template <int N>
+inline Verdict classify(const Sampler& s, bool forward, int k, int skip, const double* xa,
+                        double r2, double dx, double* d, int& hint) {
+  using namespace simd;
+  const PackedSets& S = forward ? s.lib.forward() : s.lib.backward();
+  const int n = N > 0 ? N : s.n;
+  const int P = N > 0 ? Dims<N>::P : s.P;
+  const double* q = S.centerOf(k, P);
+  double dist2 = 0.0;
+  if constexpr (N > 0) {
+    constexpr int RW = Dims<N>::RW, C = Dims<N>::C;
+    using V = typename Vec<RW>::d;
+    V acc{};
+    for (int c = 0; c < C; ++c) {
+      const V dv = load<RW>(xa + c * RW) - load<RW>(q + c * RW);
+      store<RW>(d + c * RW, dv);
+      acc += dv * dv;
+    }
+    dist2 = hsum<RW>(acc);
+  } else {
+    for (int j = 0; j < n; ++j) {
+      d[j] = xa[j] - q[j];
+      dist2 += d[j] * d[j];
+    }
+  }
+  if (dist2 > r2) return kOutside;  // outside the tightest member's bounding ball
+  const double tau = S.max_inv_chol_fro[k] * (dx + kRound * std::sqrt(dist2)) + 1e-12;
+  const double lim = (s.sqrt_thr_win + tau) * (s.sqrt_thr_win + tau);
+  const double in_root = s.sqrt_thr_mwin - tau;
+  const double in_lim = in_root > 0.0 ? in_root * in_root : -1.0;
+  bool inside = true;
+  if (N > 0 && S.members <= 64) {
+    // Four members at a time (four independent FMA chains), stopping after the first four that
+    // hold an outside verdict.
+    constexpr int kChunk = 4;
+    double v[kChunk];
+    for (int m0 = 0; m0 < S.members; m0 += kChunk) {
+      const int c = std::min(kChunk, S.members - m0);
+      if constexpr (N > 0) invCholNorm2Many<N>(S.invCholOf(k, m0, n, P), c, d, v);
+      for (int m = m0; m < m0 + c; ++m) {
+        if (m == skip) continue;
+        if (v[m - m0] > lim) {
+          hint = m;
+          return kOutside;
+        }
+        inside = inside && v[m - m0] < in_lim;
+      }
+    }
+    return inside ? kInside : kUnsure;
+  }
+  if (hint >= 0 && hint != skip) {
+    const double v = invCholNorm2<N>(S.invCholOf(k, hint, n, P), d, n, P);
+    if (v > lim) return kOutside;
+    inside = v < in_lim;
+  }
+  for (int m = 0; m < S.members; ++m) {
+    if (m == skip || m == hint) continue;
+    const double v = invCholNorm2<N>(S.invCholOf(k, m, n, P), d, n, P);
+    if (v > lim) {
+      hint = m;
+      return kOutside;
+    }
+    inside = inside && v < in_lim;
+  }
+  return inside ? kInside : kUnsure;
+}
+
+// The exact attempt a of slot s (engine arithmetic). Returns 1 accepted, 0 rejected, -1 when the
+// normal vector is exactly zero (RandomStream would redraw: the caller asks the oracle).
+template <int N>
+inline int exactAttempt(const Sampler& s, Slot& slot, int a, int ai, const double* u1,
+                        const double* u2, double w, double* x, double* scratch, bool check_src,
+                        bool check_other) {
+  const int n = N > 0 ? N : s.n;
+  const int P = N > 0 ? Dims<N>::P : s.P;
+  double g[64];
+  double pu1[kMaxPairs], pu2[kMaxPairs], pc[kMaxPairs], ps[kMaxPairs];
+  const int pair0 = (a * n) / 2, npairs = (a * n + n - 1) / 2 - pair0 + 1;
+  for (int pp = 0; pp < npairs; ++pp) {
+    pu1[pp] = u1[pp * kGroup + ai];
+    pu2[pp] = u2[pp * kGroup + ai];
+  }
+  exactPairs(pu1, pu2, npairs, pc, ps);  // RandomStream::normal
+  for (int i = 0; i < n; ++i) {
+    const int gi = a * n + i;
+    const int pi = gi / 2 - pair0;
+    g[i] = gi % 2 == 0 ? pc[pi] : ps[pi];
+  }
+  const double norm2 = eigenSquaredNorm(g, n);  // sampleUnitBall
+  if (norm2 == 0.0) return -1;
+  const double scale = scaleToBall(w, s.inv_n, norm2);
+  for (int i = 0; i < n; ++i) g[i] *= scale;
+  const PackedSets& src = slot.from_forward ? s.lib.forward() : s.lib.backward();
+  if (n % 2 == 0) {
+    exactAffineEven(src.centerOf(slot.src_k, P), src.cholOf(slot.src_k, n, P), n, P, g, x);
+  } else {  // Eigen's scalar remainder row has its own order: let Eigen do it
+    engineAffine(s.lib.library(), slot.from_forward, slot.src_k, g, x);
+  }
+  for (int i = 0; i < n; ++i) {
+    if (!(x[i] >= s.lo[i] && x[i] <= s.hi[i])) return 0;  // Box::contains
+  }
+  // Sets the approximate pass proved to contain the point (with margins) need no exact test.
+  if (check_src &&
+      !setContains<N>(s.lib, slot.from_forward, slot.src_k, x, scratch, slot.src_skip)) {
+    return 0;
+  }
+  const int other_k = slot.from_forward ? slot.kb : slot.kf;
+  return !check_other || setContains<N>(s.lib, !slot.from_forward, other_k, x, scratch) ? 1 : 0;
+}
+
+// Pass 2 of attempt a for one sample that pass 1 did not reject. approx: xs (P values, zero
+// padded) is its approximate point; otherwise only the exact path decides. The member of the
+// other set that rejected the previous attempt first, then the other set (usually the one that
+// rejects), then the sampled one, then the exact attempt. Returns true when the sample is done
+// (accepted, or replayed by the oracle).
+template <int N>
+inline bool decideAttempt(const Sampler& s, Slot& sl, int a, int lane, bool approx,
+                          const double* xs, const double* U1, const double* U2, double w, double T,
+                          std::uint64_t seed, std::uint64_t first, const SampleOutputView& out,
+                          std::size_t& fallbacks, double* d) {
+  const PackedLibrary& lib = s.lib;
+  const int n = N > 0 ? N : s.n;
+  const int P = N > 0 ? Dims<N>::P : s.P;
+  if (approx && sl.hint_other >= 0) {
+    const PackedSets& oth = sl.from_forward ? lib.backward() : lib.forward();
+    const int ko = sl.from_forward ? sl.kb : sl.kf;
+    const double* qo = oth.centerOf(ko, P);
+    double dist_o = 0.0;
+    for (int r = 0; r < P; ++r) {
+      d[r] = xs[r] - qo[r];
+      dist_o += d[r] * d[r];
+    }
+    const double tau = oth.max_inv_chol_fro[ko] * (sl.dx + kRound * std::sqrt(dist_o)) + 1e-12;
+    const double lim = (s.sqrt_thr_win + tau) * (s.sqrt_thr_win + tau);
+    if (invCholNorm2<N>(oth.invCholOf(ko, sl.hint_other, n, P), d, n, P) > lim) return false;
+  }
+  Verdict v_other = kUnsure, v_src = kUnsure;
+  if (approx) {
+    v_other = sl.from_forward
+                  ? classify<N>(s, false, sl.kb, -1, xs, sl.rB2, sl.dx, d, sl.hint_other)
+                  : classify<N>(s, true, sl.kf, -1, xs, sl.rF2, sl.dx, d, sl.hint_other);
+    if (v_other == kOutside) return false;
+    v_src = classify<N>(s, sl.from_forward, sl.src_k, sl.src_skip, xs,
+                        sl.from_forward ? sl.rF2 : sl.rB2, sl.dx, d, sl.hint_src);
+    if (v_src == kOutside) return false;
+  }
+  double* xo = out.x().state(sl.j);
+  const int r =
+      exactAttempt<N>(s, sl, a, lane, U1, U2, w, xo, d, v_src != kInside, v_other != kInside);
+  if (r == 1) {
+    out.fallback()[sl.j] = 0;
+    out.attempts()[sl.j] = a + 1;
+    return true;
+  }
+  if (r < 0) {  // a zero normal vector: RandomStream redraws; the oracle replays the sample
+    oracleSample(lib.library(), s.lo, s.hi, s.n_s, T, seed, first + sl.j, xo, &out.t()[sl.j],
+                 &out.fallback()[sl.j], &out.attempts()[sl.j]);
+    fallbacks += out.fallback()[sl.j];
+    return true;
+  }
+  return false;
+}
+
+}  // namespace tie::kernels::detail

@@ -1,0 +1,50 @@
+#pragma once
+// Batched Alg. 1, the state both group drivers share: the sampler's constants, one sample's slot
+// (its grid pair, sampled set, error margins, member hints) and its set-up before the first
+// attempt (simd_sampler_slot.cpp). A file of its own because the drivers (lane layout and dynamic
+// dimension) and the per-attempt tests all read it and nothing else of each other. Eigen-free,
+// included only by hot-loop sources.
+#include <atomic>
+#include <cstddef>
+#include <cstdint>
+
+#include "detail.hpp"
+
+namespace tie::kernels::detail {
+
+inline constexpr int kGroup = 64;        // samples evaluated together, attempt by attempt
+inline constexpr double kEpsZ = 1e-10;   // bound on ||z_approx - z|| in the unit ball
+inline constexpr double kRound = 1e-13;  // relative rounding allowance of a length-n dot product
+inline constexpr int kMaxPairs = 33;     // pairs one attempt touches, n <= 64
+
+// Everything a group needs from BatchedSampler, plus derived membership thresholds.
+struct Sampler {
+  const PackedLibrary& lib;
+  const double* lo;
+  const double* hi;
+  int n_s, n, P;
+  double inv_n, thr, win, sqrt_thr_win, sqrt_thr_mwin;
+  std::atomic<std::uint8_t>* doomed;
+};
+
+struct Slot {
+  std::size_t j = 0;  // position in the output batch (its stream is first + j)
+  double t = 0.0;
+  int kf = 0, kb = 0;
+  bool from_forward = true;
+  int src_k = 0, src_skip = 0;         // sampled set / its least-volume member
+  double dx = 0.0;                     // bound on |x_approx - x| (2-norm)
+  double rF2 = 0.0, rB2 = 0.0;         // squared bounding-ball radii inflated by dx
+  int hint_other = -1, hint_src = -1;  // members that rejected the previous attempt
+};
+
+// The set-up of sample j: t from word 0 of block 0 of its stream (word0), the grid pair, the
+// sampled set, the error margins; writes out.t()[j]. Returns true if every attempt provably fails
+// (the sample is a fallback).
+bool initSlot(const Sampler& s, double T, std::size_t j, std::uint64_t word0, Slot& sl,
+              const SampleOutputView& out);
+
+// True if no attempt of a sample with grid pair (kf, kb) can succeed (see the definition).
+bool provablyDoomed(const Sampler& s, int kf, int kb);
+
+}  // namespace tie::kernels::detail

@@ -1,0 +1,134 @@
+#pragma once
+// Vectorised approximations of sqrt, log, exp and (cos, sin)(2 pi u), and the two array loops the
+// sampler's prefilter builds from them: Box-Muller normals and the radius w^(1/n). Eigen-free,
+// included only by hot-loop sources (kernels/CMakeLists.txt, _tie_simd_sources), so that they are
+// compiled for the same vector ISA everywhere. A file of its own: pure arithmetic, no sampler
+// state; the accuracy test reaches it through detail::approxBoxMuller / approxRoot
+// (simd_math.cpp).
+//
+// Prefilter only: these values never reach a returned sample. Relative errors are ~1e-15; the
+// sampler's margins assume 1e-10 on the unit-ball point, and the accuracy test checks 1e-13.
+#include <cmath>
+#include <cstddef>
+#include <numbers>
+
+#include "simd.hpp"
+
+namespace tie::kernels::simd {
+
+inline vd vsqrt(vd x) {
+#if TIE_KERNELS_SIMD && defined(__AVX512F__)
+  // maskz form: GCC 12 warns about _mm512_undefined_pd inside _mm512_sqrt_pd
+  return reinterpret_cast<vd>(_mm512_maskz_sqrt_pd(__mmask8(0xff), reinterpret_cast<__m512d>(x)));
+#elif TIE_KERNELS_SIMD && defined(__AVX2__)
+  return reinterpret_cast<vd>(_mm256_sqrt_pd(reinterpret_cast<__m256d>(x)));
+#else
+  vd r;
+  for (int l = 0; l < W; ++l) r[l] = std::sqrt(x[l]);
+  return r;
+#endif
+}
+
+// log(x) for normal x > 0 (and x = 0 gives about -709.1).
+inline vd vlog(vd x) {
+  const vi bits = (vi)x;
+  vi e = ((bits >> 52) & 0x7ff) - 1023;
+  vd m = (vd)((bits & 0x000fffffffffffffLL) | 0x3ff0000000000000LL);
+  const vi big = m > 1.4142135623730951;
+  m = big ? m * 0.5 : m;
+  e -= big;  // big is -1 where true
+  const vd f = m - 1.0;
+  const vd s = f / (m + 1.0);
+  const vd s2 = s * s;
+  // log(m) = 2 atanh(s) = 2 s (1 + s^2/3 + s^4/5 + ...), |s| <= 0.1716
+  vd p = splat<W>(1.0 / 23);
+  p = p * s2 + 1.0 / 21;
+  p = p * s2 + 1.0 / 19;
+  p = p * s2 + 1.0 / 17;
+  p = p * s2 + 1.0 / 15;
+  p = p * s2 + 1.0 / 13;
+  p = p * s2 + 1.0 / 11;
+  p = p * s2 + 1.0 / 9;
+  p = p * s2 + 1.0 / 7;
+  p = p * s2 + 1.0 / 5;
+  p = p * s2 + 1.0 / 3;
+  p = p * s2 + 1.0;
+  const vd ed = __builtin_convertvector(e, vd);
+  return ed * std::numbers::ln2 + (s + s) * p;
+}
+
+// exp(y) for y in [-700, 0].
+inline vd vexp(vd y) {
+  y = y < -700.0 ? splat<W>(-700.0) : y;
+  const vd kd = (y * std::numbers::log2e + 0x1.8p52) - 0x1.8p52;
+  const vd r = (y - kd * 0x1.62e42fefa3800p-1) - kd * 0x1.ef35793c76730p-45;
+  vd p = splat<W>(1.0 / 6227020800.0);  // 1/13!
+  p = p * r + 1.0 / 479001600.0;        // 1/12!
+  p = p * r + 1.0 / 39916800.0;
+  p = p * r + 1.0 / 3628800.0;
+  p = p * r + 1.0 / 362880.0;
+  p = p * r + 1.0 / 40320.0;
+  p = p * r + 1.0 / 5040.0;
+  p = p * r + 1.0 / 720.0;
+  p = p * r + 1.0 / 120.0;
+  p = p * r + 1.0 / 24.0;
+  p = p * r + 1.0 / 6.0;
+  p = p * r + 0.5;
+  p = p * r + 1.0;
+  p = p * r + 1.0;
+  const vi ki = __builtin_convertvector(kd, vi);
+  return p * (vd)((ki + 1023) << 52);
+}
+
+// (cos, sin) of 2 pi u for u in [0, 1], reduced exactly in u.
+inline void vsincos2pi(vd u, vd& c, vd& s) {
+  const vd x = u * 4.0;
+  const vd qd = (x + 0x1.8p52) - 0x1.8p52;
+  const vd r = (x - qd) * (std::numbers::pi / 2);
+  const vi q = __builtin_convertvector(qd, vi) & 3;
+  const vd r2 = r * r;
+  vd sp = splat<W>(-1.0 / 1307674368000.0);  // -1/15!
+  sp = sp * r2 + 1.0 / 6227020800.0;
+  sp = sp * r2 - 1.0 / 39916800.0;
+  sp = sp * r2 + 1.0 / 362880.0;
+  sp = sp * r2 - 1.0 / 5040.0;
+  sp = sp * r2 + 1.0 / 120.0;
+  sp = sp * r2 - 1.0 / 6.0;
+  const vd sn = r + r * r2 * sp;
+  vd cp = splat<W>(1.0 / 20922789888000.0);  // 1/16!
+  cp = cp * r2 - 1.0 / 87178291200.0;
+  cp = cp * r2 + 1.0 / 479001600.0;
+  cp = cp * r2 - 1.0 / 3628800.0;
+  cp = cp * r2 + 1.0 / 40320.0;
+  cp = cp * r2 - 1.0 / 720.0;
+  cp = cp * r2 + 1.0 / 24.0;
+  cp = cp * r2 - 0.5;
+  const vd cs = 1.0 + r2 * cp;
+  // quadrant q: (cos, sin) = (c, s), (-s, c), (-c, -s), (s, -c) of the reduced angle
+  const vi odd = (q & 1) != 0;
+  const vd base_c = odd ? sn : cs, base_s = odd ? cs : sn;
+  const vi neg_c = (q == 1) | (q == 2), neg_s = q >= 2;
+  c = neg_c ? -base_c : base_c;
+  s = neg_s ? -base_s : base_s;
+}
+
+inline void boxMullerArrays(const double* u1, const double* u2, double* c, double* s,
+                            std::size_t count) {
+  for (std::size_t i = 0; i < count; i += W) {  // arrays are padded to a multiple of W
+    const vd rho = vsqrt(-2.0 * vlog(load<W>(u1 + i)));
+    vd cs, sn;
+    vsincos2pi(load<W>(u2 + i), cs, sn);
+    store<W>(c + i, rho * cs);
+    store<W>(s + i, rho * sn);
+  }
+}
+
+inline void rootArrays(const double* w, double inv_n, double* r, std::size_t count) {
+  for (std::size_t i = 0; i < count; i += W) {
+    const vd x = load<W>(w + i);
+    const vd r0 = vexp(vlog(x) * inv_n);
+    store<W>(r + i, x == 0.0 ? splat<W>(0.0) : r0);  // pow(0, 1/n) = 0
+  }
+}
+
+}  // namespace tie::kernels::simd

@@ -1,0 +1,135 @@
+// Batched Alg. 1: a sample's set-up before its first attempt (sampler_slot.hpp) and the test that
+// finds the grid pairs whose attempts all fail. Apart from the drivers because both call it, once
+// per sample; Eigen-free, compiled with the hot-loop flags.
+#include <algorithm>
+#include <cmath>
+
+#include "philox_streams.hpp"
+#include "sampler_slot.hpp"
+
+namespace tie::kernels::detail {
+
+namespace {
+
+// std::lround for x >= 0 (ReachLibrary::nearestIndex), without the libm call: x - trunc(x) is
+// exact.
+inline int nearestStep(double x) {
+  const double r = std::trunc(x);
+  return static_cast<int>(r) + (x - r >= 0.5 ? 1 : 0);
+}
+
+// h(l) - l.q = ||L^T l|| for the ellipsoid q + L (unit ball); also returns l.q.
+inline double supportRadius(const double* q, const double* L, int n, int P, const double* l,
+                            double& lq) {
+  lq = 0.0;
+  for (int i = 0; i < n; ++i) lq += l[i] * q[i];
+  double s2 = 0.0;
+  for (int j = 0; j < n; ++j) {
+    double c = 0.0;
+    for (int i = j; i < n; ++i) c += L[std::size_t(j) * P + i] * l[i];  // L lower triangular
+    s2 += c * c;
+  }
+  return std::sqrt(s2);
+}
+
+}  // namespace
+
+// True if no attempt of a sample with grid pair (kf, kb) can succeed: the sampled member S
+// (least volume among both sets) is, with a wide margin, outside the state bounds in some
+// coordinate or separated by a hyperplane from some member E of the other set. The directions
+// tried are q_E - q_S, Q_E^-1 (q_E - q_S) and Q_S^-1 (q_E - q_S). Sound for the engine's
+// arithmetic: S and E are inflated by 1e-8 (relative), far above the membership slack (1e-9)
+// and the rounding of q + L z and of these sums.
+bool provablyDoomed(const Sampler& s, int kf, int kb) {
+  const PackedLibrary& lib = s.lib;
+  const int n = s.n, P = s.P;
+  const bool from_forward = lib.forward().log_det[kf] <= lib.backward().log_det[kb];
+  const PackedSets& src = from_forward ? lib.forward() : lib.backward();
+  const PackedSets& oth = from_forward ? lib.backward() : lib.forward();
+  const int ks = from_forward ? kf : kb, ko = from_forward ? kb : kf;
+  const int skip = src.smallest[ks];
+  const double* qs = src.centerOf(ks, P);
+  const double* Ls = src.cholOf(ks, n, P);
+  constexpr double kInflate = 1.0 + 1e-8;
+  for (int i = 0; i < n; ++i) {  // bounding box of S against the state bounds
+    double r2 = 0.0;
+    for (int j = 0; j <= i; ++j) r2 += Ls[std::size_t(j) * P + i] * Ls[std::size_t(j) * P + i];
+    const double r = std::sqrt(r2) * kInflate + 1e-10 * (1.0 + std::abs(qs[i]));
+    if (qs[i] + r < s.lo[i] || qs[i] - r > s.hi[i]) return true;
+  }
+  const double* qo = oth.centerOf(ko, P);
+  double dq[64], l[64], y[64];
+  double scale = 1.0 + src.center_abs_max[ks] + oth.center_abs_max[ko] + src.chol_fro[ks];
+  for (int i = 0; i < n; ++i) dq[i] = qo[i] - qs[i];
+  // y = Q^-1 dq = L^-T (L^-1 dq) for an ellipsoid with inverse factor Li.
+  const auto solve = [&](const double* Li) {
+    for (int i = 0; i < n; ++i) {
+      double c = 0.0;
+      for (int j = 0; j <= i; ++j) c += Li[std::size_t(j) * P + i] * dq[j];
+      y[i] = c;
+    }
+    for (int j = 0; j < n; ++j) {
+      double c = 0.0;
+      for (int i = j; i < n; ++i) c += Li[std::size_t(j) * P + i] * y[i];
+      l[j] = c;
+    }
+  };
+  for (int m = 0; m < oth.members; ++m) {
+    const double* Lo = oth.cholOf(ko, m, n, P);
+    double lfro = 0.0;
+    for (int j = 0; j < n; ++j)
+      for (int i = j; i < n; ++i) lfro += Lo[std::size_t(j) * P + i] * Lo[std::size_t(j) * P + i];
+    const double sc = scale + std::sqrt(lfro);
+    for (int dir = 0; dir < 3; ++dir) {
+      if (dir == 0) {
+        for (int i = 0; i < n; ++i) l[i] = dq[i];
+      } else if (dir == 1) {
+        solve(oth.invCholOf(ko, m, n, P));
+      } else {
+        if (m > 0) break;  // the same for every member
+        solve(src.invCholOf(ks, skip, n, P));
+      }
+      double norm2 = 0.0;
+      for (int i = 0; i < n; ++i) norm2 += l[i] * l[i];
+      if (!(norm2 > 0.0) || !std::isfinite(norm2)) continue;
+      double lqs, lqo;
+      const double hs = supportRadius(qs, Ls, n, P, l, lqs) * kInflate;
+      const double ho = supportRadius(qo, Lo, n, P, l, lqo) * kInflate;
+      if (lqs + hs + 1e-10 * std::sqrt(norm2) * sc < lqo - ho) return true;
+    }
+  }
+  return false;
+}
+
+bool initSlot(const Sampler& s, double T, std::size_t j, std::uint64_t word0, Slot& sl,
+              const SampleOutputView& out) {
+  const PackedLibrary& lib = s.lib;
+  const int last = lib.lastIndex();
+  const double delta = lib.delta();
+  sl.j = j;
+  // TimeInformedSampler::sample: t = 0 + (T - 0) * uniform() (contracted to an FMA).
+  sl.t = std::fma(toUniform(word0), T - 0.0, 0.0);
+  sl.kf = std::clamp(nearestStep(sl.t / delta), 0, last);
+  sl.kb = std::clamp(nearestStep((T - sl.t) / delta), 0, last);
+  sl.from_forward = lib.forward().log_det[sl.kf] <= lib.backward().log_det[sl.kb];
+  const PackedSets& src = sl.from_forward ? lib.forward() : lib.backward();
+  sl.src_k = sl.from_forward ? sl.kf : sl.kb;
+  sl.src_skip = src.smallest[sl.src_k];
+  const double lf = src.chol_fro[sl.src_k];
+  sl.dx = lf * kEpsZ + kRound * (1.0 + src.center_abs_max[sl.src_k] + lf);
+  const double rf = std::sqrt(lib.forward().outer2[sl.kf]) + sl.dx;
+  const double rb = std::sqrt(lib.backward().outer2[sl.kb]) + sl.dx;
+  sl.rF2 = rf * rf;
+  sl.rB2 = rb * rb;
+  sl.hint_other = sl.hint_src = -1;
+  out.t()[j] = sl.t;
+  std::atomic<std::uint8_t>& known = s.doomed[std::size_t(sl.kf) * (last + 1) + sl.kb];
+  std::uint8_t state = known.load(std::memory_order_relaxed);
+  if (state == 0) {
+    state = provablyDoomed(s, sl.kf, sl.kb) ? 1 : 2;
+    known.store(state, std::memory_order_relaxed);
+  }
+  return state == 1 && s.n_s > 0;
+}
+
+}  // namespace tie::kernels::detail
