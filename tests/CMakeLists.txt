@@ -11,6 +11,9 @@ function(tie_add_test name)
 endfunction()
 
 tie_add_test(test_problem_file)
+# The YAML reading layer on its own; yaml-cpp for one exception type its wrapper must convert.
+tie_add_test(test_yaml_reader)
+target_link_libraries(test_yaml_reader PRIVATE yaml-cpp)
 tie_add_test(test_reach_soundness)
 tie_add_test(test_single_integrator)
 tie_add_test(test_vertex_inclusion)
@@ -20,6 +23,12 @@ tie_add_test(test_tightness)
 tie_add_test(test_cli)
 tie_add_test(test_planner)
 target_link_libraries(test_planner PRIVATE tie::planners)
+# The planner's private neighbour index (planners/src/point_index.hpp) against brute force.
+tie_add_test(test_point_index)
+target_include_directories(test_point_index PRIVATE ${PROJECT_SOURCE_DIR}/planners/src)
+target_link_libraries(test_point_index PRIVATE nanoflann::nanoflann)
+tie_add_test(test_plan_setup)
+target_link_libraries(test_plan_setup PRIVATE tie::planners)
 add_dependencies(test_cli tie)
 target_link_libraries(test_cli PRIVATE nlohmann_json::nlohmann_json)
 
