@@ -20,6 +20,9 @@ tie_add_library(engine
   src/exact_reach.cpp
   src/text_file.cpp
   src/instrumented_threads.cpp
+  src/ellipsoid_fusion.cpp
+  src/pair_proposals.cpp
+  src/uniform_time_informed_sampler.cpp
 )
 target_link_libraries(tie_engine PUBLIC Eigen3::Eigen PRIVATE TBB::tbb yaml-cpp)
 # Eigen's object layout and heap alignment depend on the vector ISA it is compiled for. Debian's

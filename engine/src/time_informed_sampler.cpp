@@ -26,7 +26,11 @@ int sampleIntersection(const ReachSet& F, const ReachSet& B, const Box& bounds, 
 }
 
 TimeInformedSampler::TimeInformedSampler(const ReachLibrary& library, Box state_bounds, int n_s)
-    : library_(&library), bounds_(std::move(state_bounds)), n_s_(n_s) {}
+    : TimeInformedSampler(library, std::move(state_bounds), n_s, ProposalKind::member) {}
+
+TimeInformedSampler::TimeInformedSampler(const ReachLibrary& library, Box state_bounds, int n_s,
+                                         ProposalKind proposal)
+    : library_(&library), n_s_(n_s), proposals_(library, std::move(state_bounds), proposal) {}
 
 InformedSample TimeInformedSampler::sample(double T, std::uint64_t seed, std::uint64_t index) {
   RandomStream rng(seed, index);
@@ -37,16 +41,30 @@ InformedSample TimeInformedSampler::sample(double T, RandomStream& rng) {
   ++calls_;
   InformedSample out;
   out.t = rng.uniform(0.0, T);  // line 2: t ~ U[0, T]
-  const ReachSet& F = library_->forward(library_->nearestIndex(out.t));
-  const ReachSet& B = library_->backward(library_->nearestIndex(T - out.t));
-  const int attempt = sampleIntersection(F, B, bounds_, n_s_, rng, out.x);
-  if (attempt > 0) {
-    out.attempts = attempt;
-    return out;
+  const int i = library_->nearestIndex(out.t), j = library_->nearestIndex(T - out.t);
+  const Box& bounds = proposals_.bounds();
+  if (proposals_.kind() == ProposalKind::member) {
+    const int attempt =
+        sampleIntersection(library_->forward(i), library_->backward(j), bounds, n_s_, rng, out.x);
+    out.candidates = attempt > 0 ? attempt : n_s_;
+    if (attempt > 0) {
+      out.attempts = attempt;
+      return out;
+    }
+  } else if (const Proposal p = proposals_.get(i, j); !p.empty()) {
+    // Lines 3-13 with the fused proposal: every member of both sets is tested.
+    for (int attempt = 1; attempt <= n_s_; ++attempt) {
+      p.draw(rng, out.x);
+      out.candidates = attempt;
+      if (proposals_.accepts(i, j, p, out.x)) {
+        out.attempts = attempt;
+        return out;
+      }
+    }
   }
   // Lines 14-15: uniform fallback over the state space.
   ++fallbacks_;
-  out.x = sampleBox(rng, bounds_.lower, bounds_.upper);
+  out.x = sampleBox(rng, bounds.lower, bounds.upper);
   out.fallback = true;
   out.attempts = n_s_;
   return out;

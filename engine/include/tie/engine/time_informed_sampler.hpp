@@ -1,11 +1,17 @@
 #pragma once
 // Algorithm 1 of the paper, the scalar reference: t ~ U[0, T]; n_s attempts to draw a point of
-// F(t) ∩ B(T - t) by sampling the member ellipsoid of least volume among both sets and testing
-// all the others and the state bounds; then a uniform fallback over the state bounds.
+// F(t) ∩ B(T - t) ∩ state bounds from the pair's proposal (pair_proposals.hpp: the member
+// ellipsoid of least volume among both sets, as the paper, or the fused one), each tested against
+// what the proposal leaves to test; then a uniform fallback over the state bounds.
 // F(t) and B(T - t) are the library sets at the grid points nearest to t and T - t.
+//
+// Random stream of a sample: t, then per attempt n normals (Box-Muller, pairs) and one uniform
+// for the radius, then the n uniforms of the fallback box. A pair whose fused proposal certifies
+// an empty intersection makes no attempt: the fallback box follows t.
 #include <Eigen/Dense>
 #include <cstdint>
 
+#include "tie/engine/pair_proposals.hpp"
 #include "tie/engine/problem.hpp"
 #include "tie/engine/random_stream.hpp"
 #include "tie/engine/reach_library.hpp"
@@ -14,9 +20,11 @@ namespace tie {
 
 struct InformedSample {
   Eigen::VectorXd x;
-  double t = 0.0;         // the sampled time
-  bool fallback = false;  // true: uniform over the state bounds after n_s failed attempts
-  int attempts = 0;
+  // The sampled time (uniform sampler: the middle of its pair's interval, T / 2 for a fallback).
+  double t = 0.0;
+  bool fallback = false;  // true: uniform over the state bounds after the attempts failed
+  int attempts = 0;       // the successful attempt (1-based); n_s (paper) for a fallback
+  int candidates = 0;     // points drawn from proposals (paper: attempts made)
 };
 
 // Lines 3-13 of Alg. 1 for two fixed sets: up to `attempts` draws from the least-volume member
@@ -27,7 +35,10 @@ int sampleIntersection(const ReachSet& F, const ReachSet& B, const Box& bounds, 
 
 class TimeInformedSampler {
  public:
+  // The paper's sampler with the member proposal.
   TimeInformedSampler(const ReachLibrary& library, Box state_bounds, int n_s);
+  TimeInformedSampler(const ReachLibrary& library, Box state_bounds, int n_s,
+                      ProposalKind proposal);
 
   // One Alg. 1 sample for current best cost T, drawn from `rng`.
   InformedSample sample(double T, RandomStream& rng);
@@ -39,11 +50,13 @@ class TimeInformedSampler {
   std::uint64_t fallbacks() const { return fallbacks_; }
   double fallbackRatio() const { return calls_ ? double(fallbacks_) / double(calls_) : 0.0; }
   int attemptsPerSample() const { return n_s_; }
+  ProposalKind proposal() const { return proposals_.kind(); }
+  const ProposalCache& proposals() const { return proposals_; }
 
  private:
   const ReachLibrary* library_;
-  Box bounds_;
   int n_s_;
+  ProposalCache proposals_;
   std::uint64_t calls_ = 0, fallbacks_ = 0;
 };
 
