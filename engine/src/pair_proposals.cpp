@@ -6,11 +6,16 @@
 
 #include "tie/engine/ball_sampler.hpp"
 #include "tie/engine/ellipsoid_fusion.hpp"
+#include "tie/engine/sampler_options.hpp"
 
 namespace tie {
 
 std::string toString(ProposalKind kind) {
   return kind == ProposalKind::member ? "member" : "fused";
+}
+
+std::string toString(SamplerKind kind) {
+  return kind == SamplerKind::paper ? "paper" : "uniform";
 }
 
 double logVolume(const Ellipsoid& e) {

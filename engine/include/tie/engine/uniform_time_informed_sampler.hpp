@@ -22,6 +22,7 @@
 #include <vector>
 
 #include "tie/engine/pair_proposals.hpp"
+#include "tie/engine/sampler_options.hpp"
 #include "tie/engine/time_informed_sampler.hpp"
 
 namespace tie {
@@ -54,10 +55,8 @@ class UniformPairTable {
 
 class UniformTimeInformedSampler {
  public:
-  static constexpr int kDefaultMaxCandidates = 100000;
-
   UniformTimeInformedSampler(const ReachLibrary& library, Box state_bounds, ProposalKind proposal,
-                             int max_candidates = kDefaultMaxCandidates);
+                             int max_candidates = SamplerOptions{}.max_candidates);
 
   InformedSample sample(double T, std::uint64_t seed, std::uint64_t index);
   InformedSample sample(double T, RandomStream& rng);
