@@ -392,8 +392,7 @@ TEST(CliPlan, BadArgumentsExitTwo) {
       expectedError("--tau-grid: strategy 'uniform' has no option tau_grid (it applies to tie)"));
   const Result value = runTie({"plan", p, "--strategy", "tie", "--tree-recheck", "maybe"});
   expectUsageError(value);
-  EXPECT_EQ(value.err,
-            "tie: --tree-recheck: tree_recheck: unknown value 'maybe' (expected on or off)\n");
+  EXPECT_EQ(value.err, "tie: --tree-recheck: unknown value 'maybe' (expected on or off)\n");
   expectUsageError(runTie({"plan", p, "--strategy", "tie", "--time", "1", "--iterations", "5"}));
   expectUsageError(runTie({"plan", p, "--strategy", "tie", "--time", "-1"}));
   expectUsageError(runTie({"plan", p, "--strategy", "tie", "--iterations", "0"}));

@@ -1,7 +1,7 @@
 // Fused proposals (pair_proposals.hpp, ellipsoid_fusion.hpp): every fused region (ellipsoid or
-// box) contains its pair's intersection (Monte Carlo on every shipped problem and on problems never seen), is never
-// larger than the paper's member proposal, and a pair certified empty has no point; the grid
-// pairs of S(T) are exactly the pairs Alg. 1 can draw.
+// box) contains its pair's intersection (Monte Carlo on every shipped problem and on problems never
+// seen), is never larger than the paper's member proposal, and a pair certified empty has no point;
+// the grid pairs of S(T) are exactly the pairs Alg. 1 can draw.
 #include <gtest/gtest.h>
 
 #include "test_support.hpp"
@@ -46,11 +46,11 @@ Checked checkContainment(const ReachLibrary& lib, const Box& bounds, double T, i
       const Eigen::VectorXd x = sampleEllipsoid(rng, *m.ellipsoid);
       if (!member.accepts(g.i, g.j, m, x)) continue;
       ++c.points;
-      EXPECT_FALSE(f.empty()) << "pair (" << g.i << ", " << g.j
-                              << ") certified empty, but holds " << x.transpose();
+      EXPECT_FALSE(f.empty()) << "pair (" << g.i << ", " << g.j << ") certified empty, but holds "
+                              << x.transpose();
       if (f.empty()) continue;
-      EXPECT_TRUE(f.contains(x))
-          << "pair (" << g.i << ", " << g.j << "): " << x.transpose() << " outside the fusion";
+      EXPECT_TRUE(f.contains(x)) << "pair (" << g.i << ", " << g.j << "): " << x.transpose()
+                                 << " outside the fusion";
     }
   }
   return c;
@@ -96,7 +96,7 @@ TEST(FusedProposal, TwoBallsFuseToTheirLens) {
   ASSERT_TRUE(f);
   EXPECT_LT(f->logDet(), a.logDet() - 1.0);
   for (const Eigen::Vector2d& x : {Eigen::Vector2d(0.2, 0.0), Eigen::Vector2d(-0.2, 0.0),
-                                  Eigen::Vector2d(0.0, 0.6), Eigen::Vector2d(0.0, -0.6)})
+                                   Eigen::Vector2d(0.0, 0.6), Eigen::Vector2d(0.0, -0.6)})
     EXPECT_LE(f->normalizedDistance2(x), 1.0 + 1e-6) << x.transpose();
   // Apart by more than their radii: certified empty.
   const Ellipsoid c = Ellipsoid::ball(Eigen::Vector2d(2.5, 0.0), 1.0);
@@ -119,8 +119,8 @@ TEST(GridPairs, AreThePairsAlgorithmOneDraws) {
     RandomStream rng(3, 4);
     for (int s = 0; s < 2000; ++s) {
       const double t = rng.uniform(0.0, T);
-      const auto it = std::find_if(pairs.begin(), pairs.end(),
-                                   [&](const GridPair& g) { return t < g.t_end; });
+      const auto it =
+          std::find_if(pairs.begin(), pairs.end(), [&](const GridPair& g) { return t < g.t_end; });
       ASSERT_NE(it, pairs.end());
       EXPECT_EQ(it->i, lib.nearestIndex(t)) << "t = " << t;
       EXPECT_EQ(it->j, lib.nearestIndex(T - t)) << "t = " << t;

@@ -63,8 +63,8 @@ Problem oscillator() {
   p.system.A = (Eigen::MatrixXd(2, 2) << 0.0, 1.0, -0.5, -0.1).finished();
   p.system.B = (Eigen::MatrixXd(2, 1) << 0.0, 1.0).finished();
   p.system.c = Eigen::Vector2d(0.0, 0.2);
-  p.system.controls = ControlSet::makeBox(Eigen::VectorXd::Constant(1, -1.0),
-                                          Eigen::VectorXd::Constant(1, 1.0));
+  p.system.controls =
+      ControlSet::makeBox(Eigen::VectorXd::Constant(1, -1.0), Eigen::VectorXd::Constant(1, 1.0));
   p.state_bounds.lower = Eigen::Vector2d(-4.0, -3.0);
   p.state_bounds.upper = Eigen::Vector2d(4.0, 3.0);
   p.start = Eigen::Vector2d(-2.0, 0.0);

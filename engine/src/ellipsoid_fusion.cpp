@@ -88,7 +88,8 @@ std::optional<QuadraticRegion> fuse(const QuadraticRegion& a, const QuadraticReg
     if (c.log_volume < best.log_volume) best = c;
   }
   if (best.lambda == 1.0) return a;
-  double lo = std::max(0.0, best.lambda - 1.0 / kScan), hi = std::min(1.0, best.lambda + 1.0 / kScan);
+  double lo = std::max(0.0, best.lambda - 1.0 / kScan),
+         hi = std::min(1.0, best.lambda + 1.0 / kScan);
   const double g = 0.5 * (std::sqrt(5.0) - 1.0);
   double x1 = hi - g * (hi - lo), x2 = lo + g * (hi - lo);
   Candidate c1 = evaluate(a, b, x1, false), c2 = evaluate(a, b, x2, false);
@@ -180,7 +181,8 @@ bool cutByBox(Eigen::VectorXd& center, Eigen::MatrixXd& shape, const Box& box) {
     const double sigma = 2.0 * (1.0 + nd * alpha) / ((nd + 1.0) * (1.0 + alpha));
     const double scale = nd * nd * (1.0 - alpha * alpha) / (nd * nd - 1.0);
     center -= (tau / s) * Qa;
-    shape = (scale * (1.0 + kFusionInflation)) * (shape - (sigma / (s * s)) * (Qa * Qa.transpose()));
+    shape =
+        (scale * (1.0 + kFusionInflation)) * (shape - (sigma / (s * s)) * (Qa * Qa.transpose()));
     shape = 0.5 * (shape + shape.transpose());
   }
   return true;

@@ -84,4 +84,14 @@ InformedSample UniformTimeInformedSampler::sample(double T, RandomStream& rng) {
   return out;
 }
 
+std::unique_ptr<InformedSampler> makeInformedSampler(const ReachLibrary& library,
+                                                     const Box& state_bounds,
+                                                     const SamplerOptions& options) {
+  if (options.sampler == SamplerKind::uniform)
+    return std::make_unique<UniformTimeInformedSampler>(library, state_bounds, options.proposal,
+                                                        options.max_candidates);
+  return std::make_unique<TimeInformedSampler>(library, state_bounds, options.n_s,
+                                               options.proposal);
+}
+
 }  // namespace tie

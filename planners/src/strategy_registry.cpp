@@ -36,6 +36,22 @@ const std::vector<StrategyOption> kOptions = {
      .values = {"on", "off"},
      .get = [](const StrategyOptions& o) { return o.tie.recheck_tree ? 0 : 1; },
      .set = [](StrategyOptions& o, int v) { o.tie.recheck_tree = v == 0; }},
+    {.key = "sampler",
+     .label = "sampler",
+     .description = "The time-informed sampler (paper: Alg. 1; uniform: exactly uniform over the "
+                    "support of Alg. 1)",
+     .values = {"paper", "uniform"},
+     .get = [](const StrategyOptions& o) { return o.tie.sampler == SamplerKind::uniform ? 1 : 0; },
+     .set = [](StrategyOptions& o,
+               int v) { o.tie.sampler = v == 1 ? SamplerKind::uniform : SamplerKind::paper; }},
+    {.key = "proposal",
+     .label = "proposal",
+     .description = "What a sampler draws from per grid pair (member: the paper's least-volume "
+                    "member; fused: one region fused from all members and the bounds)",
+     .values = {"member", "fused"},
+     .get = [](const StrategyOptions& o) { return o.tie.proposal == ProposalKind::fused ? 1 : 0; },
+     .set = [](StrategyOptions& o,
+               int v) { o.tie.proposal = v == 1 ? ProposalKind::fused : ProposalKind::member; }},
 };
 
 const std::vector<StrategyInfo> kStrategies = {
@@ -60,7 +76,7 @@ const std::vector<StrategyInfo> kStrategies = {
      .description = "time-informed exploration: Alg. 1 samples, Alg. 2 decides every candidate, "
                     "IP's propagation bound",
      .uses_library = true,
-     .options = {"tau_grid", "tree_recheck"},
+     .options = {"tau_grid", "tree_recheck", "sampler", "proposal"},
      .make = [](const Problem& p, const ReachLibrary* library,
                 const StrategyOptions& o) -> std::unique_ptr<ExplorationStrategy> {
        return std::make_unique<TimeInformedExploration>(p, *library, o.tie);
@@ -76,12 +92,14 @@ std::string StrategyOption::flag() const {
 }
 
 int StrategyOption::parse(std::string_view value) const {
-  const auto it = std::find(values.begin(), values.end(), value);
-  if (it == values.end()) {
-    throw InputError(std::string(key) + ": unknown value '" + std::string(value) + "' (expected " +
-                     valueList() + ")");
-  }
-  return static_cast<int>(it - values.begin());
+  if (const std::string problem = check(value); !problem.empty())
+    throw InputError(std::string(key) + ": " + problem);
+  return static_cast<int>(std::find(values.begin(), values.end(), value) - values.begin());
+}
+
+std::string StrategyOption::check(std::string_view value) const {
+  if (std::find(values.begin(), values.end(), value) != values.end()) return "";
+  return "unknown value '" + std::string(value) + "' (expected " + valueList() + ")";
 }
 
 std::string StrategyOption::valueList() const {

@@ -5,6 +5,7 @@
 #include <optional>
 #include <vector>
 
+#include "tie/engine/uniform_time_informed_sampler.hpp"
 #include "tie/kernels/batched_inclusion.hpp"
 #include "tie/kernels/batched_sampler.hpp"
 #include "tie/kernels/packed_library.hpp"
@@ -16,6 +17,9 @@ struct TimeInformedExploration::Kernels {
   kernels::BatchedSampler sampler;
   kernels::BatchedInclusion inclusion;
   std::optional<VertexInclusion> paper_grid;  // set for TauGrid::paper only
+  // Samplers other than the paper's with the member proposal: the engine's scalar reference
+  // (serial), until the batched kernels draw them too.
+  std::unique_ptr<InformedSampler> reference;
 
   // Per-batch outputs of the sampler, grown once to the batch size.
   std::vector<double> t;
@@ -34,9 +38,30 @@ struct TimeInformedExploration::Kernels {
   double ahead_T = kNoSolution;
   std::uint64_t ahead_seed = 0, ahead_first = 0;
 
-  Kernels(const Problem& problem, const ReachLibrary& library, TauGrid grid)
+  Kernels(const Problem& problem, const ReachLibrary& library, const Options& options)
       : packed(library), sampler(packed, problem.state_bounds, problem.tie.n_s), inclusion(packed) {
-    if (grid == TauGrid::paper) paper_grid.emplace(library, TauGrid::paper);
+    if (options.grid == TauGrid::paper) paper_grid.emplace(library, TauGrid::paper);
+    if (options.sampler != SamplerKind::paper || options.proposal != ProposalKind::member) {
+      reference = makeInformedSampler(
+          library, problem.state_bounds,
+          {.sampler = options.sampler, .proposal = options.proposal, .n_s = problem.tie.n_s});
+    }
+  }
+
+  // Samples first .. first + out.count() - 1 of (T, seed) into out; returns the fallbacks.
+  std::size_t draw(double T, std::uint64_t seed, std::uint64_t first,
+                   const kernels::SampleOutputView& out) {
+    if (!reference) return sampler.sampleParallel(T, seed, first, out);
+    std::size_t fallbacks = 0;
+    for (std::size_t j = 0; j < out.count(); ++j) {
+      const InformedSample s = reference->sample(T, seed, first + j);
+      std::copy(s.x.data(), s.x.data() + s.x.size(), out.x().state(j));
+      out.t()[j] = s.t;
+      out.fallback()[j] = s.fallback;
+      out.attempts()[j] = s.attempts;
+      fallbacks += s.fallback;
+    }
+    return fallbacks;
   }
 
   // Whether samples [first, first + count) of (T, seed) are in the draw-ahead cache. ahead_T
@@ -55,7 +80,7 @@ struct TimeInformedExploration::Kernels {
     }
     const kernels::SampleOutputView out{std::span(ahead.data(), std::size_t(ahead.size())),
                                         int(ahead.rows()), ahead_t, ahead_fallback, ahead_attempts};
-    sampler.sampleParallel(T, seed, first, out);
+    draw(T, seed, first, out);
     ahead_T = T;
     ahead_seed = seed;
     ahead_first = first;
@@ -65,7 +90,7 @@ struct TimeInformedExploration::Kernels {
 TimeInformedExploration::TimeInformedExploration(const Problem& problem,
                                                  const ReachLibrary& library, Options options)
     : InformedPropagation(problem),
-      kernels_(std::make_unique<Kernels>(problem, library, options.grid)),
+      kernels_(std::make_unique<Kernels>(problem, library, options)),
       options_(options) {}
 
 TimeInformedExploration::~TimeInformedExploration() = default;
@@ -98,7 +123,7 @@ void TimeInformedExploration::sampleBatch(double best_cost, std::uint64_t seed,
                                       int(samples.rows()), std::span(k.t).first(count),
                                       std::span(k.fallback).first(count),
                                       std::span(k.attempts).first(count)};
-  fallbacks_ += k.sampler.sampleParallel(best_cost, seed, first_index, out);
+  fallbacks_ += k.draw(best_cost, seed, first_index, out);
   calls_ += count;
 }
 

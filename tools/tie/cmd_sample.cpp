@@ -1,27 +1,35 @@
-// tie sample PROBLEM --cost T --count N [--seed S] [--n-s K]: N samples of Algorithm 1 (the
-// time-informed sampler) for best cost T. Sample i is TimeInformedSampler::sample(T, S, i), so
-// any i can be reproduced alone.
+// tie sample PROBLEM --cost T --count N [--seed S] [--n-s K] [--sampler paper|uniform]
+// [--proposal member|fused]: N samples of a time-informed sampler for best cost T. Sample i is
+// TimeInformedSampler / UniformTimeInformedSampler::sample(T, S, i) (the batched kernels give the
+// same bits), so any i can be reproduced alone.
 //
-//   {"problem", "cost", "calls", "fallbacks",
-//    "samples": [{"x": [...], "t": t, "fallback": bool}, ...]}
+//   {"problem", "cost", "sampler", "proposal",
+//    "samples": [{"x": [...], "t": t, "fallback": bool}, ...],
+//    "calls", "fallbacks"[, "candidates"]}
+//
+// Every option is checked and the library is built before the first byte is written; the samples
+// are then drawn in chunks and streamed, so memory does not grow with --count.
 #include <CLI/CLI.hpp>
 #include <charconv>
 #include <cmath>
 #include <cstdint>
+#include <cstdio>
 #include <memory>
 #include <nlohmann/json.hpp>
 #include <string>
 #include <system_error>
 
 #include "cli_common.hpp"
+#include "strategy_flags.hpp"
 #include "tie/engine/input_error.hpp"
 #include "tie/engine/reach_library.hpp"
-#include "tie/engine/time_informed_sampler.hpp"
+#include "tie/engine/uniform_time_informed_sampler.hpp"
+#include "tie/planners/strategy_registry.hpp"
 
 namespace tie::cli {
 namespace {
 
-// Upper bound on --count: the whole document is built in memory before it is printed.
+// Upper bound on --count (the output is streamed; this bounds the run time).
 constexpr std::int64_t kMaxCount = 10'000'000;
 
 struct SampleArgs {
@@ -30,6 +38,7 @@ struct SampleArgs {
   std::string count;
   std::string seed = "1";
   std::string n_s;
+  std::string sampler = "paper", proposal = "member";
 };
 
 // The whole string as an integer of type T, or an InputError naming the option.
@@ -45,6 +54,41 @@ T parseInteger(const std::string& option, const std::string& text, const char* e
   return value;
 }
 
+// "key": value pairs of the document, written as they come (the document is one JSON object).
+class StreamedObject {
+ public:
+  StreamedObject() { std::fputc('{', stdout); }
+  void field(const char* key, const nlohmann::ordered_json& value) {
+    begin(key);
+    write(value.dump());
+  }
+  void beginArray(const char* key) {
+    begin(key);
+    std::fputc('[', stdout);
+    first_item_ = true;
+  }
+  void item(const nlohmann::ordered_json& value) {
+    if (!first_item_) std::fputc(',', stdout);
+    first_item_ = false;
+    write(value.dump());
+  }
+  void endArray() { std::fputc(']', stdout); }
+  void close() {
+    std::fputs("}\n", stdout);
+    std::fflush(stdout);
+  }
+
+ private:
+  void begin(const char* key) {
+    if (!first_) std::fputc(',', stdout);
+    first_ = false;
+    write(nlohmann::ordered_json(key).dump());
+    std::fputc(':', stdout);
+  }
+  static void write(const std::string& text) { std::fwrite(text.data(), 1, text.size(), stdout); }
+  bool first_ = true, first_item_ = true;
+};
+
 void runSample(const SampleArgs& args, bool n_s_given) {
   const double cost = parseCost(args.cost);
   const auto count = parseInteger<std::int64_t>("--count", args.count, "an integer >= 1");
@@ -59,24 +103,38 @@ void runSample(const SampleArgs& args, bool n_s_given) {
     n_s = parseInteger<int>("--n-s", args.n_s, "an integer >= 1");
     if (n_s < 1) throw InputError("--n-s: must be an integer >= 1, got '" + args.n_s + "'");
   }
+  // The registry's options are the sampler's (their values, names and messages come from it).
+  StrategyOptions choice;
+  for (const auto& [key, text] :
+       {std::pair{"sampler", &args.sampler}, {"proposal", &args.proposal}}) {
+    const StrategyOption& option = findStrategyOption(key);
+    option.set(choice, option.parse(*text));
+  }
 
   const Problem problem = loadProblemArgument(args.problem);
   if (!n_s_given) n_s = problem.tie.n_s;
   const ReachLibrary library = ReachLibrary::build(problem, ReachOptions::fromProblem(problem));
-  TimeInformedSampler sampler(library, problem.state_bounds, n_s);
+  const SamplerOptions options{
+      .sampler = choice.tie.sampler, .proposal = choice.tie.proposal, .n_s = n_s};
+  const auto sampler = makeInformedSampler(library, problem.state_bounds, options);
 
-  nlohmann::ordered_json samples = nlohmann::ordered_json::array();
+  StreamedObject doc;
+  doc.field("problem", problem.name);
+  doc.field("cost", cost);
+  doc.field("sampler", toString(options.sampler));
+  doc.field("proposal", toString(options.proposal));
+  doc.beginArray("samples");
+  std::uint64_t candidates = 0;
   for (std::int64_t i = 0; i < count; ++i) {
-    const InformedSample s = sampler.sample(cost, seed, static_cast<std::uint64_t>(i));
-    samples.push_back({{"x", toJson(s.x)}, {"t", s.t}, {"fallback", s.fallback}});
+    const InformedSample s = sampler->sample(cost, seed, static_cast<std::uint64_t>(i));
+    candidates += std::uint64_t(s.candidates);
+    doc.item({{"x", toJson(s.x)}, {"t", s.t}, {"fallback", s.fallback}});
   }
-  nlohmann::ordered_json document;
-  document["problem"] = problem.name;
-  document["cost"] = cost;
-  document["calls"] = sampler.calls();
-  document["fallbacks"] = sampler.fallbacks();
-  document["samples"] = std::move(samples);
-  printJson(document);
+  doc.endArray();
+  doc.field("calls", sampler->calls());
+  doc.field("fallbacks", sampler->fallbacks());
+  if (options.sampler == SamplerKind::uniform) doc.field("candidates", candidates);
+  doc.close();
 }
 
 }  // namespace
@@ -84,14 +142,25 @@ void runSample(const SampleArgs& args, bool n_s_given) {
 void addSampleCommand(CLI::App& app) {
   auto args = std::make_shared<SampleArgs>();
   CLI::App* cmd = app.add_subcommand(
-      "sample", "Draw samples of the time-informed set with Algorithm 1, as JSON");
+      "sample",
+      "Draw samples of the time-informed set (Algorithm 1 or the uniform sampler), as JSON");
   cmd->add_option("problem", args->problem, "Problem file (YAML)")->required();
   cmd->add_option("--cost", args->cost, "Current best cost T (> 0, finite)")->required();
-  cmd->add_option("--count", args->count, "Number of samples N (>= 1)")->required();
+  cmd->add_option("--count", args->count,
+                  "Number of samples N (1 .. " + std::to_string(kMaxCount) + ")")
+      ->required();
   cmd->add_option("--seed", args->seed, "Seed S; sample i uses stream (S, i)")
       ->capture_default_str();
   CLI::Option* n_s = cmd->add_option(
       "--n-s", args->n_s, "Attempts before the uniform fallback (default: the problem's tie.n_s)");
+  for (const auto& [key, target] :
+       {std::pair{"sampler", &args->sampler}, {"proposal", &args->proposal}}) {
+    const StrategyOption& option = findStrategyOption(key);
+    cmd->add_option(option.flag(), *target,
+                    std::string(option.description) + ": " + option.valueList())
+        ->capture_default_str()
+        ->check(optionValidator(option));
+  }
   cmd->callback([args, n_s] { runSample(*args, n_s->count() > 0); });
 }
 

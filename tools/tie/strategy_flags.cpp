@@ -32,6 +32,11 @@ std::string readers(const StrategyOption& option) {
 
 }  // namespace
 
+CLI::Validator optionValidator(const StrategyOption& option) {
+  return CLI::Validator([&option](std::string& v) { return option.check(v); },
+                        std::string(option.key));
+}
+
 std::string strategyHelp() {
   std::string s;
   for (const StrategyInfo& info : strategyTable())

@@ -15,6 +15,8 @@ namespace tie::cli {
 CLI::Option* addStrategyFlag(CLI::App& cmd, std::string& name);
 // "uniform: ...; ip: ...; tie: ..." for help texts.
 std::string strategyHelp();
+// A CLI11 check of a value of `option` (the registry's message).
+CLI::Validator optionValidator(const StrategyOption& option);
 
 // One flag per registry option, each taking one value (`tie plan`) or a comma list (`tie study`
 // axes). values[key] holds what was given.

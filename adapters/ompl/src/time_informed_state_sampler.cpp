@@ -6,6 +6,7 @@
 #include <cmath>
 
 #include "tie/engine/input_error.hpp"
+#include "tie/engine/uniform_time_informed_sampler.hpp"
 
 namespace ob = ompl::base;
 
@@ -16,10 +17,19 @@ TimeInformedStateSampler::TimeInformedStateSampler(const ob::StateSpace* space,
                                                    Box state_bounds, int n_s, CostGetter best_cost,
                                                    std::uint64_t seed,
                                                    std::shared_ptr<SamplerCounters> counters)
+    : TimeInformedStateSampler(space, std::move(library), std::move(state_bounds),
+                               SamplerOptions{.n_s = n_s}, std::move(best_cost), seed,
+                               std::move(counters)) {}
+
+TimeInformedStateSampler::TimeInformedStateSampler(const ob::StateSpace* space,
+                                                   std::shared_ptr<const ReachLibrary> library,
+                                                   Box state_bounds, const SamplerOptions& options,
+                                                   CostGetter best_cost, std::uint64_t seed,
+                                                   std::shared_ptr<SamplerCounters> counters)
     : ob::StateSampler(space),
       library_(std::move(library)),
       bounds_(std::move(state_bounds)),
-      sampler_(*library_, bounds_, n_s),
+      sampler_(makeInformedSampler(*library_, bounds_, options)),
       best_cost_(std::move(best_cost)),
       seed_(seed),
       counters_(std::move(counters)),
@@ -49,7 +59,7 @@ void TimeInformedStateSampler::sampleUniform(ob::State* state) {
     if (counters_) ++counters_->uniform;
     return;
   }
-  const InformedSample s = sampler_.sample(T, seed_, index);
+  const InformedSample s = sampler_->sample(T, seed_, index);
   write(s.x, state);
   if (counters_) {
     ++counters_->calls;
@@ -68,14 +78,23 @@ void TimeInformedStateSampler::sampleGaussian(ob::State* state, const ob::State*
 }
 
 ob::StateSamplerAllocator timeInformedSamplerAllocator(
-    std::shared_ptr<const ReachLibrary> library, Box state_bounds, int n_s,
+    std::shared_ptr<const ReachLibrary> library, Box state_bounds, const SamplerOptions& options,
     TimeInformedStateSampler::CostGetter best_cost, std::uint64_t seed,
     std::shared_ptr<SamplerCounters> counters) {
   auto made = std::make_shared<std::atomic<std::uint64_t>>(0);
   return [=](const ob::StateSpace* space) -> ob::StateSamplerPtr {
-    return std::make_shared<TimeInformedStateSampler>(space, library, state_bounds, n_s, best_cost,
-                                                      seed + (*made)++, counters);
+    return std::make_shared<TimeInformedStateSampler>(space, library, state_bounds, options,
+                                                      best_cost, seed + (*made)++, counters);
   };
+}
+
+ob::StateSamplerAllocator timeInformedSamplerAllocator(
+    std::shared_ptr<const ReachLibrary> library, Box state_bounds, int n_s,
+    TimeInformedStateSampler::CostGetter best_cost, std::uint64_t seed,
+    std::shared_ptr<SamplerCounters> counters) {
+  return timeInformedSamplerAllocator(std::move(library), std::move(state_bounds),
+                                      SamplerOptions{.n_s = n_s}, std::move(best_cost), seed,
+                                      std::move(counters));
 }
 
 }  // namespace tie::ompl_adapter

@@ -3,7 +3,8 @@
 //
 // For two ellipsoids E_k = {x : q_k(x) <= r_k}, q_k(x) = (x - c_k)^T P_k (x - c_k), every
 // lambda in [0, 1] gives
-//     E_1 ∩ E_2  ⊆  E_lambda = {x : lambda q_1(x) + (1 - lambda) q_2(x) <= lambda r_1 + (1 - lambda) r_2}
+//     E_1 ∩ E_2  ⊆  E_lambda = {x : lambda q_1(x) + (1 - lambda) q_2(x) <= lambda r_1 + (1 -
+//     lambda) r_2}
 // (a convex combination of two inequalities that both hold). E_lambda is again an ellipsoid:
 // with P = lambda P_1 + (1 - lambda) P_2, centre c = P^-1 (lambda P_1 c_1 + (1 - lambda) P_2 c_2)
 // and kappa = lambda (1 - lambda) (c_1 - c_2)^T P_1 P^-1 P_2 (c_1 - c_2),

@@ -20,8 +20,8 @@ std::string toString(SamplerKind kind);
 struct SamplerOptions {
   SamplerKind sampler = SamplerKind::paper;
   ProposalKind proposal = ProposalKind::member;
-  int n_s = 10;                   // paper: draws per sample before the fallback
-  int max_candidates = 100000;    // uniform: the guard (draws per sample before a fallback)
+  int n_s = 10;                 // paper: draws per sample before the fallback
+  int max_candidates = 100000;  // uniform: the guard (draws per sample before a fallback)
 };
 
 }  // namespace tie

@@ -33,7 +33,18 @@ struct InformedSample {
 int sampleIntersection(const ReachSet& F, const ReachSet& B, const Box& bounds, int attempts,
                        RandomStream& rng, Eigen::VectorXd& x);
 
-class TimeInformedSampler {
+// What every time-informed sampler of the engine answers: sample `index` of a seeded run for best
+// cost T is a function of (T, seed, index) only.
+class InformedSampler {
+ public:
+  virtual ~InformedSampler() = default;
+  virtual InformedSample sample(double T, std::uint64_t seed, std::uint64_t index) = 0;
+  virtual std::uint64_t calls() const = 0;
+  virtual std::uint64_t fallbacks() const = 0;
+  double fallbackRatio() const { return calls() ? double(fallbacks()) / double(calls()) : 0.0; }
+};
+
+class TimeInformedSampler : public InformedSampler {
  public:
   // The paper's sampler with the member proposal.
   TimeInformedSampler(const ReachLibrary& library, Box state_bounds, int n_s);
@@ -44,11 +55,10 @@ class TimeInformedSampler {
   InformedSample sample(double T, RandomStream& rng);
   // Sample number `index` of a seeded run: uses stream (seed, index), so that any batched
   // implementation can reproduce it sample by sample.
-  InformedSample sample(double T, std::uint64_t seed, std::uint64_t index);
+  InformedSample sample(double T, std::uint64_t seed, std::uint64_t index) override;
 
-  std::uint64_t calls() const { return calls_; }
-  std::uint64_t fallbacks() const { return fallbacks_; }
-  double fallbackRatio() const { return calls_ ? double(fallbacks_) / double(calls_) : 0.0; }
+  std::uint64_t calls() const override { return calls_; }
+  std::uint64_t fallbacks() const override { return fallbacks_; }
   int attemptsPerSample() const { return n_s_; }
   ProposalKind proposal() const { return proposals_.kind(); }
   const ProposalCache& proposals() const { return proposals_; }

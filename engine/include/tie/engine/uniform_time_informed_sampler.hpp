@@ -19,6 +19,7 @@
 // Random stream of a sample: per attempt one uniform for the pair, then n normals and one uniform
 // for the point in the unit ball; after the guard, the n uniforms of the fallback box.
 #include <cstdint>
+#include <memory>
 #include <vector>
 
 #include "tie/engine/pair_proposals.hpp"
@@ -53,18 +54,18 @@ class UniformPairTable {
   double total_ = 0.0;
 };
 
-class UniformTimeInformedSampler {
+class UniformTimeInformedSampler : public InformedSampler {
  public:
   UniformTimeInformedSampler(const ReachLibrary& library, Box state_bounds, ProposalKind proposal,
                              int max_candidates = SamplerOptions{}.max_candidates);
 
-  InformedSample sample(double T, std::uint64_t seed, std::uint64_t index);
+  InformedSample sample(double T, std::uint64_t seed, std::uint64_t index) override;
   InformedSample sample(double T, RandomStream& rng);
   // The table of cost T (kept for the last T asked for).
   const UniformPairTable& table(double T);
 
-  std::uint64_t calls() const { return calls_; }
-  std::uint64_t fallbacks() const { return fallbacks_; }
+  std::uint64_t calls() const override { return calls_; }
+  std::uint64_t fallbacks() const override { return fallbacks_; }
   std::uint64_t candidates() const { return candidates_; }
   int maxCandidates() const { return max_candidates_; }
   const ProposalCache& proposals() const { return proposals_; }
@@ -76,5 +77,11 @@ class UniformTimeInformedSampler {
   std::unique_ptr<UniformPairTable> table_;
   std::uint64_t calls_ = 0, fallbacks_ = 0, candidates_ = 0;
 };
+
+// The scalar reference sampler `options` names (paper: TimeInformedSampler with options.n_s and
+// options.proposal; uniform: UniformTimeInformedSampler).
+std::unique_ptr<InformedSampler> makeInformedSampler(const ReachLibrary& library,
+                                                     const Box& state_bounds,
+                                                     const SamplerOptions& options);
 
 }  // namespace tie

@@ -39,6 +39,9 @@ struct StrategyOption {
   // The index of `value` in `values`; InputError "tau_grid: unknown value 'x' (expected sound or
   // paper)" otherwise.
   int parse(std::string_view value) const;
+  // "" if `value` is one of `values`, else "unknown value 'x' (expected sound or paper)" (for a
+  // front end that names the option itself).
+  std::string check(std::string_view value) const;
   std::string_view format(const StrategyOptions& options) const { return values[get(options)]; }
   std::string valueList() const;  // "sound or paper"
 };

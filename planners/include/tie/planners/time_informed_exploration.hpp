@@ -11,6 +11,7 @@
 #include <memory>
 
 #include "tie/engine/reach_library.hpp"
+#include "tie/engine/sampler_options.hpp"
 #include "tie/engine/vertex_inclusion.hpp"
 #include "tie/planners/informed_propagation.hpp"
 
@@ -24,6 +25,10 @@ class TimeInformedExploration : public InformedPropagation {
     // ExplorationStrategy::recheckTreeOnImprovement); off = the paper's TIE, which tests only
     // new candidates.
     bool recheck_tree = true;
+    // Which time-informed sampler draws the samples (sampler_options.hpp): the paper's Alg. 1
+    // or the exactly uniform one, from member or fused proposals.
+    SamplerKind sampler = SamplerKind::paper;
+    ProposalKind proposal = ProposalKind::member;
   };
   // `library` must outlive the strategy.
   TimeInformedExploration(const Problem& problem, const ReachLibrary& library)
