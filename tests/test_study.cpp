@@ -260,10 +260,10 @@ TEST(Study, ADifferentBudgetInTheSameFolderIsRefusedAndChangesNothing) {
   const Result r = runTie(args);
   EXPECT_EQ(r.status, 2);
   EXPECT_TRUE(r.out.empty());
-  EXPECT_EQ(r.err,
-            "tie: error: " + (out / "study.json").string() +
-                ": time_limit: this folder holds a study run with --time 1, not --time 2 (use "
-                "another --out, or the same options)\n");
+  EXPECT_EQ(r.err, "tie: error: " + (out / "study.json").string() +
+                       ": budget: this folder holds a study run with --time 1, not --time 2 (use "
+                       "another --out, the same options, or --rebuild to move the trials that do "
+                       "not match aside and rerun them)\n");
   EXPECT_EQ(readFile(out / "results.csv"), csv);
 }
 

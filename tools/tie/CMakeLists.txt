@@ -11,10 +11,20 @@ add_executable(tie
   cmd_study.cpp
   atomic_file.cpp
   study/study_config.cpp
+  study/json_fields.cpp
+  study/option_values.cpp
+  study/sha256.cpp
   study/trial_record.cpp
   study/run_trial.cpp
   study/study_outputs.cpp
+  study/study_header.cpp
+  study/record_check.cpp
   study/study_store.cpp
+  study/study_lock.cpp
+  study/progress_line.cpp
+  study/local_executor.cpp
+  study/subprocess.cpp
+  study/slurm_executor.cpp
 )
 target_link_libraries(tie PRIVATE tie::engine tie::planners tie::ompl CLI11::CLI11 nlohmann_json::nlohmann_json)
 # Where `tie plan --plot` finds its plotting script (TIE_TOOLS_DIR in the environment overrides).

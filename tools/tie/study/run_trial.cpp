@@ -11,6 +11,9 @@
 #include <memory>
 #include <sstream>
 
+#include "../cli_common.hpp"
+#include "sha256.hpp"
+#include "tie/engine/input_error.hpp"
 #include "tie/engine/problem_file.hpp"
 #include "tie/engine/reach_library.hpp"
 #include "tie/ompl/ompl_problem.hpp"
@@ -23,33 +26,35 @@ namespace {
 namespace ob = ::ompl::base;
 namespace oc = ::ompl::control;
 
-// Records a snapshot at every multiple of `every` up to the limit, and at the limit itself.
+// Records a snapshot at each of the budget's record points (Budget::recordPoints), measured in
+// seconds (time budgets) or iterations. A snapshot's time is the point itself for time budgets
+// (the grid every trial shares) and the trial's seconds so far for iteration budgets.
 class SnapshotRecorder {
  public:
-  SnapshotRecorder(double every, double limit) : every_(every), limit_(limit) {}
-  double nextTime() const { return k_ * every_ < limit_ - 1e-9 ? double(k_) * every_ : limit_; }
-  bool done() const { return done_; }
-  // Called with the current time; `make` builds the snapshot of now (only when one is due).
+  explicit SnapshotRecorder(const Budget& budget)
+      : points_(budget.recordPoints()), by_time_(budget.seconds.has_value()) {}
+  // Called with the progress so far (seconds on the study's clock, and iterations); `make` builds
+  // the snapshot of now (only when one is due).
   template <class Make>
-  void observe(double t, Make&& make) {
-    while (!done_ && t >= nextTime()) push(make());
+  void observe(double seconds, std::uint64_t iterations, Make&& make) {
+    const double x = by_time_ ? seconds : double(iterations);
+    while (next_ < points_.size() && x >= points_[next_]) push(make(), seconds);
   }
   // The run has ended: the remaining points all see the final counters.
-  void finish(const Snapshot& final) {
-    while (!done_) push(final);
+  void finish(const Snapshot& final, double seconds) {
+    while (next_ < points_.size()) push(final, seconds);
   }
   std::vector<Snapshot> take() { return std::move(snapshots_); }
 
  private:
-  void push(Snapshot s) {
-    s.time = nextTime();
+  void push(Snapshot s, double seconds) {
+    s.time = by_time_ ? points_[next_] : seconds;
     snapshots_.push_back(s);
-    if (s.time >= limit_) done_ = true;
-    ++k_;
+    ++next_;
   }
-  double every_, limit_;
-  int k_ = 1;
-  bool done_ = false;
+  std::vector<double> points_;
+  bool by_time_;
+  std::size_t next_ = 0;
   std::vector<Snapshot> snapshots_;
 };
 
@@ -98,7 +103,8 @@ void runOurs(const Problem& p, const ReachOptions& reach, const TrialSpec& spec,
   s.batch = c.batch.value_or(1);
   s.threads = c.threads.value_or(1);
   s.seed = spec.seed;
-  s.time_limit = settings.time_limit;
+  s.time_limit = settings.budget.seconds;
+  s.iterations = settings.budget.iterations;
   s.clock = settings.clock;
   r.settings.emplace_back("strategy", c.base);
   r.settings.emplace_back("batch", std::to_string(s.batch));
@@ -110,15 +116,15 @@ void runOurs(const Problem& p, const ReachOptions& reach, const TrialSpec& spec,
   setup.setup();
   set_up();
   BatchSST& sst = setup.planner();
-  SnapshotRecorder recorder(settings.record_every, settings.time_limit);
-  sst.onRound([&](std::uint64_t, double t, double best) {
+  SnapshotRecorder recorder(settings.budget);
+  sst.onRound([&](std::uint64_t iterations, double t, double best) {
     r.planning_seconds = t;
-    recorder.observe(t, [&] { return snapshotOf(sst.stats(), best); });
+    recorder.observe(t, iterations, [&] { return snapshotOf(sst.stats(), best); });
   });
   const PlanResult result = setup.solve();
   r.final = snapshotOf(result.stats, result.cost);
-  r.final.time = settings.time_limit;
-  recorder.finish(r.final);
+  r.final.time = settings.budget.seconds.value_or(r.planning_seconds);
+  recorder.finish(r.final, r.planning_seconds);
   r.snapshots = recorder.take();
   r.improvements = result.progress;
   r.solved = result.solved;
@@ -160,7 +166,7 @@ void runOmpl(const Problem& p, const std::shared_ptr<const ReachLibrary>& librar
 
   PlanClock clock(settings.clock);
   std::uint64_t iterations = 0;
-  SnapshotRecorder recorder(settings.record_every, settings.time_limit);
+  SnapshotRecorder recorder(settings.budget);
   auto snapshot = [&] {
     Snapshot s;
     s.best_cost = best;
@@ -173,15 +179,16 @@ void runOmpl(const Problem& p, const std::shared_ptr<const ReachLibrary>& librar
     return s;
   };
   // SST evaluates the condition once per iteration, in its own thread: the snapshots are taken
-  // there, between iterations.
+  // there, between iterations. An iteration budget counts these evaluations, as BM_OmplSst does.
   const ob::PlannerTerminationCondition ptc([&] {
     const double t = clock.seconds();
     if (const double c = sst->bestCost(); c < best) {
       best = c;
       r.improvements.emplace_back(t, best);
     }
-    recorder.observe(t, snapshot);
-    if (t >= settings.time_limit) return true;
+    recorder.observe(t, iterations, snapshot);
+    if (settings.budget.seconds && t >= *settings.budget.seconds) return true;
+    if (settings.budget.iterations && iterations >= *settings.budget.iterations) return true;
     ++iterations;
     return false;
   });
@@ -192,8 +199,8 @@ void runOmpl(const Problem& p, const std::shared_ptr<const ReachLibrary>& librar
     r.improvements.emplace_back(r.planning_seconds, best);
   }
   r.final = snapshot();
-  r.final.time = settings.time_limit;
-  recorder.finish(r.final);
+  r.final.time = settings.budget.seconds.value_or(r.planning_seconds);
+  recorder.finish(r.final, r.planning_seconds);
   r.snapshots = recorder.take();
   r.solved = std::isfinite(best);
   r.best_cost = best;
@@ -210,12 +217,20 @@ TrialRecord runTrial(const TrialSpec& spec, const TrialSettings& settings) {
   r.problem_file = spec.problem_file;
   r.planner = spec.planner.base;
   r.label = spec.planner.label();
+  r.planner_config = toJson(spec.planner);
   r.trial = spec.trial;
   r.seed = spec.seed;
-  r.time_limit = settings.time_limit;
-  r.clock = settings.clock == ClockKind::process_cpu ? "cpu" : "wall";
+  r.time_limit = settings.budget.seconds;
+  r.iteration_limit = settings.budget.iterations;
+  r.clock = clockName(settings.clock);
 
-  Problem p = loadProblem(spec.problem_file);
+  // The record names the bytes the trial ran on: hashed and parsed from one read of the file.
+  const std::string text = readTextFile(spec.problem_file);
+  r.problem_sha256 = sha256Hex(text);
+  if (!spec.problem_sha256.empty() && r.problem_sha256 != spec.problem_sha256)
+    throw InputError(spec.problem_file + ": changed since the study was set up (SHA-256 " +
+                     r.problem_sha256 + ", the study's is " + spec.problem_sha256 + ")");
+  Problem p = parseProblem(text, spec.problem_file);
   r.problem = p.name;
   if (spec.planner.n_s) p.tie.n_s = *spec.planner.n_s;
   commonSettings(p, r);

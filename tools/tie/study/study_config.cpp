@@ -1,6 +1,12 @@
 #include "study_config.hpp"
 
 #include <algorithm>
+#include <charconv>
+#include <cmath>
+#include <limits>
+#include <stdexcept>
+
+#include "json_fields.hpp"
 
 namespace tie::cli::study {
 
@@ -36,6 +42,113 @@ std::string fileSafe(const std::string& label) {
                     c == '-' || c == '+' || c == '=' || c == '.';
     if (!ok) c = '_';
   }
+  return s;
+}
+
+std::string numberText(double x) {
+  if (!std::isfinite(x)) return x > 0 ? "inf" : (x < 0 ? "-inf" : "nan");
+  char buf[32];
+  return std::string(buf, std::to_chars(buf, buf + sizeof buf, x).ptr);
+}
+
+const char* clockName(ClockKind clock) {
+  return clock == ClockKind::process_cpu ? "cpu" : "wall";
+}
+
+std::string Budget::describe() const {
+  return seconds ? "--time " + numberText(*seconds)
+                 : "--iterations " + std::to_string(iterations.value_or(0));
+}
+
+std::vector<double> Budget::recordPoints() const {
+  std::vector<double> points;
+  if (seconds) {
+    for (int k = 1; double(k) * 0.5 < *seconds - 1e-9; ++k) points.push_back(double(k) * 0.5);
+    points.push_back(*seconds);
+  } else {
+    const std::uint64_t n = iterations.value_or(0);
+    for (std::uint64_t k = 1; k <= 20; ++k) {
+      const std::uint64_t p = (k * (n / 20)) + (k * (n % 20) + 19) / 20;  // ceil(k n / 20)
+      if (p > 0 && (points.empty() || double(p) > points.back())) points.push_back(double(p));
+    }
+  }
+  return points;
+}
+
+namespace {
+
+using nlohmann::json;
+using nlohmann::ordered_json;
+
+ordered_json optional(const std::optional<int>& v) {
+  return v ? ordered_json(*v) : ordered_json(nullptr);
+}
+std::optional<int> optional(const json& j, const char* key) {
+  const json& v = field(j, key);
+  if (v.is_null()) return std::nullopt;
+  return intValue(v, fieldName(key), 0, 1 << 20);
+}
+
+}  // namespace
+
+nlohmann::ordered_json toJson(const PlannerConfig& c) {
+  ordered_json options = ordered_json::object();
+  if (!c.isOmpl()) {
+    for (const StrategyOption& o : strategyOptionTable())
+      if (findStrategy(c.base).reads(o.key))
+        options[std::string(o.key)] = std::string(o.format(c.options));
+  }
+  return {{"base", c.base},
+          {"n_s", optional(c.n_s)},
+          {"directions", optional(c.directions)},
+          {"batch", optional(c.batch)},
+          {"threads", optional(c.threads)},
+          {"options", options},
+          {"varied", c.varied}};
+}
+
+PlannerConfig plannerConfigFromJson(const nlohmann::json& j) {
+  PlannerConfig c;
+  try {
+    c.base = textValue(field(j, "base"), fieldName("base"));
+    const std::vector<std::string> names = studyPlannerNames();
+    if (std::find(names.begin(), names.end(), c.base) == names.end())
+      throw std::runtime_error("unknown planner '" + c.base + "'");
+    c.n_s = optional(j, "n_s");
+    c.directions = optional(j, "directions");
+    c.batch = optional(j, "batch");
+    c.threads = optional(j, "threads");
+    const json& options = field(j, "options");
+    if (!options.is_object()) throw std::runtime_error("field 'options': not an object");
+    for (const auto& [key, value] : options.items()) {
+      const StrategyOption& o = findStrategyOption(key);
+      o.set(c.options, o.parse(textValue(value, "option " + key)));
+    }
+    for (const json& key : arrayValue(field(j, "varied"), fieldName("varied")))
+      c.varied.push_back(textValue(key, "varied option"));
+  } catch (const std::runtime_error& e) {
+    throw std::runtime_error(std::string("planner configuration: ") + e.what());
+  }
+  return c;
+}
+
+nlohmann::ordered_json toJson(const TrialSpec& s) {
+  return {{"problem", s.problem},
+          {"problem_file", s.problem_file},
+          {"problem_sha256", s.problem_sha256},
+          {"planner", toJson(s.planner)},
+          {"trial", s.trial},
+          {"seed", s.seed}};
+}
+
+TrialSpec trialSpecFromJson(const nlohmann::json& j) {
+  TrialSpec s;
+  s.problem = textValue(field(j, "problem"), fieldName("problem"));
+  s.problem_file = textValue(field(j, "problem_file"), fieldName("problem_file"));
+  s.problem_sha256 = textValue(field(j, "problem_sha256"), fieldName("problem_sha256"));
+  s.planner = plannerConfigFromJson(field(j, "planner"));
+  s.trial = intValue(field(j, "trial"), fieldName("trial"), 1, std::numeric_limits<int>::max());
+  s.seed = unsignedValue(field(j, "seed"), fieldName("seed"));
   return s;
 }
 

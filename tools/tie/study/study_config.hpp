@@ -4,6 +4,7 @@
 // `strategy` column of results.csv, the planner name in the OMPL logs, the record file names.
 #include <cstdint>
 #include <map>
+#include <nlohmann/json.hpp>
 #include <optional>
 #include <string>
 #include <vector>
@@ -44,6 +45,13 @@ struct PlannerConfig {
   std::string label() const;
 };
 
+// Everything that makes a configuration what it is (the options the planner reads, not only the
+// varied ones), as stored in the study header and in every trial record: two trials are of the
+// same planner iff these documents are equal.
+nlohmann::ordered_json toJson(const PlannerConfig& c);
+// Throws std::runtime_error naming what is missing or unknown.
+PlannerConfig plannerConfigFromJson(const nlohmann::json& j);
+
 // The study axes given on the command line; an unset axis is not varied (and not in labels).
 struct StudyAxes {
   std::vector<int> n_s, directions, batch, threads;
@@ -59,17 +67,37 @@ std::vector<PlannerConfig> expandPlanners(const std::vector<std::string>& bases,
 std::string fileSafe(const std::string& label);
 
 struct TrialSpec {
-  std::string problem_file;  // path of the problem file
-  std::string problem;       // its name
+  std::string problem_file;    // path of the problem file
+  std::string problem;         // its name
+  std::string problem_sha256;  // of the file's bytes when the study was set up
   PlannerConfig planner;
   int trial = 0;
   std::uint64_t seed = 0;  // the same for every planner of one trial number (paired trials)
 };
+nlohmann::ordered_json toJson(const TrialSpec& s);
+TrialSpec trialSpecFromJson(const nlohmann::json& j);  // std::runtime_error if malformed
+
+// A trial's budget: seconds on the study's clock, or an exact number of iterations (a trial's
+// results then depend only on problem, planner, seed and budget, not on the machine's load).
+struct Budget {
+  std::optional<double> seconds;
+  std::optional<std::uint64_t> iterations;
+
+  bool operator==(const Budget&) const = default;
+  std::string describe() const;  // "--time 20" or "--iterations 30000", as given
+  // Where a trial records its snapshot: every 0.5 s and at the limit (seconds), or at
+  // ceil(k N / 20) iterations for k = 1..20 (iterations).
+  std::vector<double> recordPoints() const;
+};
 
 struct TrialSettings {
-  double time_limit = 20.0;   // seconds per trial on `clock`
-  double record_every = 0.5;  // seconds between recorded time points
+  Budget budget;
   ClockKind clock = ClockKind::process_cpu;
 };
+
+const char* clockName(ClockKind clock);  // "cpu" or "wall"
+
+// The number as the study writes it ("0.5", "20"): the shortest text that reads back the same.
+std::string numberText(double x);
 
 }  // namespace tie::cli::study

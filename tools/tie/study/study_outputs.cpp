@@ -3,7 +3,6 @@
 #include <ompl/base/PlannerStatus.h>
 
 #include <algorithm>
-#include <charconv>
 #include <cmath>
 #include <map>
 #include <sstream>
@@ -15,11 +14,8 @@ bool byKey(const TrialRecord* a, const TrialRecord* b) {
   return std::tie(a->problem, a->label, a->trial) < std::tie(b->problem, b->label, b->trial);
 }
 
-// Shortest text that reads back as the same double (std::to_chars' round-trip guarantee).
 std::string num(double x) {
-  if (!std::isfinite(x)) return x > 0 ? "inf" : (x < 0 ? "-inf" : "nan");
-  char buf[32];
-  return std::string(buf, std::to_chars(buf, buf + sizeof buf, x).ptr);
+  return numberText(x);
 }
 std::string opt(const std::optional<std::uint64_t>& c) {
   return c ? std::to_string(*c) : "";
@@ -43,6 +39,25 @@ std::string resultsCsv(std::vector<const TrialRecord*> records) {
   return out.str();
 }
 
+nlohmann::ordered_json toJson(const RunSummary& s) {
+  nlohmann::ordered_json j = {{"executor", s.executor}};
+  if (s.job) j["job"] = *s.job;
+  j["out"] = s.out;
+  j["trials"] = s.trials;
+  j["ran"] = s.ran;
+  j["skipped"] = s.skipped;
+  j["failed"] = s.failed;
+  j["stale"] = s.stale;
+  if (s.budget.seconds) {
+    j["time_limit"] = *s.budget.seconds;
+  } else {
+    j["iterations"] = s.budget.iterations.value_or(0);
+  }
+  j["clock"] = s.clock;
+  j["files"] = s.files;
+  return j;
+}
+
 std::string omplLog(const std::string& problem, std::vector<const TrialRecord*> records,
                     const LogContext& c) {
   namespace ob = ::ompl::base;
@@ -56,13 +71,23 @@ std::string omplLog(const std::string& problem, std::vector<const TrialRecord*> 
   out << "3 experiment properties\n";
   out << "problem TEXT = " << problem << "\n";
   out << "clock TEXT = " << c.clock << "\n";
-  out << "record interval REAL = 0.5\n";
+  // Snapshots every 0.5 s of a time budget, or every N / 20 iterations of an iteration budget.
+  if (c.budget.seconds) {
+    out << "record interval REAL = 0.5\n";
+  } else {
+    out << "iterations INTEGER = " << c.budget.iterations.value_or(0) << "\n";
+  }
   out << "Running on " << c.host << "\n";
   out << "Starting at " << c.started << "\n";
   out << "<<<|\n" << c.problem_text << (c.problem_text.ends_with('\n') ? "" : "\n") << "|>>>\n";
   out << "<<<|\n" << c.cpu << "\n|>>>\n";
   out << c.seed << " is the random seed\n";
-  out << num(c.time_limit) << " seconds per run\n";
+  // An iteration budget has no time limit: the longest run's planning time stands for it.
+  double seconds_per_run = c.budget.seconds.value_or(0.0);
+  if (!c.budget.seconds)
+    for (const TrialRecord* r : records)
+      seconds_per_run = std::max(seconds_per_run, r->planning_seconds);
+  out << num(seconds_per_run) << " seconds per run\n";
   out << "0 MB per run\n";
   out << c.trials << " runs per planner\n";
   out << num(c.total_seconds) << " seconds spent to collect the data\n";

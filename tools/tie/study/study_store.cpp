@@ -1,10 +1,11 @@
 #include "study_store.hpp"
 
-#include <fstream>
-#include <sstream>
+#include <algorithm>
+#include <ctime>
 
 #include "../atomic_file.hpp"
 #include "../cli_common.hpp"
+#include "sha256.hpp"
 #include "study_outputs.hpp"
 #include "tie/engine/input_error.hpp"
 
@@ -14,64 +15,108 @@ using nlohmann::json;
 
 namespace {
 
-std::string mismatch(const fs::path& file, const char* what, const std::string& was,
-                     const std::string& now) {
-  return file.string() + ": " + what + ": this folder holds a study run with " + was + ", not " +
-         now + " (use another --out, or the same options)";
+const char* kHeaderFile = "study.json";
+
+StudyHeader readHeader(const fs::path& file) {
+  try {
+    return headerFromJson(json::parse(readTextFile(file.string())));
+  } catch (const InputError&) {
+    throw;
+  } catch (const std::exception& e) {
+    throw InputError(file.string() + ": not a study header (" + e.what() + ")");
+  }
 }
 
-std::string text(double x) {
-  std::ostringstream o;
-  o << x;
-  return o.str();
+// DIR/stale/<UTC time>[-n]: a fresh folder for what a rebuild moves aside.
+fs::path staleFolder(const fs::path& dir) {
+  const std::time_t t = std::time(nullptr);
+  char stamp[32];
+  std::strftime(stamp, sizeof stamp, "%Y%m%dT%H%M%SZ", std::gmtime(&t));
+  fs::path folder = dir / "stale" / stamp;
+  for (int n = 2; fs::exists(folder); ++n)
+    folder = dir / "stale" / (stamp + ("-" + std::to_string(n)));
+  return folder;
+}
+
+void moveAside(const fs::path& from, const fs::path& to) {
+  std::error_code ec;
+  fs::create_directories(to.parent_path(), ec);
+  if (!ec) fs::rename(from, to, ec);
+  if (ec)
+    throw InputError(from.string() + ": cannot move it to " + to.string() + " (" + ec.message() +
+                     ")");
 }
 
 }  // namespace
 
-StudyStore::StudyStore(fs::path dir, const StudyHeader& header)
-    : dir_(std::move(dir)), header_(header) {
+StudyStore::StudyStore(fs::path dir, StudyHeader header)
+    : dir_(std::move(dir)), header_(std::move(header)) {}
+
+StudyStore StudyStore::open(const fs::path& dir) {
+  const fs::path file = dir / kHeaderFile;
+  if (!fs::is_regular_file(file))
+    throw InputError(file.string() + ": no study header here (is " + dir.string() +
+                     " a study folder?)");
+  return StudyStore(dir, readHeader(file));
+}
+
+StudyStore StudyStore::openForRun(const fs::path& dir, const StudyHeader& wanted, bool rebuild,
+                                  std::vector<fs::path>& moved) {
   std::error_code ec;
-  fs::create_directories(dir_ / "trials", ec);
+  fs::create_directories(dir / "trials", ec);
   if (ec)
-    throw InputError(dir_.string() + ": cannot create the study folder (" + ec.message() + ")");
-  // Temporaries of a killed run are never part of the results.
-  for (const auto& e : fs::recursive_directory_iterator(dir_)) {
-    if (e.is_regular_file() && isAtomicTemporary(e.path())) fs::remove(e.path(), ec);
-  }
-  const fs::path file = dir_ / "study.json";
+    throw InputError(dir.string() + ": cannot create the study folder (" + ec.message() + ")");
+  const fs::path file = dir / kHeaderFile;
+  StudyHeader header = wanted;
+  std::vector<fs::path> stale_files;  // moved aside with a rebuild
   if (fs::exists(file)) {
-    json j;
     try {
-      j = json::parse(readTextFile(file.string()));
-      const double t = j.at("time_limit").get<double>();
-      const std::string clock = j.at("clock").get<std::string>();
-      const auto seed = j.at("seed").get<std::uint64_t>();
-      if (t != header.time_limit)
-        throw InputError(
-            mismatch(file, "time_limit", "--time " + text(t), "--time " + text(header.time_limit)));
-      if (clock != header.clock)
-        throw InputError(mismatch(file, "clock", "--clock " + clock, "--clock " + header.clock));
-      if (seed != header.seed)
-        throw InputError(mismatch(file, "seed", "--seed " + std::to_string(seed),
-                                  "--seed " + std::to_string(header.seed)));
-      header_.started = j.at("started").get<std::string>();
-    } catch (const json::exception& e) {
-      throw InputError(file.string() + ": not a study header (" + e.what() + ")");
+      const StudyHeader existing = readHeader(file);
+      if (const auto conflict = headerConflict(existing, wanted); conflict && !rebuild)
+        throw InputError(file.string() + ": " + conflict->field + ": " + conflict->text +
+                         " (use another --out, the same options, or --rebuild to move the "
+                         "trials that do not match aside and rerun them)");
+      header = mergedHeader(existing, wanted);
+      header.started = existing.started;
+      header.host = existing.host;
+      header.cpu = existing.cpu;
+    } catch (const InputError&) {
+      if (!rebuild) throw;
+      stale_files.push_back(file);  // unreadable or of an earlier tie: replaced
     }
-    return;
   }
-  json j = {{"time_limit", header.time_limit}, {"clock", header.clock}, {"seed", header.seed},
-            {"started", header.started},       {"host", header.host},   {"cpu", header.cpu}};
-  writeFileAtomically(file, j.dump(2) + "\n");
+  StudyStore store(dir, header);
+  const std::vector<Defect> defects = store.check();
+  if (!defects.empty() && !rebuild)
+    throw InputError(defectList(
+        dir.string() + " holds records that are not finished trials of this study (use "
+                       "--rebuild to move them aside and rerun their trials, or another --out):",
+        defects));
+  for (const Defect& d : defects) stale_files.push_back(d.file);
+  if (!stale_files.empty()) {
+    const fs::path stale = staleFolder(dir);
+    for (const fs::path& f : stale_files) {
+      const fs::path to = stale / f.lexically_relative(dir);
+      moveAside(f, to);
+      moved.push_back(to);
+    }
+  }
+  // Temporaries of a killed run are never part of the results.
+  for (const auto& e : fs::recursive_directory_iterator(dir / "trials", ec))
+    if (e.is_regular_file() && isAtomicTemporary(e.path())) fs::remove(e.path(), ec);
+
+  writeFileAtomically(file, toJson(header).dump(2) + "\n");
+  return store;
 }
 
 fs::path StudyStore::recordPath(const TrialSpec& s) const {
-  return dir_ / "trials" / fileSafe(s.problem) / fileSafe(s.planner.label()) /
-         ("trial-" + std::to_string(s.trial) + ".json");
+  return study::recordPath(dir_, s.problem, s.planner.label(), s.trial);
 }
 
 bool StudyStore::finished(const TrialSpec& spec) const {
-  return fs::exists(recordPath(spec));
+  const fs::path path = recordPath(spec);
+  return fs::exists(path) &&
+         std::holds_alternative<TrialRecord>(checkRecordFile(dir_, path, header_));
 }
 
 void StudyStore::write(const TrialSpec& spec, const TrialRecord& record) const {
@@ -80,25 +125,41 @@ void StudyStore::write(const TrialSpec& spec, const TrialRecord& record) const {
   writeFileAtomically(path, toJson(record).dump() + "\n");
 }
 
-std::vector<TrialRecord> StudyStore::loadAll() const {
+std::vector<fs::path> StudyStore::trialFiles() const {
   std::vector<fs::path> files;
-  for (const auto& e : fs::recursive_directory_iterator(dir_ / "trials")) {
-    if (e.is_regular_file() && e.path().extension() == ".json") files.push_back(e.path());
-  }
+  std::error_code ec;
+  for (const auto& e : fs::recursive_directory_iterator(dir_ / "trials", ec))
+    if (!e.is_directory() && !isAtomicTemporary(e.path())) files.push_back(e.path());
   std::sort(files.begin(), files.end());
-  std::vector<TrialRecord> out;
-  for (const fs::path& f : files) {
-    try {
-      out.push_back(recordFromJson(json::parse(readTextFile(f.string()))));
-    } catch (const std::exception& e) {
-      throw InputError(f.string() + ": not a trial record (" + e.what() + ")");
-    }
-  }
-  return out;
+  return files;
 }
 
-std::vector<fs::path> StudyStore::writeDerived(
-    const std::map<std::string, std::string>& problem_texts) const {
+std::vector<Defect> StudyStore::check() const {
+  std::vector<Defect> defects;
+  for (const fs::path& f : trialFiles()) {
+    auto result = checkRecordFile(dir_, f, header_);
+    if (auto* d = std::get_if<Defect>(&result)) defects.push_back(std::move(*d));
+  }
+  return defects;
+}
+
+std::vector<TrialRecord> StudyStore::loadAll() const {
+  std::vector<TrialRecord> records;
+  std::vector<Defect> defects;
+  for (const fs::path& f : trialFiles()) {
+    auto result = checkRecordFile(dir_, f, header_);
+    if (auto* d = std::get_if<Defect>(&result)) {
+      defects.push_back(std::move(*d));
+    } else {
+      records.push_back(std::move(std::get<TrialRecord>(result)));
+    }
+  }
+  if (!defects.empty())
+    throw InputError(defectList(dir_.string() + " is not a consistent study:", defects));
+  return records;
+}
+
+std::vector<fs::path> StudyStore::writeDerived() const {
   const std::vector<TrialRecord> records = loadAll();
   std::vector<const TrialRecord*> all;
   std::map<std::string, std::vector<const TrialRecord*>> by_problem;
@@ -116,11 +177,19 @@ std::vector<fs::path> StudyStore::writeDerived(
     c.host = header_.host;
     c.cpu = header_.cpu;
     c.started = header_.started;
-    const auto it = problem_texts.find(problem);
+    // The log quotes the problem file its trials ran on, if it is still that file.
+    const StudyProblem& p = header_.problems.at(problem);
+    std::string text;
+    try {
+      text = readTextFile(p.file);
+    } catch (const InputError&) {
+    }
     c.problem_text =
-        it != problem_texts.end() ? it->second : "(problem file not given in this run)";
+        sha256Hex(text) == p.sha256
+            ? text
+            : "(" + p.file + " is no longer the file the trials ran on, SHA-256 " + p.sha256 + ")";
     c.seed = header_.seed;
-    c.time_limit = header_.time_limit;
+    c.budget = header_.budget;
     c.clock = header_.clock;
     c.total_seconds = 0.0;
     for (const TrialRecord* r : recs) c.total_seconds += r->wall_seconds;

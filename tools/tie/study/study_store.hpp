@@ -1,46 +1,62 @@
 #pragma once
 // A study's folder. The trial records are the truth; everything else is derived from them:
-//   DIR/study.json                        what the budget means (time, clock, seed); checked on
-//                                         resume, so that one folder never mixes budgets
+//   DIR/study.json                        the header every record must match (study_header.hpp)
 //   DIR/trials/<problem>/<label>/trial-<k>.json   one finished trial, written atomically
-//   DIR/results.csv, DIR/<problem>.log    regenerated (atomically) after every finished trial
-// A trial is finished iff its record exists, so rerunning the same command skips it, and a kill
-// loses only the trials that were running.
+//   DIR/results.csv, DIR/<problem>.log    regenerated (atomically) from all records
+//   DIR/stale/<time>/...                  records moved aside by --rebuild
+//   DIR/slurm/                            the Slurm executor's scripts, task list and outputs
+// A trial is finished iff its record passes record_check.hpp's checks, so rerunning the same
+// command skips it, a kill loses only the trials that were running, and a record that does not
+// belong (copied, edited, of another budget or problem file) is refused, never counted.
 #include <filesystem>
-#include <map>
+#include <optional>
 #include <string>
 #include <vector>
 
+#include "record_check.hpp"
 #include "study_config.hpp"
+#include "study_header.hpp"
 #include "trial_record.hpp"
 
 namespace tie::cli::study {
 
-struct StudyHeader {
-  double time_limit = 0.0;
-  std::string clock;
-  std::uint64_t seed = 0;
-  std::string started, host, cpu;
-};
-
 class StudyStore {
  public:
-  // Creates the folder (or opens an existing study there). Throws InputError when the folder
-  // holds a study with a different time limit, clock or seed.
-  StudyStore(std::filesystem::path dir, const StudyHeader& header);
+  // An existing study (--verify, --collect, --run-task): InputError naming DIR/study.json when it
+  // is missing or malformed. Changes nothing.
+  static StudyStore open(const std::filesystem::path& dir);
 
+  // The folder a run writes `wanted`'s trials into, created if needed (InputError if it cannot
+  // be). An existing header must agree with `wanted` (headerConflict) and every record with the
+  // merged header; otherwise InputError naming study.json and the field, or every bad record,
+  // and nothing is changed. With `rebuild`, a conflicting header is replaced and every record that
+  // does not match it is moved to DIR/stale/<UTC time>/ (their new paths in `moved`), so that its
+  // trial runs again. Temporaries of killed writers are removed. The caller holds the folder's
+  // lock (study_lock.hpp).
+  static StudyStore openForRun(const std::filesystem::path& dir, const StudyHeader& wanted,
+                               bool rebuild, std::vector<std::filesystem::path>& moved);
+
+  const std::filesystem::path& dir() const { return dir_; }
   const StudyHeader& header() const { return header_; }
+
   std::filesystem::path recordPath(const TrialSpec& spec) const;
+  // Its record exists and passes every check.
   bool finished(const TrialSpec& spec) const;
   void write(const TrialSpec& spec, const TrialRecord& record) const;
 
-  // Reads every record (InputError naming a file that is not a record).
+  // Every file under trials/ that is not a finished trial of this study (temporaries of a
+  // writer at work are not files of the study and are skipped).
+  std::vector<Defect> check() const;
+  // Every record; InputError listing every defect if there is one.
   std::vector<TrialRecord> loadAll() const;
   // Rewrites results.csv and one log per problem from all records; returns the files written.
-  std::vector<std::filesystem::path> writeDerived(
-      const std::map<std::string, std::string>& problem_texts) const;
+  std::vector<std::filesystem::path> writeDerived() const;
 
  private:
+  StudyStore(std::filesystem::path dir, StudyHeader header);
+  // Every regular file under trials/ but temporaries, sorted.
+  std::vector<std::filesystem::path> trialFiles() const;
+
   std::filesystem::path dir_;
   StudyHeader header_;
 };

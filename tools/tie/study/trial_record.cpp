@@ -4,6 +4,8 @@
 #include <limits>
 #include <stdexcept>
 
+#include "json_fields.hpp"
+
 namespace tie::cli::study {
 namespace {
 
@@ -16,15 +18,15 @@ constexpr double kInf = std::numeric_limits<double>::infinity();
 ordered_json number(double x) {
   return std::isfinite(x) ? ordered_json(x) : ordered_json(nullptr);
 }
-double number(const json& j) {
-  return j.is_null() ? kInf : j.get<double>();
+double number(const json& j, const std::string& what) {
+  return j.is_null() ? kInf : realValue(j, what);
 }
 ordered_json count(const std::optional<std::uint64_t>& c) {
   return c ? ordered_json(*c) : ordered_json(nullptr);
 }
-std::optional<std::uint64_t> count(const json& j) {
+std::optional<std::uint64_t> count(const json& j, const std::string& what) {
   if (j.is_null()) return std::nullopt;
-  return j.get<std::uint64_t>();
+  return unsignedValue(j, what);
 }
 
 // [time, best, iterations, vertices, candidates, rejected, sampler_calls, fallbacks]
@@ -33,23 +35,18 @@ ordered_json toJson(const Snapshot& s) {
                               count(s.candidates), count(s.rejected_by_inclusion),
                               count(s.sampler_calls), count(s.fallbacks)});
 }
-Snapshot snapshotFromJson(const json& j) {
-  if (!j.is_array() || j.size() != 8) throw std::runtime_error("snapshot: expected 8 values");
+Snapshot snapshotFromJson(const json& j, const std::string& what) {
+  if (!j.is_array() || j.size() != 8) throw std::runtime_error(what + ": not an array of 8 values");
   Snapshot s;
-  s.time = j[0].get<double>();
-  s.best_cost = number(j[1]);
-  s.iterations = j[2].get<std::uint64_t>();
-  s.vertices = j[3].get<std::uint64_t>();
-  s.candidates = count(j[4]);
-  s.rejected_by_inclusion = count(j[5]);
-  s.sampler_calls = count(j[6]);
-  s.fallbacks = count(j[7]);
+  s.time = realValue(j[0], what + " time");
+  s.best_cost = number(j[1], what + " best cost");
+  s.iterations = unsignedValue(j[2], what + " iterations");
+  s.vertices = unsignedValue(j[3], what + " vertices");
+  s.candidates = count(j[4], what + " candidates");
+  s.rejected_by_inclusion = count(j[5], what + " rejected_by_inclusion");
+  s.sampler_calls = count(j[6], what + " sampler_calls");
+  s.fallbacks = count(j[7], what + " fallbacks");
   return s;
-}
-
-const json& field(const json& j, const char* name) {
-  if (!j.contains(name)) throw std::runtime_error(std::string("missing field '") + name + "'");
-  return j.at(name);
 }
 
 }  // namespace
@@ -67,11 +64,14 @@ nlohmann::ordered_json toJson(const TrialRecord& r) {
   for (const Snapshot& s : r.snapshots) snapshots.push_back(toJson(s));
   return {{"problem", r.problem},
           {"problem_file", r.problem_file},
+          {"problem_sha256", r.problem_sha256},
           {"planner", r.planner},
           {"label", r.label},
+          {"planner_config", r.planner_config},
           {"trial", r.trial},
           {"seed", r.seed},
-          {"time_limit", r.time_limit},
+          {"time_limit", r.time_limit ? ordered_json(*r.time_limit) : ordered_json(nullptr)},
+          {"iteration_limit", count(r.iteration_limit)},
           {"clock", r.clock},
           {"solved", r.solved},
           {"best_cost", number(r.best_cost)},
@@ -86,27 +86,41 @@ nlohmann::ordered_json toJson(const TrialRecord& r) {
 }
 
 TrialRecord recordFromJson(const nlohmann::json& j) {
+  auto str = [&](const char* name) { return textValue(field(j, name), fieldName(name)); };
+  auto seconds = [&](const char* name) { return realValue(field(j, name), fieldName(name)); };
   TrialRecord r;
-  r.problem = field(j, "problem").get<std::string>();
-  r.problem_file = field(j, "problem_file").get<std::string>();
-  r.planner = field(j, "planner").get<std::string>();
-  r.label = field(j, "label").get<std::string>();
-  r.trial = field(j, "trial").get<int>();
-  r.seed = field(j, "seed").get<std::uint64_t>();
-  r.time_limit = field(j, "time_limit").get<double>();
-  r.clock = field(j, "clock").get<std::string>();
-  r.solved = field(j, "solved").get<bool>();
-  r.best_cost = number(field(j, "best_cost"));
-  r.first_solution = number(field(j, "first_solution"));
-  r.planning_seconds = field(j, "planning_seconds").get<double>();
-  r.wall_seconds = field(j, "wall_seconds").get<double>();
-  r.setup_seconds = field(j, "setup_seconds").get<double>();
-  for (const json& kv : field(j, "settings"))
-    r.settings.emplace_back(kv.at(0).get<std::string>(), kv.at(1).get<std::string>());
-  for (const json& tc : field(j, "improvements"))
-    r.improvements.emplace_back(tc.at(0).get<double>(), tc.at(1).get<double>());
-  for (const json& s : field(j, "snapshots")) r.snapshots.push_back(snapshotFromJson(s));
-  r.final = snapshotFromJson(field(j, "final"));
+  r.problem = str("problem");
+  r.problem_file = str("problem_file");
+  r.problem_sha256 = str("problem_sha256");
+  r.planner = str("planner");
+  r.label = str("label");
+  r.planner_config = field(j, "planner_config");
+  r.trial = intValue(field(j, "trial"), fieldName("trial"), 1, std::numeric_limits<int>::max());
+  r.seed = unsignedValue(field(j, "seed"), fieldName("seed"));
+  if (const json& t = field(j, "time_limit"); !t.is_null())
+    r.time_limit = realValue(t, fieldName("time_limit"));
+  r.iteration_limit = count(field(j, "iteration_limit"), fieldName("iteration_limit"));
+  r.clock = str("clock");
+  r.solved = boolValue(field(j, "solved"), fieldName("solved"));
+  r.best_cost = number(field(j, "best_cost"), fieldName("best_cost"));
+  r.first_solution = number(field(j, "first_solution"), fieldName("first_solution"));
+  r.planning_seconds = seconds("planning_seconds");
+  r.wall_seconds = seconds("wall_seconds");
+  r.setup_seconds = seconds("setup_seconds");
+  for (const json& kv : arrayValue(field(j, "settings"), fieldName("settings"))) {
+    if (!kv.is_array() || kv.size() != 2)
+      throw std::runtime_error("field 'settings': not a list of [key, value]");
+    r.settings.emplace_back(textValue(kv[0], "settings key"), textValue(kv[1], "settings value"));
+  }
+  for (const json& tc : arrayValue(field(j, "improvements"), fieldName("improvements"))) {
+    if (!tc.is_array() || tc.size() != 2)
+      throw std::runtime_error("field 'improvements': not a list of [time, cost]");
+    r.improvements.emplace_back(realValue(tc[0], "improvement time"),
+                                realValue(tc[1], "improvement cost"));
+  }
+  for (const json& s : arrayValue(field(j, "snapshots"), fieldName("snapshots")))
+    r.snapshots.push_back(snapshotFromJson(s, "snapshot"));
+  r.final = snapshotFromJson(field(j, "final"), fieldName("final"));
   return r;
 }
 

@@ -21,10 +21,13 @@ struct Snapshot {
 
 struct TrialRecord {
   std::string problem, problem_file, planner, label;
+  std::string problem_sha256;             // of the problem file's bytes the trial ran on
+  nlohmann::ordered_json planner_config;  // toJson(PlannerConfig) of the planner that ran
   int trial = 0;
   std::uint64_t seed = 0;
-  double time_limit = 0.0;
-  std::string clock;  // "cpu" or "wall"
+  std::optional<double> time_limit;              // the budget: seconds ...
+  std::optional<std::uint64_t> iteration_limit;  // ... or iterations
+  std::string clock;                             // "cpu" or "wall"
   bool solved = false;
   double best_cost = 0.0;         // +infinity when unsolved
   double first_solution = 0.0;    // time of the first solution; +infinity when unsolved
@@ -33,7 +36,7 @@ struct TrialRecord {
   double setup_seconds = 0.0;     // problem loading and reachability library (not in the budget)
   std::vector<std::pair<std::string, std::string>> settings;  // planner parameters
   std::vector<std::pair<double, double>> improvements;        // (time, best cost)
-  std::vector<Snapshot> snapshots;                            // every record_every s, and the end
+  std::vector<Snapshot> snapshots;  // at the budget's record points (Budget::recordPoints)
   Snapshot final;
 
   double fallbackRatio() const;  // fallbacks / sampler calls at the end (0 when none)
