@@ -40,6 +40,11 @@ endforeach()
 tie_add_test(test_study)
 add_dependencies(test_study tie)
 target_link_libraries(test_study PRIVATE nlohmann_json::nlohmann_json)
+# Study folders that cannot lie: records checked against the study's header, --rebuild,
+# --verify, names and numbers refused before anything is written.
+tie_add_test(test_study_folder)
+add_dependencies(test_study_folder tie)
+target_link_libraries(test_study_folder PRIVATE nlohmann_json::nlohmann_json)
 
 # The batched kernels make no heap allocation per call (docs/api.md): malloc calls counted.
 tie_add_test(test_kernels_allocation)

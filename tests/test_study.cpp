@@ -21,61 +21,17 @@
 #include <vector>
 
 #include "cli_runner.hpp"
+#include "study_test_support.hpp"
 
 namespace {
 
 namespace fs = std::filesystem;
 using nlohmann::json;
-using tie_test::Result;
-using tie_test::runTie;
+using namespace tie_test;
 
 const char* kHeader =
     "problem,strategy,trial,seed,time,best_cost,iterations,vertices,candidates,"
     "rejected_by_inclusion,sampler_calls,fallbacks";
-
-fs::path freshDir(const std::string& name) {
-  const fs::path d =
-      fs::path(::testing::TempDir()) / ("tie_test_study_" + std::to_string(getpid()) + "_" + name);
-  fs::remove_all(d);
-  return d;
-}
-
-std::string readFile(const fs::path& p) {
-  std::ifstream f(p, std::ios::binary);
-  std::ostringstream o;
-  o << f.rdbuf();
-  return o.str();
-}
-
-std::vector<std::string> split(const std::string& line, char sep) {
-  std::vector<std::string> out;
-  std::string cell;
-  std::istringstream in(line);
-  while (std::getline(in, cell, sep)) out.push_back(cell);
-  if (!line.empty() && line.back() == sep) out.push_back("");
-  return out;
-}
-
-struct Csv {
-  std::string header;
-  std::vector<std::vector<std::string>> rows;
-};
-
-Csv readCsv(const fs::path& p) {
-  Csv csv;
-  std::istringstream in(readFile(p));
-  std::getline(in, csv.header);
-  for (std::string line; std::getline(in, line);) csv.rows.push_back(split(line, ','));
-  return csv;
-}
-
-// (problem, strategy, trial, seed, time) of every row.
-using RowKey = std::tuple<std::string, std::string, std::string, std::string, std::string>;
-std::multiset<RowKey> rowKeys(const Csv& csv) {
-  std::multiset<RowKey> keys;
-  for (const auto& r : csv.rows) keys.emplace(r[0], r[1], r[2], r[3], r[4]);
-  return keys;
-}
 
 std::vector<std::string> studyArgs(const fs::path& out, const std::string& planners, int trials,
                                    int jobs) {
@@ -227,6 +183,39 @@ TEST(Study, OmplPlannersReportTheirBestCostOverTime) {
     EXPECT_EQ(prev, rec["best_cost"].get<double>());
     EXPECT_EQ(rec["snapshots"].back()[1].get<double>(), prev);
   }
+}
+
+// --iterations N: every trial plans exactly N iterations, with a snapshot at ceil(k N / 20) for
+// k = 1..20; the results (all but the CPU-time column) depend only on problem, planner, seed and
+// N, not on how many trials run at once.
+TEST(Study, IterationBudgetsGiveTheSameResultsWhateverRunsAlongside) {
+  const fs::path one = freshDir("iter_one"), two = freshDir("iter_two");
+  const std::string planners = "uniform,ip,tie,ompl-sst";
+  std::vector<std::string> args = iterationStudy(one, 2, planners, 1010);
+  args.insert(args.end(), {"--jobs", "1"});
+  ASSERT_EQ(runTie(args).status, 0);
+  args = iterationStudy(two, 2, planners, 1010);
+  args.insert(args.end(), {"--jobs", "2"});
+  const Result r = runTie(args);
+  ASSERT_EQ(r.status, 0) << r.err;
+  const json summary = json::parse(r.out);
+  EXPECT_EQ(summary["iterations"], 1010);
+  EXPECT_FALSE(summary.contains("time_limit"));
+
+  const Csv a = readCsv(one / "results.csv"), b = readCsv(two / "results.csv");
+  EXPECT_EQ(rowsWithoutTime(a), rowsWithoutTime(b));
+  std::map<std::pair<std::string, std::string>, std::vector<std::uint64_t>> iterations;
+  for (const auto& row : b.rows) iterations[{row[1], row[2]}].push_back(std::stoull(row[6]));
+  ASSERT_EQ(iterations.size(), 8u);
+  std::vector<std::uint64_t> expected;
+  for (std::uint64_t k = 1; k <= 20; ++k) expected.push_back((k * 1010 + 19) / 20);
+  for (const auto& [key, its] : iterations) EXPECT_EQ(its, expected) << key.first;
+  // The log says what the budget was; the records too.
+  EXPECT_NE(readFile(two / "toy2d.log").find("\niterations INTEGER = 1010\n"), std::string::npos);
+  const json record = json::parse(readFile(two / "trials" / "toy2d" / "tie" / "trial-2.json"));
+  EXPECT_EQ(record["iteration_limit"], 1010);
+  EXPECT_TRUE(record["time_limit"].is_null());
+  EXPECT_EQ(record["final"][2], 1010);
 }
 
 TEST(Study, StudyAxesBecomeLabels) {
