@@ -45,6 +45,11 @@ target_link_libraries(test_study PRIVATE nlohmann_json::nlohmann_json)
 tie_add_test(test_study_folder)
 add_dependencies(test_study_folder tie)
 target_link_libraries(test_study_folder PRIVATE nlohmann_json::nlohmann_json)
+# The Slurm executor (skipped, with the reason, when no Slurm is reachable; CI brings up a
+# single-node cluster with tools/ci/slurm_up.sh first).
+tie_add_test(test_study_slurm)
+add_dependencies(test_study_slurm tie)
+target_link_libraries(test_study_slurm PRIVATE nlohmann_json::nlohmann_json)
 
 # The batched kernels make no heap allocation per call (docs/api.md): malloc calls counted.
 tie_add_test(test_kernels_allocation)
