@@ -186,6 +186,34 @@ TEST(StudyFolder, ADeletedHeaderRerunWithAnotherBudgetOrSeedIsRefused) {
   EXPECT_EQ(json::parse(same.out)["skipped"], 2);
 }
 
+TEST(StudyFolder, AHeaderOfAnEarlierTieIsRefusedAndRebuilt) {
+  const fs::path out = freshDir("old_header");
+  ASSERT_EQ(runTie(iterationStudy(out, 1)).status, 0);
+  // What study.json held before it named problem files and planners.
+  writeFile(out / "study.json",
+            R"({"time_limit": 1.0, "clock": "cpu", "seed": 1, "started": "then", "host": "h",
+                "cpu": "c"})");
+  const auto before = snapshot(out);
+  const Result r = runTie(iterationStudy(out, 1));
+  EXPECT_EQ(r.status, 2);
+  EXPECT_TRUE(r.out.empty());
+  EXPECT_EQ(r.err, "tie: error: " + (out / "study.json").string() +
+                       ": not a study header (field 'format': missing (a study of an earlier "
+                       "tie, whose records cannot be checked)) (use --rebuild to move it and the "
+                       "records aside and rerun their trials, or another --out)\n");
+  EXPECT_EQ(snapshot(out), before);
+  std::vector<std::string> rebuild = iterationStudy(out, 1);
+  rebuild.push_back("--rebuild");
+  const Result b = runTie(rebuild);
+  ASSERT_EQ(b.status, 0) << b.err;
+  // The old header goes aside; the record matches the new one and is kept.
+  EXPECT_EQ(json::parse(b.out)["stale"], 1);
+  EXPECT_EQ(json::parse(b.out)["skipped"], 1);
+  const fs::path stamp = fs::directory_iterator(out / "stale")->path();
+  EXPECT_EQ(readFile(stamp / "study.json"), before.at("study.json"));
+  EXPECT_EQ(json::parse(readFile(out / "study.json"))["format"], "tie study 2");
+}
+
 TEST(StudyFolder, AProblemFileEditedUnderTheSameNameIsRefusedAndRebuilt) {
   const fs::path out = freshDir("edited_problem"), files = freshDir("edited_problem_files");
   const fs::path problem = problemCopy(files, "mine.yaml", "");
@@ -246,6 +274,21 @@ TEST(StudyFolder, TwoProblemFilesWithTheSameNameAreRefusedBeforeAnythingIsWritte
                        " name their problems 'a b' and 'a_b', which would share the folder "
                        "trials/a_b\n");
   EXPECT_FALSE(fs::exists(out));
+  // ... also when one of them is already in the folder.
+  ASSERT_EQ(runTie({"study", "--problems", c.string(), "--strategies", "uniform", "--trials", "1",
+                    "--iterations", "500", "--out", out.string()})
+                .status,
+            0);
+  const Result later = runTie({"study", "--problems", d.string(), "--strategies", "uniform",
+                               "--trials", "1", "--iterations", "500", "--out", out.string()});
+  EXPECT_EQ(later.status, 2);
+  EXPECT_EQ(later.err, "tie: error: " + (out / "study.json").string() + ": problems.a_b: 'a_b' (" +
+                           d.string() +
+                           ") would share the folder trials/a_b with this folder's problem 'a b' "
+                           "(" +
+                           c.string() +
+                           ") (use another --out, the same options, or --rebuild to move the "
+                           "trials that do not match aside and rerun them)\n");
 }
 
 TEST(StudyFolder, ProblemNamesThatAreNotFolderNamesAreRefused) {
@@ -327,9 +370,9 @@ TEST(StudyFolder, NumericOptionsAreReadStrictly) {
        "--slurm-time: '366-00:00:00' is not a time limit of minutes, H:MM:SS or D-HH:MM:SS from 1 "
        "minute to 365 days"},
       {{"--slurm-time", "10"}, "--slurm-time: needs --executor slurm"},
-      {{"--executor", "slurm", "--jobs", "2"},
-       "--jobs: the Slurm executor runs the trials of a task one at a time (use "
-       "--slurm-max-running for the number of tasks at once)"},
+      {{"--executor", "slurm", "--jobs", "2", "--slurm-max-running", "2"},
+       "--jobs: with --executor slurm it is the array throttle; give it or --slurm-max-running, "
+       "not both"},
   };
   for (const auto& [extra, message] : cases) {
     std::vector<std::string> args = {"study",   "--problems", "toy2d",     "--strategies",
@@ -403,6 +446,26 @@ TEST(StudyFolder, VerifyNamesEveryBadFileAndChangesNothing) {
   EXPECT_EQ(missing.err, "tie: error: " + (out / "nosuch" / "study.json").string() +
                              ": no study header here (is " + (out / "nosuch").string() +
                              " a study folder?)\n");
+}
+
+TEST(StudyFolder, VerifyCollectAndRunTaskTakeOnlyTheirOptions) {
+  const fs::path out = freshDir("modes");
+  const std::vector<std::pair<std::vector<std::string>, std::string>> cases = {
+      {{"--verify", out.string(), "--out", out.string()},
+       "--verify: checks a folder and takes no other option (got --out)"},
+      {{"--out", out.string(), "--collect", "--problems", "toy2d"},
+       "--collect: works on --out and takes no other option (got --problems)"},
+      {{"--out", out.string(), "--run-task", "0", "--trials", "3"},
+       "--run-task: works on --out and takes no other option (got --trials)"}};
+  for (const auto& [args, message] : cases) {
+    std::vector<std::string> all = {"study"};
+    all.insert(all.end(), args.begin(), args.end());
+    const Result r = runTie(all);
+    EXPECT_EQ(r.status, 2);
+    EXPECT_TRUE(r.out.empty());
+    EXPECT_EQ(r.err, "tie: error: " + message + "\n");
+  }
+  EXPECT_FALSE(fs::exists(out));
 }
 
 TEST(StudyFolder, AFolderInUseIsRefused) {

@@ -5,6 +5,8 @@
 #
 #   bash tools/paper_studies.sh [OUT]        default sizes (about an hour on 2 cores)
 #   TRIALS=100 TIME=40 bash tools/paper_studies.sh out/paper100   the paper's 100 trials x 40 s
+#   STUDY_ARGS="--executor slurm --wait" bash tools/paper_studies.sh /shared/paper   on Slurm
+#                                                        (docs/cluster.md)
 #
 # Budgets are CPU seconds of each single-threaded trial (--clock cpu), so a busy machine
 # stretches the wall time but not the work per trial; the thread-scaling study uses wall time.
@@ -18,13 +20,14 @@ TRIALS="${TRIALS:-10}"   # convergence / candidates trials
 TIME="${TIME:-20}"       # seconds per convergence / candidates trial
 SWEEP_TRIALS="${SWEEP_TRIALS:-5}"
 SWEEP_TIME="${SWEEP_TIME:-10}"
+read -r -a STUDY_ARGS <<< "${STUDY_ARGS:-}"  # added to every `tie study` (words split on spaces)
 mkdir -p "$OUT"
 
 study() {  # study NAME ARGS...: one `tie study` into $OUT/NAME, its summary in $OUT/NAME.json
   local name=$1
   shift
-  echo "== $name: tie study $*" >&2
-  "$TIE" study --out "$OUT/$name" "$@" > "$OUT/$name.json"
+  echo "== $name: tie study $* ${STUDY_ARGS[*]}" >&2
+  "$TIE" study --out "$OUT/$name" "$@" "${STUDY_ARGS[@]}" > "$OUT/$name.json"
 }
 
 # (a) Convergence of the best cost, all four paper problems, our SST with each strategy and

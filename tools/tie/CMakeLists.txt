@@ -24,6 +24,9 @@ add_executable(tie
   study/progress_line.cpp
   study/local_executor.cpp
   study/subprocess.cpp
+  study/slurm_commands.cpp
+  study/slurm_folder.cpp
+  study/batch_scripts.cpp
   study/slurm_executor.cpp
 )
 target_link_libraries(tie PRIVATE tie::engine tie::planners tie::ompl CLI11::CLI11 nlohmann_json::nlohmann_json)

@@ -203,6 +203,19 @@ void runTask(const fs::path& dir, const std::string& task) {
     throw EngineError("study: " + std::to_string(failed) + " trial(s) of task " + task + " failed");
 }
 
+// A mode that takes only the options `allowed`.
+void onlyOptions(const CLI::App& cmd, const std::string& mode,
+                 std::initializer_list<const char*> allowed, const std::string& what) {
+  for (const CLI::Option* o : cmd.get_options()) {
+    if (!o->count()) continue;
+    bool ok = false;
+    for (const char* name : allowed) ok = ok || o->check_name(name);
+    if (!ok)
+      throw InputError(mode + ": " + what + " and takes no other option (got " +
+                       o->get_name(false, true) + ")");
+  }
+}
+
 // The options that only mean something for one mode, refused elsewhere.
 void refuseUnless(bool allowed, const CLI::App& cmd, std::initializer_list<const char*> flags,
                   const std::string& why) {
@@ -215,12 +228,12 @@ void run(const StudyArgs& a, const CLI::App& cmd) {
   // Modes that run no study of their own.
   const bool slurm = a.executor == "slurm";
   if (cmd.count("--verify")) {
-    for (const CLI::Option* o : cmd.get_options())
-      if (o->count() && o->get_name() != "--verify" && o->get_name() != "--help")
-        throw InputError("--verify: checks a folder and takes no other option (got " +
-                         o->get_name() + ")");
+    onlyOptions(cmd, "--verify", {"--verify"}, "checks a folder");
     return verify(a.verify);
   }
+  if (a.collect) onlyOptions(cmd, "--collect", {"--collect", "--out"}, "works on --out");
+  if (cmd.count("--run-task"))
+    onlyOptions(cmd, "--run-task", {"--run-task", "--out"}, "works on --out");
   const fs::path dir = outDir(a.out);
   if (a.collect) return collect(dir);
   if (cmd.count("--run-task")) return runTask(dir, a.run_task);
@@ -228,9 +241,10 @@ void run(const StudyArgs& a, const CLI::App& cmd) {
                {"--slurm-partition", "--slurm-max-running", "--slurm-time",
                 "--slurm-trials-per-task", "--slurm-sbatch-arg", "--dry-run", "--wait"},
                "needs --executor slurm");
-  refuseUnless(!slurm, cmd, {"--jobs"},
-               "the Slurm executor runs the trials of a task one at a time (use "
-               "--slurm-max-running for the number of tasks at once)");
+  if (slurm && cmd.count("--jobs") && cmd.count("--slurm-max-running"))
+    throw InputError(
+        "--jobs: with --executor slurm it is the array throttle; give it or --slurm-max-running, "
+        "not both");
 
   // Inputs first: nothing is created before they are all known to be good.
   const std::vector<StudyProblemFile> problems = loadProblems(a.problems);
@@ -263,6 +277,7 @@ void run(const StudyArgs& a, const CLI::App& cmd) {
   slurm_options.partition = a.slurm_partition;
   if (!a.slurm_max_running.empty())
     slurm_options.max_running = parseInt("--slurm-max-running", a.slurm_max_running, 1, 100000);
+  if (!a.jobs.empty()) slurm_options.max_running = jobs;  // at most J trials at once, also there
   if (!a.slurm_time.empty())
     slurm_options.time_seconds = parseSlurmTime("--slurm-time", a.slurm_time);
   if (!a.slurm_trials_per_task.empty())
@@ -312,37 +327,37 @@ void run(const StudyArgs& a, const CLI::App& cmd) {
       }
   const int total = int(pending.size()) + skipped;
 
-  if (slurm) {
-    int failed = 0;
-    nlohmann::ordered_json summary = submitToSlurm(store, pending, skipped, slurm_options, failed);
-    if (summary.contains("stale")) summary["stale"] = moved.size();
-    printJson(summary);
-    if (failed) throw EngineError("study: " + std::to_string(failed) + " trial(s) failed");
-    return;
-  }
-  store.writeDerived();  // a previous run may have been killed between a record and these
-  TrialSettings settings;
-  settings.budget = budget;
-  settings.clock = a.clock == "cpu" ? ClockKind::process_cpu : ClockKind::wall;
-  LocalRun local;
-  local.jobs = jobs;
-  local.total = total;
-  local.skipped = skipped;
-  const RunCounts counts = runLocally(store, pending, settings, local);
   RunSummary summary;
-  summary.executor = "local";
+  summary.executor = a.executor;
   summary.out = store.dir().string();
   summary.trials = total;
-  summary.ran = counts.ran;
   summary.skipped = skipped;
-  summary.failed = counts.failed;
   summary.stale = int(moved.size());
   summary.budget = budget;
   summary.clock = a.clock;
+  if (slurm) {
+    const SlurmOutcome outcome = submitToSlurm(store, pending, skipped, slurm_options);
+    if (outcome.line) return printJson(*outcome.line);
+    summary.job = outcome.job;
+    summary.ran = outcome.ran;
+    summary.failed = outcome.failed;
+  } else {
+    store.writeDerived();  // a previous run may have been killed between a record and these
+    TrialSettings settings;
+    settings.budget = budget;
+    settings.clock = a.clock == "cpu" ? ClockKind::process_cpu : ClockKind::wall;
+    LocalRun local;
+    local.jobs = jobs;
+    local.total = total;
+    local.skipped = skipped;
+    const RunCounts counts = runLocally(store, pending, settings, local);
+    summary.ran = counts.ran;
+    summary.failed = counts.failed;
+  }
   for (const fs::path& f : store.writeDerived()) summary.files.push_back(f.string());
   printJson(toJson(summary));
-  if (counts.failed)
-    throw EngineError("study: " + std::to_string(counts.failed) + " trial(s) failed");
+  if (summary.failed)
+    throw EngineError("study: " + std::to_string(summary.failed) + " trial(s) failed");
 }
 
 }  // namespace
@@ -375,7 +390,7 @@ void addStudyCommand(CLI::App& app) {
   iterations->excludes(time);
   cmd->add_option("--jobs", a->jobs,
                   "Trials run at once, 1 to 256 (default 2; each single-threaded unless "
-                  "--threads)");
+                  "--threads); with --executor slurm, the array throttle if given");
   cmd->add_option("--seed", a->seed, "Seed of trial 1 (trial k uses seed + k - 1), 0 to 2^64 - 1")
       ->capture_default_str();
   cmd->add_option("--clock", a->clock,

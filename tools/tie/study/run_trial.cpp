@@ -227,10 +227,13 @@ TrialRecord runTrial(const TrialSpec& spec, const TrialSettings& settings) {
   // The record names the bytes the trial ran on: hashed and parsed from one read of the file.
   const std::string text = readTextFile(spec.problem_file);
   r.problem_sha256 = sha256Hex(text);
-  if (!spec.problem_sha256.empty() && r.problem_sha256 != spec.problem_sha256)
+  if (r.problem_sha256 != spec.problem_sha256)
     throw InputError(spec.problem_file + ": changed since the study was set up (SHA-256 " +
                      r.problem_sha256 + ", the study's is " + spec.problem_sha256 + ")");
   Problem p = parseProblem(text, spec.problem_file);
+  if (p.name != spec.problem)
+    throw InputError(spec.problem_file + ": names its problem '" + p.name + "', not '" +
+                     spec.problem + "'");
   r.problem = p.name;
   if (spec.planner.n_s) p.tie.n_s = *spec.planner.n_s;
   commonSettings(p, r);

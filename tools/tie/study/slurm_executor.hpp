@@ -1,13 +1,13 @@
 #pragma once
-// The Slurm executor. A submission writes, into DIR/slurm/,
-//   tasks.json     the unfinished trials, in chunks: task K of the array runs chunk K
-//   array.sh       the job array's batch script: each task runs `tie study --out DIR --run-task K`
-//   collect.sh     the collection job (afterany the array): `tie study --out DIR --collect`
-//   submission.json   the two job ids, once both are submitted
-// and submits both with sbatch (posix_spawn, no shell). Tasks write the same atomic records as
-// the local executor, through the same code (local_executor.hpp, one trial per child process),
-// so a study folder means the same whoever ran it. While a submission's jobs are queued or
-// running, no other run or submission may write the folder.
+// The Slurm executor. A submission writes the unfinished trials and the batch scripts into
+// DIR/slurm/ (slurm_folder.hpp, batch_scripts.hpp), submits one job array (task K runs
+// `tie study --out DIR --run-task K`) and a collection job (afterany the array:
+// `tie study --out DIR --collect`) with sbatch (posix_spawn, no shell), and records their ids.
+// Tasks write the same atomic records as the local executor, through the same code
+// (local_executor.hpp, one trial per child process), so a study folder means the same whoever ran
+// it. While a submission's jobs are queued or running, no other run or submission may write the
+// folder.
+#include <cstdint>
 #include <filesystem>
 #include <nlohmann/json.hpp>
 #include <optional>
@@ -37,13 +37,20 @@ void checkSlurmOptions(const std::filesystem::path& dir, const SlurmOptions& opt
 // (or when that cannot be told because squeue is missing).
 void refuseActiveSubmission(const std::filesystem::path& dir);
 
-// Submits `pending` (the study's unfinished trials; `skipped` are finished) and returns the JSON
-// the command prints: without --wait {"executor", "job", "collect_job", "submitted", "skipped",
-// "out"}; with --dry-run the scripts' paths; with --wait the local run's summary. Bad input
-// (no sbatch, sbatch refusing, an unwritable folder) is an InputError and nothing is submitted.
-// `failed` is set to the trials that failed (with --wait).
-nlohmann::ordered_json submitToSlurm(const StudyStore& store, const std::vector<TrialSpec>& pending,
-                                     int skipped, const SlurmOptions& options, int& failed);
+// What a submission ended with: the line to print instead of a run's summary (without --wait,
+// and with --dry-run: {"executor", "job", "collect_job", "submitted", "skipped", "out"}, or the
+// scripts' paths), or, with --wait, what the summary needs.
+struct SlurmOutcome {
+  std::optional<nlohmann::ordered_json> line;
+  std::optional<std::uint64_t> job;  // the array
+  int ran = 0, failed = 0;
+};
+
+// Submits `pending` (the study's unfinished trials; `skipped` are finished). Bad input (no
+// sbatch, sbatch refusing, an unwritable folder) is an InputError and nothing is submitted.
+// With --wait, follows the jobs and reports every failed trial with its task's output file.
+SlurmOutcome submitToSlurm(const StudyStore& store, const std::vector<TrialSpec>& pending,
+                           int skipped, const SlurmOptions& options);
 
 // `tie study --out DIR --run-task K`: runs the unfinished trials of chunk K of DIR/slurm/tasks.json
 // one after another; returns how many failed.

@@ -83,6 +83,12 @@ std::optional<HeaderConflict> headerConflict(const StudyHeader& existing,
     return HeaderConflict{"seed", ran("--seed " + std::to_string(existing.seed),
                                       "--seed " + std::to_string(wanted.seed))};
   for (const auto& [name, p] : wanted.problems) {
+    for (const auto& [other, q] : existing.problems)
+      if (other != name && fileSafe(other) == fileSafe(name))
+        return HeaderConflict{"problems." + name,
+                              "'" + name + "' (" + p.file + ") would share the folder trials/" +
+                                  fileSafe(name) + " with this folder's problem '" + other + "' (" +
+                                  q.file + ")"};
     const auto it = existing.problems.find(name);
     if (it != existing.problems.end() && it->second.sha256 != p.sha256)
       return HeaderConflict{"problems." + name, "this folder's trials of " + name +

@@ -70,19 +70,22 @@ StudyStore StudyStore::openForRun(const fs::path& dir, const StudyHeader& wanted
   StudyHeader header = wanted;
   std::vector<fs::path> stale_files;  // moved aside with a rebuild
   if (fs::exists(file)) {
+    std::optional<StudyHeader> existing;
     try {
-      const StudyHeader existing = readHeader(file);
-      if (const auto conflict = headerConflict(existing, wanted); conflict && !rebuild)
+      existing = readHeader(file);
+    } catch (const InputError& e) {
+      if (!rebuild)
+        throw InputError(std::string(e.what()) +
+                         " (use --rebuild to move it and the records aside and rerun their "
+                         "trials, or another --out)");
+      stale_files.push_back(file);  // unreadable or of an earlier tie: replaced
+    }
+    if (existing) {
+      if (const auto conflict = headerConflict(*existing, wanted); conflict && !rebuild)
         throw InputError(file.string() + ": " + conflict->field + ": " + conflict->text +
                          " (use another --out, the same options, or --rebuild to move the "
                          "trials that do not match aside and rerun them)");
-      header = mergedHeader(existing, wanted);
-      header.started = existing.started;
-      header.host = existing.host;
-      header.cpu = existing.cpu;
-    } catch (const InputError&) {
-      if (!rebuild) throw;
-      stale_files.push_back(file);  // unreadable or of an earlier tie: replaced
+      header = mergedHeader(*existing, wanted);  // keeps when, where and on what it started
     }
   }
   StudyStore store(dir, header);
