@@ -31,8 +31,8 @@ class StudyStore {
   // merged header; otherwise InputError naming study.json and the field, or every bad record,
   // and nothing is changed. With `rebuild`, a conflicting header is replaced and every record that
   // does not match it is moved to DIR/stale/<UTC time>/ (their new paths in `moved`), so that its
-  // trial runs again; so is a header that cannot be read (or is of an earlier tie). Temporaries of killed writers are removed. The caller holds the folder's
-  // lock (study_lock.hpp).
+  // trial runs again; so is a header that cannot be read (or is of an earlier tie). Temporaries of
+  // killed writers are removed. The caller holds the folder's lock (study_lock.hpp).
   static StudyStore openForRun(const std::filesystem::path& dir, const StudyHeader& wanted,
                                bool rebuild, std::vector<std::filesystem::path>& moved);
 
