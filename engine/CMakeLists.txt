@@ -5,6 +5,10 @@ tie_add_library(engine
   src/zero_order_hold.cpp
   src/problem.cpp
   src/problem_file.cpp
+  src/problem_checks.cpp
+  src/input_reporter.cpp
+  src/yaml_reader.cpp
+  src/yaml_document.cpp
   src/ellipsoid.cpp
   src/reach_set.cpp
   src/reach_library.cpp
@@ -15,6 +19,7 @@ tie_add_library(engine
   src/vertex_inclusion.cpp
   src/exact_reach.cpp
   src/text_file.cpp
+  src/instrumented_threads.cpp
 )
 target_link_libraries(tie_engine PUBLIC Eigen3::Eigen PRIVATE TBB::tbb yaml-cpp)
 # Eigen's object layout and heap alignment depend on the vector ISA it is compiled for. Debian's

@@ -53,8 +53,8 @@ struct TimeInformedExploration::Kernels {
       ahead_fallback.resize(kAhead);
       ahead_attempts.resize(kAhead);
     }
-    const kernels::SampleBatchView out{ahead.data(), ahead_t.data(), ahead_fallback.data(),
-                                       ahead_attempts.data(), kAhead};
+    const kernels::SampleOutputView out{std::span(ahead.data(), std::size_t(ahead.size())),
+                                        int(ahead.rows()), ahead_t, ahead_fallback, ahead_attempts};
     sampler.sampleParallel(T, seed, first, out);
     ahead_T = T;
     ahead_seed = seed;
@@ -94,8 +94,10 @@ void TimeInformedExploration::sampleBatch(double best_cost, std::uint64_t seed,
     k.attempts.resize(count);
   }
   // Column j of the contiguous sample matrix is sample first_index + j.
-  const kernels::SampleBatchView out{samples.data(), k.t.data(), k.fallback.data(),
-                                     k.attempts.data(), count};
+  const kernels::SampleOutputView out{std::span(samples.data(), std::size_t(samples.size())),
+                                      int(samples.rows()), std::span(k.t).first(count),
+                                      std::span(k.fallback).first(count),
+                                      std::span(k.attempts).first(count)};
   fallbacks_ += k.sampler.sampleParallel(best_cost, seed, first_index, out);
   calls_ += count;
 }
@@ -115,8 +117,8 @@ void TimeInformedExploration::includeBatch(double best_cost, ConstStateBatch sta
     return;
   }
   k.inclusion.includeParallel(
-      std::span<const double>(states.data(), std::size_t(states.rows() * states.cols())), costs,
-      best_cost, keep);
+      {std::span(states.data(), std::size_t(states.size())), int(states.rows()), costs.size()},
+      costs, best_cost, keep);
 }
 
 }  // namespace tie

@@ -60,7 +60,7 @@ nlohmann::ordered_json toJson(const RunSummary& s) {
 
 std::string omplLog(const std::string& problem, std::vector<const TrialRecord*> records,
                     const LogContext& c) {
-  namespace ob = ::ompl::base;
+  namespace ob = ompl::base;
   std::sort(records.begin(), records.end(), byKey);
   std::map<std::string, std::vector<const TrialRecord*>> planners;  // label -> runs
   for (const TrialRecord* r : records) planners[r->label].push_back(r);
