@@ -23,6 +23,7 @@
 
 #include "cli_runner.hpp"
 #include "tie/engine/problem_file.hpp"
+#include "tie/engine/uniform_time_informed_sampler.hpp"
 
 namespace {
 
@@ -200,8 +201,10 @@ TEST(CliSample, SeededRunsAreIdenticalAndInsideTheSets) {
   const Result first = runTie(args), second = runTie(args);
   EXPECT_EQ(first.out, second.out);
   const json doc = parseStdout(first);
-  EXPECT_EQ(keysOf(doc),
-            (std::set<std::string>{"problem", "cost", "calls", "fallbacks", "samples"}));
+  EXPECT_EQ(keysOf(doc), (std::set<std::string>{"problem", "cost", "sampler", "proposal", "calls",
+                                                "fallbacks", "samples"}));
+  EXPECT_EQ(doc["sampler"], "paper");
+  EXPECT_EQ(doc["proposal"], "member");
   EXPECT_EQ(doc["problem"], problem.name);
   EXPECT_EQ(doc["cost"].get<double>(), 10.0);
   EXPECT_EQ(doc["calls"], 50);
@@ -258,6 +261,48 @@ TEST(CliSample, BadOptionsExitTwo) {
   }
   expectUsageError(runTie({"sample", toy, "--cost", "10", "--count", "5", "--n-s", "0"}));
   expectUsageError(runTie({"sample", toy, "--cost", "10", "--count", "5", "--seed", "x"}));
+}
+
+TEST(CliSample, EverySamplerAndProposalPrintsItsReferenceSamples) {
+  const tie::Problem problem = tie::loadProblem(problemPath("moonlander"));
+  const tie::ReachLibrary lib = tie::ReachLibrary::build(problem);
+  for (const char* sampler : {"paper", "uniform"}) {
+    for (const char* proposal : {"member", "fused"}) {
+      SCOPED_TRACE(std::string(sampler) + " " + proposal);
+      const json doc =
+          parseStdout(runTie({"sample", problemPath("moonlander"), "--cost", "6", "--count", "40",
+                              "--seed", "9", "--sampler", sampler, "--proposal", proposal}));
+      EXPECT_EQ(doc["sampler"], sampler);
+      EXPECT_EQ(doc["proposal"], proposal);
+      const bool uniform = std::string(sampler) == "uniform";
+      EXPECT_EQ(doc.contains("candidates"), uniform);
+      const auto reference = tie::makeInformedSampler(
+          lib, problem.state_bounds,
+          {.sampler = uniform ? tie::SamplerKind::uniform : tie::SamplerKind::paper,
+           .proposal = std::string(proposal) == "fused" ? tie::ProposalKind::fused
+                                                        : tie::ProposalKind::member,
+           .n_s = problem.tie.n_s});
+      std::uint64_t candidates = 0;
+      for (std::uint64_t i = 0; i < 40; ++i) {
+        const tie::InformedSample s = reference->sample(6.0, 9, i);
+        candidates += std::uint64_t(s.candidates);
+        const json& got = doc["samples"][i];
+        ASSERT_EQ(got["x"].size(), std::size_t(s.x.size()));
+        for (Eigen::Index d = 0; d < s.x.size(); ++d) EXPECT_EQ(got["x"][d].get<double>(), s.x[d]);
+        EXPECT_EQ(got["t"].get<double>(), s.t);
+        EXPECT_EQ(got["fallback"].get<bool>(), s.fallback);
+      }
+      EXPECT_EQ(doc["fallbacks"].get<std::uint64_t>(), reference->fallbacks());
+      if (uniform) {
+        EXPECT_EQ(doc["candidates"].get<std::uint64_t>(), candidates);
+        EXPECT_EQ(doc["fallbacks"], 0);
+      }
+    }
+  }
+  const Result bad =
+      runTie({"sample", problemPath("toy2d"), "--cost", "6", "--count", "4", "--proposal", "best"});
+  expectUsageError(bad);
+  EXPECT_EQ(bad.err, "tie: --proposal: unknown value 'best' (expected member or fused)\n");
 }
 
 // ---------------------------------------------------------------------------------------------

@@ -54,10 +54,8 @@ void addStrategyOptionFlags(CLI::App& cmd, StrategyOptionFlags& flags, bool list
     std::string help = std::string(option.description) + ": " + option.valueList() + " (for " +
                        readers(option) + "; default " + std::string(option.values.front()) + ")";
     if (lists) help = "Vary: " + help + ", a comma list";
-    CLI::Option* o =
-        cmd.add_option(option.flag(), flags.values[std::string(option.key)], help)
-            ->check(registryValidator(std::string(option.key),
-                                      [&option](const std::string& v) { option.parse(v); }));
+    CLI::Option* o = cmd.add_option(option.flag(), flags.values[std::string(option.key)], help)
+                         ->check(optionValidator(option));
     if (lists) {
       o->delimiter(',');
     } else {
