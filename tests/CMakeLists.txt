@@ -69,6 +69,8 @@ target_link_libraries(test_kernels_allocation PRIVATE tie::kernels tie_bench_sup
 add_test(NAME install_consumer
          COMMAND bash ${PROJECT_SOURCE_DIR}/tools/test_consumer.sh ${PROJECT_BINARY_DIR})
 set_tests_properties(install_consumer PROPERTIES TIMEOUT 900)
+# The layers of docs/architecture.md: no include crosses one the wrong way.
+add_test(NAME layers COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/tools/check_layers.py)
 # docs/api.md quotes compiled sources only: every code block equals its doc:begin/doc:end region.
 add_test(NAME docs_api_snippets
          COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/tools/check_api_doc.py

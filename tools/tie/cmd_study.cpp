@@ -30,6 +30,11 @@ namespace {
 namespace fs = std::filesystem;
 using namespace study;
 
+std::vector<std::string> withOmplSst(std::vector<std::string> names) {
+  names.emplace_back(kOmplPlanners[0].name);
+  return names;
+}
+
 // Limits of the numeric options (README, `tie study`).
 constexpr int kMaxTrials = 100000;
 constexpr double kMaxSeconds = 1e6;
@@ -39,7 +44,8 @@ constexpr int kMaxJobs = 256;
 // As given on the command line; every number still text, read strictly in run().
 struct StudyArgs {
   std::vector<std::string> problems{"toy2d", "eightd", "moonlander", "quadrotor"};
-  std::vector<std::string> planners{"uniform", "ip", "tie", "ompl-sst"};
+  // Every registry strategy and OMPL's SST (the paper's comparison).
+  std::vector<std::string> planners = withOmplSst(strategyNames());
   std::string trials, time, iterations, jobs, seed = "1";
   std::string out = "out/study", clock = "cpu", executor = "local";
   bool quick = false, rebuild = false, collect = false;
