@@ -19,6 +19,29 @@
 #include "tie/kernels/batched_inclusion.hpp"
 #include "tie/kernels/batched_sampler.hpp"
 
+// Under AddressSanitizer or ThreadSanitizer the allocator belongs to the sanitizer: the counting
+// replacements are not compiled and every test here is skipped (tools/ci/sanitizers.sh).
+#if defined(__SANITIZE_ADDRESS__) || defined(__SANITIZE_THREAD__)
+#define TIE_SANITIZED_ALLOCATOR 1
+#endif
+#define SKIP_IF_SANITIZED()                                                            \
+  if (kSanitizedAllocator)                                                             \
+  GTEST_SKIP() << "replaces malloc, which a sanitizer build's runtime owns (tools/ci/" \
+                  "sanitizers.sh)"
+
+namespace {
+std::atomic<bool> counting{false};
+std::atomic<long> allocations{0};
+[[maybe_unused]] void count() {
+  if (counting.load(std::memory_order_relaxed)) allocations.fetch_add(1, std::memory_order_relaxed);
+}
+}  // namespace
+
+#if defined(TIE_SANITIZED_ALLOCATOR)
+constexpr bool kSanitizedAllocator = true;
+#else
+constexpr bool kSanitizedAllocator = false;
+
 // glibc's allocator under its internal names: the replacements below count and forward, so every
 // allocation of the process still comes from (and is freed by) glibc's malloc.
 extern "C" {
@@ -27,14 +50,6 @@ void* __libc_calloc(std::size_t, std::size_t);
 void* __libc_realloc(void*, std::size_t);
 void* __libc_memalign(std::size_t, std::size_t);
 }
-
-namespace {
-std::atomic<bool> counting{false};
-std::atomic<long> allocations{0};
-void count() {
-  if (counting.load(std::memory_order_relaxed)) allocations.fetch_add(1, std::memory_order_relaxed);
-}
-}  // namespace
 
 extern "C" {
 void* malloc(std::size_t size) {
@@ -63,6 +78,7 @@ int posix_memalign(void** p, std::size_t alignment, std::size_t size) {
   return *p ? 0 : ENOMEM;
 }
 }
+#endif
 
 namespace tie {
 namespace {
@@ -78,6 +94,7 @@ long allocationsOf(F&& f) {
 }
 
 TEST(AllocationCounter, SeesAllocations) {
+  SKIP_IF_SANITIZED();
   // The counter itself: a vector and an Eigen vector are two allocations.
   const long seen = allocationsOf([] {
     std::vector<double> v(100);
@@ -157,6 +174,7 @@ KernelCounts countKernelAllocations(const Problem& p, tbb::task_arena* arena, in
 class KernelAllocation : public ::testing::TestWithParam<std::string> {};
 
 TEST_P(KernelAllocation, NoHeapAllocationPerCall) {
+  SKIP_IF_SANITIZED();
   const Problem p = test::shippedProblem(GetParam());
   ASSERT_EQ(p.dimension() % 2, 0) << "the shipped problems are even-dimensional";
   tbb::task_arena two(2);
@@ -183,6 +201,7 @@ INSTANTIATE_TEST_SUITE_P(Shipped, KernelAllocation,
 // (kernels/src/exact_fallback.cpp, engineAffine), one small temporary per accepted sample. The
 // bound documents that cost (docs/api.md); Alg. 2 on generic points still allocates nothing.
 TEST(KernelAllocationOddDimension, AtMostOnePerAcceptedSample) {
+  SKIP_IF_SANITIZED();
   Problem p;
   p.name = "triple_integrator";
   p.system.A = Eigen::MatrixXd::Zero(3, 3);
