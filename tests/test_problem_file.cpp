@@ -450,6 +450,37 @@ INSTANTIATE_TEST_SUITE_P(Dimensions, BadProblemFile,
 INSTANTIATE_TEST_SUITE_P(Values, BadProblemFile,
                          testing::ValuesIn(problem_file_cases::kValueErrors), caseName<ErrorCase>);
 
+// parseGeneratedProblem (YAML written from values given in code, the Python module's
+// tie.Problem): the same checks and messages as a file, without the line.
+class BadGeneratedProblem : public testing::TestWithParam<ErrorCase> {};
+
+TEST_P(BadGeneratedProblem, FileMessageWithoutTheLine) {
+  const std::string& file_message = GetParam().message;
+  ASSERT_EQ(file_message.rfind("bad.yaml:", 0), 0u) << file_message;
+  std::string expected = file_message;
+  const std::size_t digits = expected.find_first_not_of("0123456789", 9);
+  if (digits > 9 && expected.compare(digits, 2, ": ") == 0) expected.erase(8, digits - 8);
+  try {
+    tie::parseGeneratedProblem(GetParam().yaml.text(), "bad.yaml");
+    ADD_FAILURE() << "no error";
+  } catch (const InputError& e) {
+    EXPECT_EQ(std::string(e.what()), expected);
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(Keys, BadGeneratedProblem,
+                         testing::ValuesIn(problem_file_cases::kKeyErrors), caseName<ErrorCase>);
+INSTANTIATE_TEST_SUITE_P(Types, BadGeneratedProblem,
+                         testing::ValuesIn(problem_file_cases::kTypeErrors), caseName<ErrorCase>);
+INSTANTIATE_TEST_SUITE_P(Values, BadGeneratedProblem,
+                         testing::ValuesIn(problem_file_cases::kValueErrors), caseName<ErrorCase>);
+
+TEST(GeneratedProblem, HasNoSource) {
+  const Problem p = tie::parseGeneratedProblem(kBase, "problem");
+  EXPECT_EQ(p.source, "");
+  EXPECT_EQ(p.name, tie::parseProblem(kBase, "x").name);
+}
+
 class EdgeProblemFile : public testing::TestWithParam<AcceptedCase> {};
 
 TEST_P(EdgeProblemFile, Loads) {

@@ -25,7 +25,7 @@ int Reporter::lineOf(std::string path) const {
 
 void Reporter::failAt(int line, const std::string& path, const std::string& what) const {
   std::string msg = source_;
-  if (line > 0) msg += ":" + std::to_string(line);
+  if (line > 0 && show_lines_) msg += ":" + std::to_string(line);
   msg += ": ";
   if (!path.empty()) msg += path + ": ";
   msg += what;

@@ -166,6 +166,16 @@ Problem readProblem(Reporter& r, const Field& root) {
   return p;
 }
 
+// Stages 1 to 3 with the reporter `r`.
+Problem parseWith(Reporter& r, const std::string& yaml_text) {
+  const Field root = input::parseYamlDocument(
+      yaml_text, r, std::string("a mapping with the keys ") + kTopLevelKeys);
+  Problem p;
+  input::reportYamlErrors(r, [&] { p = readProblem(r, root); });
+  checkProblem(p, r);
+  return p;
+}
+
 }  // namespace
 
 Problem loadProblem(const std::string& path) {
@@ -174,13 +184,14 @@ Problem loadProblem(const std::string& path) {
 
 Problem parseProblem(const std::string& yaml_text, const std::string& source) {
   Reporter r(source);
-  const Field root = input::parseYamlDocument(
-      yaml_text, r, std::string("a mapping with the keys ") + kTopLevelKeys);
-  Problem p;
-  input::reportYamlErrors(r, [&] { p = readProblem(r, root); });
+  Problem p = parseWith(r, yaml_text);
   p.source = source;
-  checkProblem(p, r);
   return p;
+}
+
+Problem parseGeneratedProblem(const std::string& yaml_text, const std::string& source) {
+  Reporter r(source, false);
+  return parseWith(r, yaml_text);
 }
 
 void validateProblem(const Problem& problem) {

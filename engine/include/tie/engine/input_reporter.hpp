@@ -14,7 +14,10 @@ namespace tie::input {
 
 class Reporter {
  public:
-  explicit Reporter(std::string source) : source_(std::move(source)) {}
+  // show_lines = false: messages never name a line ("<source>: <field.path>: ..."), for input
+  // whose lines are not the user's (YAML text generated from values given in code).
+  explicit Reporter(std::string source, bool show_lines = true)
+      : source_(std::move(source)), show_lines_(show_lines) {}
 
   const std::string& source() const { return source_; }
 
@@ -31,6 +34,7 @@ class Reporter {
 
  private:
   std::string source_;
+  bool show_lines_ = true;
   std::map<std::string, int> lines_;
 };
 
