@@ -19,10 +19,10 @@ std::string toString(ReachMethod method) {
   return method == ReachMethod::ellipsoid ? "ellipsoid" : "sphere";
 }
 
-ReachMethod parseReachMethod(const std::string& text) {
+ReachMethod parseReachMethod(const std::string& text, const std::string& name) {
   if (text == "ellipsoid") return ReachMethod::ellipsoid;
   if (text == "sphere") return ReachMethod::sphere;
-  throw InputError("--method: unknown method '" + text + "' (expected ellipsoid or sphere)");
+  throw InputError(name + ": unknown method '" + text + "' (expected ellipsoid or sphere)");
 }
 
 ReachOptions ReachOptions::fromProblem(const Problem& problem) {

@@ -58,7 +58,8 @@ nlohmann::ordered_json setJson(const ReachSet& set) {
 void runReach(const ReachArgs& args, bool method_given, bool directions_given,
               bool substeps_given) {
   // Options first (cheap, and independent of the file), then the problem.
-  const ReachMethod method = method_given ? parseReachMethod(args.method) : ReachMethod::ellipsoid;
+  const ReachMethod method =
+      method_given ? parseReachMethod(args.method, "--method") : ReachMethod::ellipsoid;
   int directions = 0, substeps = 0;
   if (directions_given) {
     if (method == ReachMethod::sphere) {

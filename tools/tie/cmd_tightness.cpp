@@ -54,7 +54,8 @@ std::vector<RowSpec> rowSpecs(const TightnessArgs& args, bool method_given, bool
     for (int k : {0, 4, kDefaultDirections, 16}) rows.push_back({ReachMethod::ellipsoid, k});
     return rows;
   }
-  const ReachMethod method = method_given ? parseReachMethod(args.method) : ReachMethod::ellipsoid;
+  const ReachMethod method =
+      method_given ? parseReachMethod(args.method, "--method") : ReachMethod::ellipsoid;
   if (method == ReachMethod::sphere) {
     if (directions_given) {
       throw InputError("--directions applies to --method ellipsoid only (the sphere has none)");

@@ -18,7 +18,9 @@ namespace tie {
 enum class ReachMethod { ellipsoid, sphere };
 
 std::string toString(ReachMethod method);
-ReachMethod parseReachMethod(const std::string& text);  // throws InputError
+// "ellipsoid" or "sphere"; InputError "<name>: unknown method 'x' (expected ellipsoid or sphere)"
+// otherwise, `name` being how the caller's input calls it ("--method", "method").
+ReachMethod parseReachMethod(const std::string& text, const std::string& name);
 
 struct ReachOptions {
   ReachMethod method = ReachMethod::ellipsoid;
