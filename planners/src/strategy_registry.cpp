@@ -92,6 +92,20 @@ bool StrategyInfo::reads(std::string_view option_key) const {
   return std::find(options.begin(), options.end(), option_key) != options.end();
 }
 
+std::string StrategyOption::readers() const {
+  std::string s;
+  for (const StrategyInfo& info : kStrategies) {
+    if (!info.reads(key)) continue;
+    s += (s.empty() ? "" : ", ") + info.name;
+  }
+  return s;
+}
+
+std::string StrategyInfo::lacksOption(const StrategyOption& option) const {
+  return "strategy '" + name + "' has no option " + std::string(option.key) + " (it applies to " +
+         option.readers() + ")";
+}
+
 std::span<const StrategyInfo> strategyTable() {
   return kStrategies;
 }

@@ -20,16 +20,6 @@ CLI::Validator registryValidator(std::string description, Lookup lookup) {
       std::move(description));
 }
 
-// The strategies an option applies to, "tie" or "a, b".
-std::string readers(const StrategyOption& option) {
-  std::string s;
-  for (const StrategyInfo& info : strategyTable()) {
-    if (!info.reads(option.key)) continue;
-    s += (s.empty() ? "" : ", ") + info.name;
-  }
-  return s;
-}
-
 }  // namespace
 
 std::string strategyHelp() {
@@ -47,7 +37,7 @@ CLI::Option* addStrategyFlag(CLI::App& cmd, std::string& name) {
 void addStrategyOptionFlags(CLI::App& cmd, StrategyOptionFlags& flags, bool lists) {
   for (const StrategyOption& option : strategyOptionTable()) {
     std::string help = std::string(option.description) + ": " + option.valueList() + " (for " +
-                       readers(option) + "; default " + std::string(option.values.front()) + ")";
+                       option.readers() + "; default " + std::string(option.values.front()) + ")";
     if (lists) help = "Vary: " + help + ", a comma list";
     CLI::Option* o =
         cmd.add_option(option.flag(), flags.values[std::string(option.key)], help)
@@ -68,8 +58,7 @@ StrategyOptions strategyOptionsFrom(const StrategyInfo& strategy,
     const auto it = flags.values.find(std::string(option.key));
     if (it == flags.values.end() || it->second.empty()) continue;
     if (!strategy.reads(option.key)) {
-      throw InputError(option.flag() + ": strategy '" + strategy.name + "' has no option " +
-                       std::string(option.key) + " (it applies to " + readers(option) + ")");
+      throw InputError(option.flag() + ": " + strategy.lacksOption(option));
     }
     option.set(options, option.parse(it->second.back()));
   }

@@ -41,6 +41,7 @@ struct StrategyOption {
   int parse(std::string_view value) const;
   std::string_view format(const StrategyOptions& options) const { return values[get(options)]; }
   std::string valueList() const;  // "sound or paper"
+  std::string readers() const;    // the strategies that read it: "tie", "a, b"
 };
 
 struct StrategyInfo {
@@ -53,6 +54,9 @@ struct StrategyInfo {
       make;
 
   bool reads(std::string_view option_key) const;
+  // Why `option` cannot be given to this strategy: "strategy 'uniform' has no option tau_grid (it
+  // applies to tie)", for front ends' messages.
+  std::string lacksOption(const StrategyOption& option) const;
 };
 
 // The shipped strategies (uniform, ip, tie) and their options, in a fixed order.
