@@ -1,3 +1,9 @@
+# What the CLI shares with the other front end, the Python module (python/): the JSON documents
+# (json_document.hpp) and the assembly of a `tie plan` run (plan_request.hpp).
+add_library(tie_frontend STATIC json_document.cpp plan_request.cpp)
+target_include_directories(tie_frontend PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(tie_frontend PUBLIC tie::engine tie::planners nlohmann_json::nlohmann_json)
+
 # The `tie` executable: one subcommand per file (cmd_*.cpp), registered in main.cpp.
 add_executable(tie
   main.cpp
@@ -16,7 +22,8 @@ add_executable(tie
   study/study_outputs.cpp
   study/study_store.cpp
 )
-target_link_libraries(tie PRIVATE tie::engine tie::planners tie::ompl CLI11::CLI11 nlohmann_json::nlohmann_json)
+target_link_libraries(tie PRIVATE tie_frontend tie::engine tie::planners tie::ompl CLI11::CLI11
+                                  nlohmann_json::nlohmann_json)
 # Where `tie plan --plot` finds its plotting script (TIE_TOOLS_DIR in the environment overrides).
 target_compile_definitions(tie PRIVATE TIE_TOOLS_DIR="${PROJECT_SOURCE_DIR}/tools")
 # Where `tie study --problems NAME` finds the shipped problems (TIE_PROBLEMS_DIR overrides).

@@ -53,22 +53,6 @@ double parseCost(const std::string& text) {
   return value;
 }
 
-nlohmann::ordered_json toJson(const Eigen::VectorXd& v) {
-  nlohmann::ordered_json out = nlohmann::ordered_json::array();
-  for (Eigen::Index i = 0; i < v.size(); ++i) out.push_back(v[i]);
-  return out;
-}
-
-nlohmann::ordered_json toJson(const Eigen::MatrixXd& m) {
-  nlohmann::ordered_json out = nlohmann::ordered_json::array();
-  for (Eigen::Index r = 0; r < m.rows(); ++r) out.push_back(toJson(Eigen::VectorXd(m.row(r))));
-  return out;
-}
-
-nlohmann::ordered_json toJson(const Ellipsoid& e) {
-  return {{"center", toJson(e.center())}, {"shape", toJson(e.shape())}};
-}
-
 void printJson(const nlohmann::ordered_json& document) {
   const std::string text = document.dump() + "\n";
   std::cout.write(text.data(), static_cast<std::streamsize>(text.size()));

@@ -1,12 +1,12 @@
 #pragma once
-// What every subcommand shares: loading a problem (bad input -> InputError -> exit 2), JSON
-// encodings of vectors, matrices and ellipsoids, and writing the finished document to stdout in
-// one piece (nothing half-written when something fails).
+// What every subcommand shares: loading a problem (bad input -> InputError -> exit 2), the JSON
+// encodings (json_document.hpp), and writing the finished document to stdout in one piece
+// (nothing half-written when something fails).
 #include <CLI/CLI.hpp>
 #include <nlohmann/json.hpp>
 #include <string>
 
-#include "tie/engine/ellipsoid.hpp"
+#include "json_document.hpp"
 #include "tie/engine/problem.hpp"
 
 namespace tie::cli {
@@ -33,10 +33,6 @@ std::string dataDir(const char* env, const char* installed, const char* probe,
 
 // --cost: a finite number > 0 (InputError otherwise).
 double parseCost(const std::string& text);
-
-nlohmann::ordered_json toJson(const Eigen::VectorXd& v);
-nlohmann::ordered_json toJson(const Eigen::MatrixXd& m);  // row-major list of rows
-nlohmann::ordered_json toJson(const Ellipsoid& e);        // {"center": [...], "shape": [[...]]}
 
 // Serialises and prints the document with a trailing newline, in one write.
 void printJson(const nlohmann::ordered_json& document);

@@ -9,6 +9,7 @@
 
 #include "atomic_file.hpp"
 #include "cli_common.hpp"
+#include "plan_request.hpp"
 #include "strategy_flags.hpp"
 #include "tie/engine/input_error.hpp"
 #include "tie/planners/plan_setup.hpp"
@@ -24,34 +25,6 @@ struct PlanArgs {
   int directions = -1;
   StrategyOptionFlags options;
 };
-
-nlohmann::ordered_json resultJson(const Problem& p, const PlanArgs& a, const PlanResult& r) {
-  nlohmann::ordered_json controls = nlohmann::ordered_json::array(),
-                         states = nlohmann::ordered_json::array(),
-                         progress = nlohmann::ordered_json::array();
-  for (const auto& c : r.controls) controls.push_back({{"u", toJson(c.u)}, {"steps", c.steps}});
-  for (const auto& x : r.states) states.push_back(toJson(x));
-  for (const auto& [s, c] : r.progress) progress.push_back({s, c});
-  const auto& st = r.stats;
-  return {{"problem", p.name},
-          {"strategy", a.strategy},
-          {"seed", a.seed},
-          {"solved", r.solved},
-          {"cost", r.solved ? nlohmann::ordered_json(r.cost) : nlohmann::ordered_json(nullptr)},
-          {"step", r.step},
-          {"controls", controls},
-          {"states", states},
-          {"progress", progress},
-          {"stats",
-           {{"iterations", st.iterations},
-            {"vertices", st.vertices},
-            {"candidates", st.candidates},
-            {"rejected_by_inclusion", st.rejected_by_inclusion},
-            {"sampler_calls", st.sampler_calls},
-            {"fallbacks", st.fallbacks},
-            {"threads", st.threads},
-            {"batch", st.batch}}}};
-}
 
 // The tree for the plot: every live vertex's edge from its parent as a re-simulated polyline.
 nlohmann::ordered_json treeJson(const Problem& p, const BatchSST& sst) {
@@ -134,22 +107,18 @@ void addPlanCommand(CLI::App& app) {
       throw InputError("--plot: only 2-D problems can be drawn; " + problem.name + " is " +
                        std::to_string(problem.dimension()) + "-D");
     }
-    PlanSetup setup(problem);
-    setup.setStrategy(args->strategy,
-                      strategyOptionsFrom(findStrategy(args->strategy), args->options));
-    ReachOptions reach = ReachOptions::fromProblem(problem);
-    if (args->directions >= 0) reach.directions = args->directions;
-    setup.setReachOptions(reach);
-    SstSettings& settings = setup.settings();
-    settings.seed = args->seed;
-    settings.threads = args->threads;
-    settings.batch = args->batch;
+    PlanRequest request;
+    request.strategy = args->strategy;
+    request.options = strategyOptionsFrom(findStrategy(args->strategy), args->options);
+    if (args->directions >= 0) request.directions = args->directions;
     // --iterations or --time (exclusive); neither: 5 seconds.
-    if (iters->count()) {
-      settings.iterations = args->iterations;
-    } else {
-      settings.time_limit = time->count() ? args->time : 5.0;
-    }
+    if (iters->count()) request.iterations = args->iterations;
+    if (time->count()) request.time = args->time;
+    request.seed = args->seed;
+    request.threads = args->threads;
+    request.batch = args->batch;
+    PlanSetup setup = makePlanSetup(problem, request);
+    const SstSettings& settings = setup.settings();
     setup.setup();  // the library is built here, before the planning clock starts
     BatchSST& sst = setup.planner();
     const bool tty = ::isatty(STDERR_FILENO);
@@ -165,7 +134,7 @@ void addPlanCommand(CLI::App& app) {
     });
     const PlanResult result = setup.solve();
     if (tty && next_report > 1.0) std::fputc('\n', stderr);
-    const nlohmann::ordered_json doc = resultJson(problem, *args, result);
+    const nlohmann::ordered_json doc = planDocument(problem, args->strategy, args->seed, result);
     if (!args->plot.empty() || !args->save_tree.empty()) {
       const nlohmann::ordered_json plot_doc = plotDocument(problem, doc, sst);
       if (!args->save_tree.empty()) writeFileAtomically(args->save_tree, plot_doc.dump());
