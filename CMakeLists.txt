@@ -24,6 +24,19 @@ option(TIE_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(TIE_BUILD_BENCH "Build the Google Benchmark binaries" ON)
 option(TIE_BUILD_EXAMPLES "Build the examples (examples/; the docs/api.md snippets)" ON)
 
+# The Python package (python/, docs/python.md), on by default whenever pybind11 is found. The
+# interpreter defaults to Debian's /usr/bin/python3 (the one with numpy and matplotlib), not
+# whatever python3 comes first on PATH; -DPython_EXECUTABLE=... chooses another.
+if(NOT DEFINED Python_EXECUTABLE AND EXISTS /usr/bin/python3)
+  set(Python_EXECUTABLE /usr/bin/python3 CACHE FILEPATH "The Python the tie package is built for")
+endif()
+set(PYBIND11_FINDPYTHON ON)
+find_package(pybind11 2.6 CONFIG QUIET)
+option(TIE_BUILD_PYTHON "Build the tie Python package (needs pybind11)" ${pybind11_FOUND})
+if(TIE_BUILD_PYTHON AND NOT pybind11_FOUND)
+  message(FATAL_ERROR "TIE_BUILD_PYTHON is ON but pybind11 was not found (Debian: pybind11-dev)")
+endif()
+
 # Sanitizer builds (CI runs both): TIE_SANITIZE=address,undefined or TIE_SANITIZE=thread. Every
 # finding is fatal (no UBSan recovery), and frame pointers keep the reports' stacks whole. TSan
 # sees oneTBB's fork/join through tie/engine/fork_join.hpp, automatically in such a build.
@@ -70,6 +83,9 @@ add_subdirectory(kernels)
 add_subdirectory(planners)
 add_subdirectory(adapters/ompl)
 add_subdirectory(tools/tie)
+if(TIE_BUILD_PYTHON)
+  add_subdirectory(python)
+endif()
 include(TieInstall)
 
 if(TIE_BUILD_BENCH)

@@ -43,3 +43,15 @@ tie_checked_example(tis_coverage ${PROJECT_SOURCE_DIR}/problems)
 add_executable(ompl_quadrotor ompl_quadrotor.cpp)
 target_link_libraries(ompl_quadrotor PRIVATE tie::ompl)
 tie_checked_example(ompl_quadrotor ${CMAKE_CURRENT_BINARY_DIR}/ompl_quadrotor_check)
+
+# The Python examples (examples/python, docs/python.md), run against the build tree's package.
+if(TIE_BUILD_PYTHON AND TIE_BUILD_TESTS)
+  add_test(NAME example_python_custom_system
+           COMMAND ${Python_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/python/custom_system.py)
+  add_test(NAME example_python_fallback_study
+           COMMAND ${Python_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/python/fallback_study.py
+                   --out ${CMAKE_CURRENT_BINARY_DIR}/fallback_study.png --count 20000)
+  set_tests_properties(example_python_custom_system example_python_fallback_study PROPERTIES
+    ENVIRONMENT "PYTHONPATH=${PROJECT_BINARY_DIR}/python;MPLBACKEND=Agg;PYTHONDONTWRITEBYTECODE=1"
+    TIMEOUT 600)
+endif()

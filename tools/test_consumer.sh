@@ -16,6 +16,8 @@
 #    `plan --plot` with the installed plotting script: a real PNG, and from a moved copy of the
 #    prefix a stub script put in place of the installed one must be what runs (so the executable
 #    finds its scripts relative to itself, before the build tree's).
+# 4. The installed Python package, when built (TIE_BUILD_PYTHON): `import tie` from
+#    <prefix>/lib/python3.X/dist-packages alone, samples equal to the installed `tie sample`.
 set -euo pipefail
 
 [[ $# -eq 1 ]] || { echo "usage: bash tools/test_consumer.sh BUILD_DIR" >&2; exit 2; }
@@ -108,4 +110,29 @@ EOF
 [[ $(cat stub.png) == "installed plot_plan.py" ]] ||
   fail "the moved tie did not run the plot_plan.py of its own prefix"
 echo "a moved prefix's tie runs its own share/tie/tools/plot_plan.py"
+
+# The installed Python package (when the build has it): imported from the prefix alone, its
+# samples equal the installed tie's.
+if grep -q '^TIE_BUILD_PYTHON:BOOL=ON' "$build_dir/CMakeCache.txt"; then
+  step "the installed Python package"
+  pydir=$(sed -n 's/^TIE_PYTHON_INSTALL_DIR:STRING=//p' "$build_dir/CMakeCache.txt")
+  [[ -f $prefix/$pydir/tie/__init__.py ]] || fail "not installed: $pydir/tie/__init__.py"
+  "$prefix/bin/tie" sample "$prefix/share/tie/problems/toy2d.yaml" --cost 18 --count 500 \
+    --seed 2 > samples.json
+  PYTHONPATH="$prefix/$pydir" "$python" - "$prefix" samples.json <<'EOF' ||
+import json, os, sys
+import numpy as np
+import tie
+prefix, samples = sys.argv[1], json.load(open(sys.argv[2]))["samples"]
+assert tie.__file__.startswith(prefix + "/"), tie.__file__
+problem = tie.load_problem(os.path.join(prefix, "share/tie/problems/toy2d.yaml"))
+library = tie.ReachLibrary.build(problem)
+s = library.sample(18, 500, seed=2)
+assert np.array_equal(s["x"], [r["x"] for r in samples]), "samples differ from tie sample"
+plan = tie.plan(problem, "tie", iterations=3000)
+print(f"tie from {os.path.dirname(tie.__file__)}: 500 samples equal tie sample's; "
+      f"plan solved={plan['solved']}")
+EOF
+    fail "the installed Python package"
+fi
 echo "test_consumer: all checks passed"

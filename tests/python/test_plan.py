@@ -1,0 +1,118 @@
+"""tie.plan: `tie plan`'s document, equal to the CLI's for a fixed seed and iteration budget."""
+
+import subprocess
+
+import numpy as np
+import pytest
+
+import tie
+from conftest import CLI, cli_error, problem_path, run_cli
+
+
+def assert_plan_equals_cli(plan, doc):
+    """Everything but the progress times (wall clock) is equal, bit for bit."""
+    assert list(plan) == list(doc)
+    for key in ("problem", "strategy", "seed", "solved", "cost", "step", "stats"):
+        assert plan[key] == doc[key], key
+    assert plan["states"].dtype == np.float64 and plan["states"].flags.c_contiguous
+    assert np.array_equal(plan["states"], np.array(doc["states"]).reshape(plan["states"].shape))
+    assert np.array_equal(plan["controls"]["u"],
+                          np.array([c["u"] for c in doc["controls"]]).reshape(
+                              plan["controls"]["u"].shape))
+    assert plan["controls"]["steps"].tolist() == [c["steps"] for c in doc["controls"]]
+    assert plan["progress"].shape == (len(doc["progress"]), 2)
+    assert plan["progress"][:, 1].tolist() == [row[1] for row in doc["progress"]]
+
+
+# (problem, strategy, iterations, seed, keyword arguments, CLI flags, solved within the budget)
+CASES = [
+    ("quadrotor", "tie", 20000, 3, {}, [], False),  # the issue's case: not solved yet
+    ("quadrotor", "tie", 100000, 3, {}, [], True),
+    ("toy2d", "uniform", 6000, 2, {"batch": 4, "threads": 2}, ["--batch", 4, "--threads", 2],
+     True),
+    ("toy2d", "tie", 20000, 1, {"tau_grid": "paper", "tree_recheck": "off"},
+     ["--tau-grid", "paper", "--tree-recheck", "off"], True),
+    ("moonlander", "ip", 4000, 9, {}, [], None),
+    ("moonlander", "tie", 20000, 9, {"directions": 2}, ["--directions", 2], None),
+]
+
+
+@pytest.mark.parametrize("name, strategy, iterations, seed, keywords, flags, solved", CASES)
+def test_plan_equals_tie_plan(name, strategy, iterations, seed, keywords, flags, solved, cli):
+    doc = run_cli("plan", problem_path(name), "--strategy", strategy, "--iterations", iterations,
+                  "--seed", seed, *flags)
+    plan = tie.plan(tie.load_problem(problem_path(name)), strategy, iterations=iterations,
+                    seed=seed, **keywords)
+    assert_plan_equals_cli(plan, doc)
+    if solved is not None:
+        assert plan["solved"] == solved
+
+
+def test_unsolved_plan_has_no_cost():
+    plan = tie.plan(tie.load_problem(problem_path("quadrotor")), "uniform", iterations=5)
+    assert not plan["solved"] and plan["cost"] is None
+    assert plan["states"].shape == (0, 6) and plan["controls"]["u"].shape == (0, 2)
+    assert plan["progress"].shape == (0, 2)
+
+
+def test_progress_is_called_at_every_improvement():
+    calls = []
+    plan = tie.plan(tie.load_problem(problem_path("toy2d")), "tie", iterations=20000,
+                    progress=lambda seconds, cost: calls.append((seconds, cost)))
+    assert len(calls) >= 2 and calls == [tuple(row) for row in plan["progress"].tolist()]
+
+
+def test_an_exception_in_progress_ends_the_plan():
+    class Stop(Exception):
+        pass
+
+    def progress(seconds, cost):
+        raise Stop(cost)
+
+    with pytest.raises(Stop):
+        tie.plan(tie.load_problem(problem_path("toy2d")), "uniform", time=30, progress=progress)
+
+
+def test_strategies_are_the_registrys():
+    strategies = tie.strategies()
+    assert list(strategies) == ["uniform", "ip", "tie"]
+    assert strategies["tie"]["uses_library"] and not strategies["ip"]["uses_library"]
+    assert strategies["tie"]["options"]["tau_grid"]["values"] == ["sound", "paper"]
+    assert strategies["tie"]["options"]["tau_grid"]["default"] == "sound"
+    assert strategies["uniform"]["options"] == {}
+    help_text = subprocess.run([CLI, "plan", "--help"], capture_output=True, text=True).stdout
+    flat = " ".join(help_text.split())
+    for name, info in strategies.items():
+        assert f"{name}: {' '.join(info['description'].split())}" in flat
+
+
+def value_error(call):
+    with pytest.raises(ValueError) as raised:
+        call()
+    return str(raised.value)
+
+
+def test_bad_arguments_have_the_clis_messages(cli):
+    toy = tie.load_problem(problem_path("toy2d"))
+    path = problem_path("toy2d")
+    assert value_error(lambda: tie.plan(toy, "rrt", iterations=10)) == (
+        "unknown strategy 'rrt' (expected uniform, ip or tie)")
+    assert "unknown strategy 'rrt' (expected uniform, ip or tie)" in cli_error(
+        "plan", path, "--strategy", "rrt")
+    mine = value_error(lambda: tie.plan(toy, "uniform", iterations=10, tau_grid="paper"))
+    assert cli_error("plan", path, "--strategy", "uniform", "--tau-grid", "paper") == (
+        "--tau-grid: " + mine)
+    mine = value_error(lambda: tie.plan(toy, "tie", iterations=10, tau_grid="coarse"))
+    assert mine == "tau_grid: unknown value 'coarse' (expected sound or paper)"
+    assert mine in cli_error("plan", path, "--strategy", "tie", "--tau-grid", "coarse")
+    assert value_error(lambda: tie.plan(toy, "tie", iterations=10, time=1)) == (
+        "give time or iterations, not both")
+    assert value_error(lambda: tie.plan(toy, "tie", iterations=0)) == (
+        "iterations: must be an integer >= 1, got 0")
+    assert value_error(lambda: tie.plan(toy, "tie", time=-2)) == (
+        "time: must be > 0 and finite (seconds), got -2")
+    assert value_error(lambda: tie.plan(toy, "tie", iterations=10, batch=0)) == (
+        "batch: must be an integer in [1, 65536], got 0")
+    with pytest.raises(TypeError) as raised:
+        tie.plan(toy, "tie", iterations=10, tau_grids="paper")
+    assert "unexpected keyword argument 'tau_grids'" in str(raised.value)
