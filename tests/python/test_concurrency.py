@@ -92,8 +92,8 @@ def wall_time(calls):
 def test_two_plans_in_two_threads_take_about_the_time_of_one():
     """Two plans in two threads against one. Serialised by the GIL they would take twice as long.
     Only rounds in which the machine had two free cores count: two `tie plan` processes, measured
-    in the same round, took at most 1.3 x one (other load may share the cores); with none such
-    in five rounds the machine is too busy to tell, and the test is skipped."""
+    just before and just after, took at most 1.3 x one (other load may share the cores); with no
+    such round in five the machine is too busy to tell, and the test is skipped."""
     problem = tie.load_problem(problem_path("quadrotor"))
     plans = []
 
@@ -106,10 +106,14 @@ def test_two_plans_in_two_threads_take_about_the_time_of_one():
     def process():
         subprocess.run(command, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL, check=True)
 
+    def processes_ratio():
+        return wall_time([process, process]) / wall_time([process])
+
     rounds = []
     for _ in range(5):
-        processes = wall_time([process, process]) / wall_time([process])
+        before = processes_ratio()
         threads = wall_time([one, one]) / wall_time([one])
+        processes = max(before, processes_ratio())  # the machine before and after
         rounds.append((threads, processes))
         if processes <= 1.3 and threads < 1.5:
             break
