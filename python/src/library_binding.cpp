@@ -67,8 +67,8 @@ class Library {
 
 using LibraryPtr = std::shared_ptr<Library>;
 
-// Runs `kernel` (no Python objects inside) without the GIL, in an arena of `threads` threads when
-// more than one is asked for; `serial` is called for one thread, `parallel(arena)` otherwise.
+// Runs a kernel without the GIL (so it must touch no Python object): serial() for one thread,
+// parallel(arena) with an arena of `threads` threads otherwise.
 template <class Serial, class Parallel>
 void runKernel(int threads, const Serial& serial, const Parallel& parallel) {
   py::gil_scoped_release released;
@@ -85,6 +85,12 @@ LibraryPtr build(const std::shared_ptr<Problem>& problem, std::optional<double> 
                  const std::optional<py::object>& substeps, const std::string& method) {
   ReachOptions options = ReachOptions::fromProblem(*problem);
   options.method = parseReachMethod(method, "method");
+  // Finite here; the library checks the rest (delta > 0, horizon > delta).
+  for (const auto& [value, name] : {std::pair{delta, "delta"}, std::pair{horizon, "horizon"}}) {
+    if (value && !std::isfinite(*value)) {
+      fail(std::string(name) + ": must be a finite number, got " + input::numberText(*value));
+    }
+  }
   if (delta) options.delta = *delta;
   if (horizon) options.horizon = *horizon;
   if (directions) {

@@ -156,6 +156,8 @@ def test_bad_arguments_raise_value_error_with_a_message(toy2d):
     assert message(lambda: tie.ReachLibrary.build(problem, method="box")) == (
         "method: unknown method 'box' (expected ellipsoid or sphere)")
     assert message(lambda: tie.ReachLibrary.build(problem, delta=-1)) == "reach: delta must be > 0"
+    assert message(lambda: tie.ReachLibrary.build(problem, horizon=float("inf"))) == (
+        "horizon: must be a finite number, got inf")
     assert message(lambda: tie.ReachLibrary.build(problem, substeps=0)) == (
         "substeps: must be an integer in [1, 65536], got 0")
     with pytest.raises(TypeError):
