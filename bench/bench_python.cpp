@@ -5,11 +5,14 @@
 //   BM_PyVsCpp/inside/T<k>  library.inside(6, t, x, threads=k) for those 10^6 samples
 // Every iteration makes the C++ call and the Python call back to back (in alternating order), so
 // both see the same machine; the counters are the median wall times of each (cpp_ms,
-// python_ms) and their ratio python / cpp. The C++ side is the kernel alone: it writes into
-// buffers allocated (and touched) once and reuses one task arena, while the module allocates its
-// result arrays and makes an arena per call; everything the module adds counts against it.
+// python_ms), their ratio python / cpp, and for one thread the ratio of the medians of the
+// calling thread's CPU time (cpu_ratio: the whole call runs on it; robust to other load). The C++
+// side is the kernel alone: it writes into buffers allocated (and touched) once and reuses one task
+// arena, while the module allocates its result arrays and makes an arena per call; everything the
+// module adds counts against it.
 #include <pybind11/embed.h>
 #include <tbb/task_arena.h>
+#include <time.h>
 
 #include <benchmark/benchmark.h>
 #include <algorithm>
@@ -110,12 +113,26 @@ double median(std::vector<double> v) {
   return v.size() % 2 ? v[v.size() / 2] : 0.5 * (v[v.size() / 2 - 1] + v[v.size() / 2]);
 }
 
+// CPU time of the calling thread: for one thread, the whole call (kernel, allocation, page
+// faults) without the time other load on the machine takes the core away.
+double threadCpuMilliseconds() {
+  timespec ts{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
+  return double(ts.tv_sec) * 1e3 + double(ts.tv_nsec) * 1e-6;
+}
+
+struct Times {
+  std::vector<double> wall, cpu;
+};
+
 template <class Call>
-double millisecondsOf(const Call& call, std::size_t& result) {
+void measure(const Call& call, std::size_t& result, Times& times) {
+  const double cpu = threadCpuMilliseconds();
   const auto start = std::chrono::steady_clock::now();
   result = call();
-  return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start)
-      .count();
+  times.wall.push_back(
+      std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count());
+  times.cpu.push_back(threadCpuMilliseconds() - cpu);
 }
 
 void pyVsCpp(benchmark::State& state, bool sampling, int threads) {
@@ -124,21 +141,24 @@ void pyVsCpp(benchmark::State& state, bool sampling, int threads) {
   PythonSide& p = *python();
   const auto cppCall = [&] { return sampling ? c.sample(threads) : c.inside(threads); };
   const auto pythonCall = [&] { return sampling ? p.sample(threads) : p.inside(threads); };
-  std::vector<double> cpp_ms, python_ms;
+  Times cpp_times, python_times;
   std::size_t cpp_result = 0, python_result = 0;
   for (auto _ : state) {
-    if (cpp_ms.size() % 2 == 0) {
-      cpp_ms.push_back(millisecondsOf(cppCall, cpp_result));
-      python_ms.push_back(millisecondsOf(pythonCall, python_result));
+    if (cpp_times.wall.size() % 2 == 0) {
+      measure(cppCall, cpp_result, cpp_times);
+      measure(pythonCall, python_result, python_times);
     } else {
-      python_ms.push_back(millisecondsOf(pythonCall, python_result));
-      cpp_ms.push_back(millisecondsOf(cppCall, cpp_result));
+      measure(pythonCall, python_result, python_times);
+      measure(cppCall, cpp_result, cpp_times);
     }
     if (cpp_result != python_result) state.SkipWithError("C++ and Python answers differ");
   }
-  state.counters["cpp_ms"] = median(cpp_ms);
-  state.counters["python_ms"] = median(python_ms);
-  state.counters["ratio"] = median(python_ms) / median(cpp_ms);
+  state.counters["cpp_ms"] = median(cpp_times.wall);
+  state.counters["python_ms"] = median(python_times.wall);
+  state.counters["ratio"] = median(python_times.wall) / median(cpp_times.wall);
+  if (threads == 1) {  // all of the call runs on this thread
+    state.counters["cpu_ratio"] = median(python_times.cpu) / median(cpp_times.cpu);
+  }
   state.counters[sampling ? "fallbacks" : "kept"] = double(cpp_result);
 }
 

@@ -96,8 +96,9 @@ class PointIndex {
       return false;
     }
   };
-  using Tree = nanoflann::KDTreeSingleIndexDynamicAdaptor<
-      nanoflann::L2_Simple_Adaptor<double, Dataset>, Dataset, -1, std::uint32_t>;
+  using Tree =
+      nanoflann::KDTreeSingleIndexDynamicAdaptor<nanoflann::L2_Simple_Adaptor<double, Dataset>,
+                                                 Dataset, -1, std::uint32_t>;
 
   // Result sets (nanoflann's concept): addPoint is offered points closer than worstDist().
   template <class Accept>
@@ -143,9 +144,9 @@ class PointIndex {
     id_slot_.assign(id_slot_.size(), kNoSlot);
     live_ = 0;
     dataset_ = Dataset{this};
-    tree_ = std::make_unique<Tree>(points_->dimension(), dataset_,
-                                   nanoflann::KDTreeSingleIndexAdaptorParams(kLeafSize),
-                                   kMaxPoints);
+    tree_ =
+        std::make_unique<Tree>(points_->dimension(), dataset_,
+                               nanoflann::KDTreeSingleIndexAdaptorParams(kLeafSize), kMaxPoints);
   }
 
   // Leaves of up to 16 points are scanned linearly; 2^31 points at most (int32 ids).

@@ -40,8 +40,7 @@ void runOnInstrumentedThreads(std::size_t jobs, int threads, void (*job)(void*, 
 template <class Job>
 void runOnInstrumentedThreads(std::size_t jobs, int threads, const Job& job) {
   runOnInstrumentedThreads(
-      jobs, threads,
-      [](void* context, std::size_t i) { (*static_cast<const Job*>(context))(i); },
+      jobs, threads, [](void* context, std::size_t i) { (*static_cast<const Job*>(context))(i); },
       const_cast<void*>(static_cast<const void*>(&job)));
 }
 
