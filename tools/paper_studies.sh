@@ -7,6 +7,8 @@
 #   TRIALS=100 TIME=40 bash tools/paper_studies.sh out/paper100   the paper's 100 trials x 40 s
 #   STUDY_ARGS="--executor slurm --wait" bash tools/paper_studies.sh /shared/paper   on Slurm
 #                                                        (docs/cluster.md)
+#   STUDIES="dimension samplers" bash tools/paper_studies.sh   only the studies named (default all:
+#       convergence candidates fallback directions taugrid parallel recheck dimension samplers)
 #
 # Budgets are CPU seconds of each single-threaded trial (--clock cpu), so a busy machine
 # stretches the wall time but not the work per trial; the thread-scaling study uses wall time.
@@ -20,12 +22,17 @@ TRIALS="${TRIALS:-10}"   # convergence / candidates trials
 TIME="${TIME:-20}"       # seconds per convergence / candidates trial
 SWEEP_TRIALS="${SWEEP_TRIALS:-5}"
 SWEEP_TIME="${SWEEP_TIME:-10}"
+SAMPLER_TIME="${SAMPLER_TIME:-$TIME}"  # seconds per trial of study (g)
 read -r -a STUDY_ARGS <<< "${STUDY_ARGS:-}"  # added to every `tie study` (words split on spaces)
+STUDIES=" ${STUDIES:-convergence candidates fallback directions taugrid parallel recheck dimension samplers} "
 mkdir -p "$OUT"
+
+selected() { [[ "$STUDIES" == *" $1 "* ]]; }
 
 study() {  # study NAME ARGS...: one `tie study` into $OUT/NAME, its summary in $OUT/NAME.json
   local name=$1
   shift
+  selected "$name" || return 0
   echo "== $name: tie study $* ${STUDY_ARGS[*]}" >&2
   "$TIE" study --out "$OUT/$name" "$@" "${STUDY_ARGS[@]}" > "$OUT/$name.json"
 }
@@ -51,6 +58,17 @@ study parallel --problems quadrotor --strategies tie --batch 1,16,64 --threads 1
 #     to uniform and IP, at the planner issue's 8 s budget.
 study recheck --problems toy2d,quadrotor --strategies uniform,ip,tie --tree-recheck on,off \
   --trials "$TRIALS" --time 8
+# (f) Alg. 1's fallback ratio and the samplers' acceptance vs the state dimension (2 to 12):
+#     paper-member, paper-fused and uniform, through the Python module (the batched kernels).
+if selected dimension; then
+  echo "== dimension: tools/sampler_dimension.py" >&2
+  PYTHONPATH="${TIE_PYTHONPATH:-build/python}" "$PYTHON" tools/sampler_dimension.py "$OUT/dimension"
+fi
+# (g) Convergence of tie with each sampler and proposal, next to uniform and IP, on the
+#     problems where sampling is hard (6- to 12-D).
+study samplers --problems quadrotor,eightd,moonlander,chain8,quadrotor3d \
+  --strategies uniform,ip,tie --sampler paper,uniform --proposal member,fused \
+  --trials "$TRIALS" --time "$SAMPLER_TIME"
 
 # Figures and the report's tables.
 mkdir -p "$OUT/figures"

@@ -4,7 +4,8 @@
     /usr/bin/python3 tools/plot_study.py OUT [--out OUT/figures]
 
 OUT holds one `tie study` folder per study (convergence, candidates, fallback, directions,
-taugrid, parallel, recheck); figures are drawn for the studies present. Curves are the mean +- one
+taugrid, parallel, recheck, samplers); figures are drawn for the studies present. Curves are the
+mean +- one
 standard deviation over the trials that have a solution at that time (as the paper's), drawn
 where at least half the trials have one; the share of solved trials is in docs/results.md.
 """
@@ -167,6 +168,9 @@ def main():
     if have("recheck"):
         variants(os.path.join(a.studies, "recheck"), out, "recheck.png",
                  "TIE's tree recheck vs uniform and IP")
+    if have("samplers"):
+        variants(os.path.join(a.studies, "samplers"), out, "samplers.png",
+                 "tie's samplers vs uniform and IP")
 
 
 if __name__ == "__main__":

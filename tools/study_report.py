@@ -174,6 +174,33 @@ def parallel(path, out):
                        f"{med_iqr([r.best[-1] for r in runs])[1]} |")
 
 
+def samplers(path, out):
+    """Study (g): tie with each sampler next to uniform and ip; the rank test of every variant
+    against the paper's sampler (tie sampler=paper proposal=member) at the end of the budget."""
+    data = study_data.load(path)
+    ref = "tie sampler=paper proposal=member"
+    for p, by in data.items():
+        end = max(r.times[-1] for runs in by.values() for r in runs)
+        times = [t for t in (1, 2, 5, 10, 20, 40) if t < end - 1e-9]
+        out.append(f"\n### {p}\n")
+        out.append("Cells: median [25%, 75%] of the best cost (s) over trials; ∞ = unsolved. "
+                   f"p: two-sided Mann-Whitney U test against `{ref}` at the end ({end:g} s).\n")
+        out.append("| planner | " + " | ".join(f"at {t:g} s" for t in times) +
+                   " | at the end | solved | p vs paper sampler | fallbacks / sampler calls |")
+        out.append("|---" * (len(times) + 5) + "|")
+        final = {s: [r.best[-1] for r in runs] for s, runs in by.items()}
+        for s in study_data.strategy_order(by):
+            runs = by[s]
+            cells = [med_iqr([r.best_at(t) for r in runs])[1] for t in times]
+            solved = sum(1 for r in runs if not math.isnan(r.best[-1]))
+            pval = (f"{rank_sum_p(final[s], final[ref]):.3f}" if ref in final and s != ref
+                    else "")
+            fb = study_data.quantiles([r.fallback_ratio() for r in runs])[0]
+            out.append(f"| {s} | " + " | ".join(cells) + f" | {med_iqr(final[s])[1]} | "
+                       f"{solved}/{len(runs)} | {pval} | " +
+                       ("" if math.isnan(fb) else f"{fb:.4f}") + " |")
+
+
 def main():
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawTextHelpFormatter)
     ap.add_argument("studies")
@@ -188,7 +215,8 @@ def main():
                  lambda p, o: variants(p, o, "tau grid")),
                 ("parallel", "## (d) Batch size and threads", parallel),
                 ("recheck", "## (e) TIE's tree recheck after an improvement",
-                 lambda p, o: variants(p, o, "tree recheck"))]
+                 lambda p, o: variants(p, o, "tree recheck")),
+                ("samplers", "## (g) Convergence with each time-informed sampler", samplers)]
     for name, heading, fn in sections:
         path = os.path.join(a.studies, name)
         if os.path.exists(os.path.join(path, "results.csv")):
