@@ -62,16 +62,18 @@ struct CppSide {
     points_t = t;
   }
   std::size_t sample(int threads) {
-    const tie::kernels::SampleBatchView view{x.data(), t.data(), fallback.data(), attempts.data(),
-                                             kCount};
+    const tie::kernels::SampleOutputView view(x, problem.dimension(), t, fallback, attempts);
     return threads == 1 ? sampler.sample(kCost, 1, 0, view)
                         : sampler.sampleParallel(kCost, 1, 0, view, &arena2);
   }
+  tie::kernels::StatesView pointsView() const {
+    return {std::span<const double>(points_x), problem.dimension(), kCount};
+  }
   std::size_t inside(int threads) {
     if (threads == 1) {
-      inclusion.include(points_x, points_t, kCost, keep);
+      inclusion.include(pointsView(), points_t, kCost, keep);
     } else {
-      inclusion.includeParallel(points_x, points_t, kCost, keep, &arena2);
+      inclusion.includeParallel(pointsView(), points_t, kCost, keep, &arena2);
     }
     return std::size_t(std::count(keep.begin(), keep.end(), std::uint8_t{1}));
   }

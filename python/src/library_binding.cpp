@@ -152,9 +152,11 @@ py::dict sample(const Library& lib, const SampleRequest& r) {
   py::array_t<bool> fallback(count);
   py::array_t<std::int32_t> attempts(count);
   static_assert(sizeof(bool) == sizeof(std::uint8_t));  // numpy's bool is one byte, 0 or 1
-  const kernels::SampleBatchView view{x.mutable_data(), t.mutable_data(),
-                                      reinterpret_cast<std::uint8_t*>(fallback.mutable_data()),
-                                      attempts.mutable_data(), r.count};
+  const kernels::SampleOutputView view(
+      std::span<double>(x.mutable_data(), r.count * std::size_t(n)), n,
+      std::span<double>(t.mutable_data(), r.count),
+      std::span<std::uint8_t>(reinterpret_cast<std::uint8_t*>(fallback.mutable_data()), r.count),
+      std::span<std::int32_t>(attempts.mutable_data(), r.count));
   const kernels::BatchedSampler& sampler = lib.sampler(r.n_s);
   runKernel(
       r.threads, [&] { sampler.sample(r.cost, r.seed, 0, view); },
@@ -205,7 +207,8 @@ py::array_t<bool> inside(const Library& lib, double cost, const DoubleArray& t,
   checkPoints(t, x, lib.library().dimension());
   const auto count = static_cast<std::size_t>(t.shape(0));
   py::array_t<bool> keep(t.shape(0));
-  const std::span<const double> states(x.data(), count * std::size_t(x.shape(1)));
+  const kernels::StatesView states(
+      std::span<const double>(x.data(), count * std::size_t(x.shape(1))), int(x.shape(1)), count);
   const std::span<const double> cost_to_come(t.data(), count);
   const std::span<std::uint8_t> out(reinterpret_cast<std::uint8_t*>(keep.mutable_data()), count);
   runKernel(
