@@ -104,7 +104,9 @@ def test_bad_arguments_have_the_clis_messages(cli):
         "--tau-grid: " + mine)
     mine = value_error(lambda: tie.plan(toy, "tie", iterations=10, tau_grid="coarse"))
     assert mine == "tau_grid: unknown value 'coarse' (expected sound or paper)"
-    assert mine in cli_error("plan", path, "--strategy", "tie", "--tau-grid", "coarse")
+    # each names the value as its caller spells it: tau_grid here, --tau-grid on the command line
+    assert cli_error("plan", path, "--strategy", "tie", "--tau-grid", "coarse") == (
+        "--tau-grid: " + mine.removeprefix("tau_grid: "))
     assert value_error(lambda: tie.plan(toy, "tie", iterations=10, time=1)) == (
         "give time or iterations, not both")
     assert value_error(lambda: tie.plan(toy, "tie", iterations=0)) == (
