@@ -6,6 +6,7 @@ tie_add_library(engine
   src/problem.cpp
   src/problem_file.cpp
   src/problem_checks.cpp
+  src/problem_workspace3d.cpp
   src/input_reporter.cpp
   src/yaml_reader.cpp
   src/yaml_document.cpp

@@ -31,6 +31,10 @@ target_include_directories(test_point_index PRIVATE ${PROJECT_SOURCE_DIR}/planne
 target_link_libraries(test_point_index PRIVATE nanoflann::nanoflann)
 tie_add_test(test_plan_setup)
 target_link_libraries(test_plan_setup PRIVATE tie::planners)
+# Spatial workspaces: the planner's FCL check against hand-computed cases, FCL itself and the
+# separating-axis oracle of the plan tests.
+tie_add_test(test_workspace_collision)
+target_link_libraries(test_workspace_collision PRIVATE tie::planners fcl)
 add_dependencies(test_cli tie)
 target_link_libraries(test_cli PRIVATE nlohmann_json::nlohmann_json)
 

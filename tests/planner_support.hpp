@@ -1,13 +1,16 @@
 #pragma once
 // Independent checks of a planned path: re-simulation from the controls with a fresh
-// zero-order hold, and a validity oracle that does not use FCL (separating-axis test of the
-// robot rectangle against each obstacle rectangle).
+// zero-order hold, and a validity oracle that does not use FCL (separating-axis tests of the
+// robot rectangle against each obstacle rectangle, and of the robot box against each obstacle box
+// in 3-D).
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "test_support.hpp"
 #include "tie/planners/batch_sst.hpp"
@@ -41,6 +44,60 @@ inline bool rectanglesOverlap(const Corners& a, const Corners& b) {
   return true;
 }
 
+// A box in 3-D: centre, edge lengths and the rotation of its axes.
+struct OrientedBox {
+  Eigen::Vector3d center, size;
+  Eigen::Matrix3d axes;  // columns: the box's own x, y, z directions
+};
+
+// Z-Y-X roll / pitch / yaw written out entry by entry, independently of the library's
+// rollPitchYawRotation (Eigen's AngleAxis products).
+inline Eigen::Matrix3d rpyMatrix(double roll, double pitch, double yaw) {
+  const double cr = std::cos(roll), sr = std::sin(roll), cp = std::cos(pitch), sp = std::sin(pitch),
+               cy = std::cos(yaw), sy = std::sin(yaw);
+  Eigen::Matrix3d R;
+  R << cy * cp, cy * sp * sr - sy * cr, cy * sp * cr + sy * sr,  //
+      sy * cp, sy * sp * sr + cy * cr, sy * sp * cr - cy * sr,   //
+      -sp, cp * sr, cp * cr;
+  return R;
+}
+
+// The largest gap between the boxes' projections over the 15 separating axes of two boxes
+// (their 3 + 3 face normals and the 9 cross products of their edges): > 0 iff the closed boxes
+// are disjoint, <= 0 iff they overlap (touching counts as overlap).
+inline double boxSeparation(const OrientedBox& a, const OrientedBox& b) {
+  std::vector<Eigen::Vector3d> axes;
+  for (int i = 0; i < 3; ++i) axes.push_back(a.axes.col(i));
+  for (int i = 0; i < 3; ++i) axes.push_back(b.axes.col(i));
+  for (int i = 0; i < 3; ++i)
+    for (int j = 0; j < 3; ++j) {
+      const Eigen::Vector3d c = a.axes.col(i).cross(b.axes.col(j));
+      if (c.norm() > 1e-9) axes.push_back(c.normalized());  // parallel edges add nothing new
+    }
+  const auto radius = [](const OrientedBox& box, const Eigen::Vector3d& axis) {
+    double r = 0;
+    for (int i = 0; i < 3; ++i) r += box.size[i] / 2 * std::abs(box.axes.col(i).dot(axis));
+    return r;
+  };
+  double gap = -1e300;
+  for (const auto& axis : axes) {
+    gap = std::max(gap,
+                   std::abs((b.center - a.center).dot(axis)) - radius(a, axis) - radius(b, axis));
+  }
+  return gap;
+}
+
+// The body of a spatial workspace at state x, from the file's fields alone.
+inline OrientedBox bodyBox(const Workspace3d& w, const Eigen::VectorXd& x) {
+  const auto angle = [&](const std::optional<int>& i) { return i ? x[*i] : 0.0; };
+  return {Eigen::Vector3d(x[w.position[0]], x[w.position[1]], x[w.position[2]]), w.robot_size,
+          rpyMatrix(angle(w.roll), angle(w.pitch), angle(w.yaw))};
+}
+
+inline OrientedBox obstacleBox(const WorkspaceBox3d& b) {
+  return {b.center, b.size, rpyMatrix(b.rpy.x(), b.rpy.y(), b.rpy.z())};
+}
+
 inline bool independentlyValid(const Problem& p, const Eigen::VectorXd& x) {
   if (!p.state_bounds.contains(x)) return false;
   for (const auto& b : p.obstacles.state_boxes)
@@ -51,6 +108,12 @@ inline bool independentlyValid(const Problem& p, const Eigen::VectorXd& x) {
         rectangle({x[w.x_index], x[w.y_index]}, w.robot_size, w.heading ? x[*w.heading] : 0.0);
     for (const auto& o : w.boxes)
       if (rectanglesOverlap(robot, rectangle(o.center, o.size, o.angle))) return false;
+  }
+  if (p.obstacles.workspace3d) {
+    const Workspace3d& w = *p.obstacles.workspace3d;
+    const OrientedBox body = bodyBox(w, x);
+    for (const auto& o : w.boxes)
+      if (boxSeparation(body, obstacleBox(o)) <= 0) return false;
   }
   return true;
 }

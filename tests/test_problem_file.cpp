@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "problem_file_cases.hpp"
+#include "problem_file_workspace3d_cases.hpp"
 #include "test_support.hpp"
 #include "tie/engine/input_error.hpp"
 #include "tie/engine/problem.hpp"
@@ -449,6 +450,9 @@ INSTANTIATE_TEST_SUITE_P(Dimensions, BadProblemFile,
                          caseName<ErrorCase>);
 INSTANTIATE_TEST_SUITE_P(Values, BadProblemFile,
                          testing::ValuesIn(problem_file_cases::kValueErrors), caseName<ErrorCase>);
+INSTANTIATE_TEST_SUITE_P(Workspace3d, BadProblemFile,
+                         testing::ValuesIn(problem_file_cases::kWorkspace3dErrors),
+                         caseName<ErrorCase>);
 
 // parseGeneratedProblem (YAML written from values given in code, the Python module's
 // tie.Problem): the same checks and messages as a file, without the line.
@@ -474,6 +478,9 @@ INSTANTIATE_TEST_SUITE_P(Types, BadGeneratedProblem,
                          testing::ValuesIn(problem_file_cases::kTypeErrors), caseName<ErrorCase>);
 INSTANTIATE_TEST_SUITE_P(Values, BadGeneratedProblem,
                          testing::ValuesIn(problem_file_cases::kValueErrors), caseName<ErrorCase>);
+INSTANTIATE_TEST_SUITE_P(Workspace3d, BadGeneratedProblem,
+                         testing::ValuesIn(problem_file_cases::kWorkspace3dErrors),
+                         caseName<ErrorCase>);
 
 TEST(GeneratedProblem, HasNoSource) {
   const Problem p = tie::parseGeneratedProblem(kBase, "problem");
@@ -490,6 +497,9 @@ TEST_P(EdgeProblemFile, Loads) {
 
 INSTANTIATE_TEST_SUITE_P(Accepted, EdgeProblemFile,
                          testing::ValuesIn(problem_file_cases::kAcceptedFiles),
+                         caseName<AcceptedCase>);
+INSTANTIATE_TEST_SUITE_P(Workspace3d, EdgeProblemFile,
+                         testing::ValuesIn(problem_file_cases::kWorkspace3dAccepted),
                          caseName<AcceptedCase>);
 
 TEST(ProblemFileErrors, MissingFile) {
@@ -556,6 +566,9 @@ TEST_P(BadProblemInCode, ExactMessage) {
 
 INSTANTIATE_TEST_SUITE_P(InCode, BadProblemInCode,
                          testing::ValuesIn(problem_file_cases::kInCodeErrors),
+                         caseName<InCodeCase>);
+INSTANTIATE_TEST_SUITE_P(Workspace3d, BadProblemInCode,
+                         testing::ValuesIn(problem_file_cases::kWorkspace3dInCode),
                          caseName<InCodeCase>);
 
 // ---------------------------------------------------------------------------------------------

@@ -7,6 +7,8 @@
 #include <cmath>
 #include <string>
 
+#include "problem_workspace3d.hpp"
+
 namespace tie {
 namespace {
 
@@ -34,14 +36,6 @@ void checkBox(const Reporter& r, const Box& box, const std::string& path, Eigen:
              "must be less than " + elementPath(path + ".upper", i) + " = " +
                  numberText(box.upper[i]) + ", got " + numberText(box.lower[i]));
     }
-  }
-}
-
-void checkStateIndex(const Reporter& r, int idx, const std::string& path, int n) {
-  if (idx < 0 || idx >= n) {
-    r.fail(path, "state index " + std::to_string(idx) +
-                     " is out of range (the state dimension is " + std::to_string(n) +
-                     ", so indices are 0 to " + std::to_string(n - 1) + ")");
   }
 }
 
@@ -169,7 +163,11 @@ void checkObstacles(const Problem& p, Eigen::Index n, const Reporter& r) {
     return elementPath("obstacles.state_boxes", static_cast<Eigen::Index>(k));
   };
   for (std::size_t k = 0; k < boxes.size(); ++k) checkBox(r, boxes[k], boxPath(k), n, kStateDim);
+  if (p.obstacles.workspace && p.obstacles.workspace3d) {
+    r.fail("obstacles", "give at most one of 'workspace' (planar) or 'workspace3d' (spatial)");
+  }
   if (p.obstacles.workspace) checkWorkspace(*p.obstacles.workspace, n, r);
+  if (p.obstacles.workspace3d) checkWorkspace3d(*p.obstacles.workspace3d, n, r);
   for (std::size_t k = 0; k < boxes.size(); ++k) {
     if (boxes[k].contains(p.start)) {
       r.fail("start", "lies inside the state-space obstacle " + boxPath(k));
@@ -202,6 +200,14 @@ void checkTie(const TieParams& t, const Reporter& r) {
 }
 
 }  // namespace
+
+void checkStateIndex(const Reporter& r, int idx, const std::string& path, int n) {
+  if (idx < 0 || idx >= n) {
+    r.fail(path, "state index " + std::to_string(idx) +
+                     " is out of range (the state dimension is " + std::to_string(n) +
+                     ", so indices are 0 to " + std::to_string(n - 1) + ")");
+  }
+}
 
 void checkProblem(const Problem& p, const Reporter& r) {
   checkNameAndDescription(p, r);

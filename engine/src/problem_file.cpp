@@ -14,6 +14,7 @@
 #include <string>
 
 #include "problem_checks.hpp"
+#include "problem_workspace3d.hpp"
 #include "tie/engine/yaml_reader.hpp"
 
 namespace tie {
@@ -116,13 +117,14 @@ Workspace readWorkspace(Reporter& r, const Field& f) {
 }
 
 Obstacles readObstacles(Reporter& r, const Field& f) {
-  const MapView map(r, f, {"state_boxes", "workspace"});
+  const MapView map(r, f, {"state_boxes", "workspace", "workspace3d"});
   Obstacles o;
   if (const auto sb = map.get("state_boxes")) {
     for (const Field& b : elements(r, *sb, "a list of boxes"))
       o.state_boxes.push_back(readBox(r, b));
   }
   if (const auto w = map.get("workspace")) o.workspace = readWorkspace(r, *w);
+  if (const auto w = map.get("workspace3d")) o.workspace3d = readWorkspace3d(r, *w);
   return o;
 }
 

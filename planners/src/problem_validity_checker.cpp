@@ -7,6 +7,9 @@ ProblemValidityChecker::ProblemValidityChecker(const Problem& problem)
   if (problem.obstacles.workspace) {
     workspace_ = std::make_unique<WorkspaceCollision>(*problem.obstacles.workspace);
   }
+  if (problem.obstacles.workspace3d) {
+    workspace_ = std::make_unique<WorkspaceCollision>(*problem.obstacles.workspace3d);
+  }
 }
 
 bool ProblemValidityChecker::isValid(const Eigen::Ref<const Eigen::VectorXd>& x) const {

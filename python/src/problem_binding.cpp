@@ -144,6 +144,28 @@ py::dict toDict(const Problem& p) {
     ws["boxes"] = boxes;
     obstacles["workspace"] = ws;
   }
+  if (const auto& w = p.obstacles.workspace3d) {
+    py::dict ws;
+    ws["position"] = py::make_tuple(w->position[0], w->position[1], w->position[2]);
+    py::dict orientation;
+    if (w->roll) orientation["roll"] = *w->roll;
+    if (w->pitch) orientation["pitch"] = *w->pitch;
+    if (w->yaw) orientation["yaw"] = *w->yaw;
+    if (!orientation.empty()) ws["orientation"] = orientation;
+    py::dict robot;
+    robot["size"] = toArray(Eigen::VectorXd(w->robot_size));
+    ws["robot"] = robot;
+    py::list boxes;
+    for (const WorkspaceBox3d& b : w->boxes) {
+      py::dict box;
+      box["center"] = toArray(Eigen::VectorXd(b.center));
+      box["size"] = toArray(Eigen::VectorXd(b.size));
+      box["rpy"] = toArray(Eigen::VectorXd(b.rpy));
+      boxes.append(box);
+    }
+    ws["boxes"] = boxes;
+    obstacles["workspace3d"] = ws;
+  }
   if (!obstacles.empty()) d["obstacles"] = obstacles;
   py::dict planner;
   planner["step"] = p.planner.step;

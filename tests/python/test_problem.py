@@ -8,7 +8,8 @@ import pytest
 import tie
 from conftest import cli_error, problem_path
 
-SHIPPED = ["toy2d", "eightd", "moonlander", "quadrotor", "quadrotor_free"]
+SHIPPED = ["toy2d", "eightd", "moonlander", "quadrotor", "quadrotor_free", "chain4", "chain6", "chain8",
+           "chain10", "chain12", "quadrotor3d"]
 
 
 def assert_same_fields(a, b, path=""):

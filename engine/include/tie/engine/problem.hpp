@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "tie/engine/linear_system.hpp"
+#include "tie/engine/workspace3d.hpp"
 
 namespace tie {
 
@@ -41,9 +42,11 @@ struct Workspace {
   std::vector<WorkspaceBox> boxes;
 };
 
+// At most one of `workspace` (planar) and `workspace3d` (spatial) is given.
 struct Obstacles {
   std::vector<Box> state_boxes;
   std::optional<Workspace> workspace;
+  std::optional<Workspace3d> workspace3d;
 };
 
 struct PlannerParams {

@@ -1,6 +1,7 @@
 #pragma once
 // Validity as a problem file defines it: inside the state bounds, outside every closed
-// state-space box, and (if the problem has a workspace) no collision of the robot body (FCL).
+// state-space box, and (if the problem has a planar or a spatial workspace) no collision of the
+// robot body (FCL).
 #include <memory>
 
 #include "tie/engine/problem.hpp"
