@@ -225,7 +225,9 @@ TEST(WorkspaceCollision3d, RandomPosesAgreeWithFclAndTheOracle) {
         near_contact = near_contact || std::abs(gap) < 1e-6;
       }
       EXPECT_EQ(check.collides(x), direct) << "trial " << trial << " pose " << q;
-      if (!near_contact) EXPECT_EQ(direct, oracle) << "trial " << trial << " pose " << q;
+      if (!near_contact) {
+        EXPECT_EQ(direct, oracle) << "trial " << trial << " pose " << q;
+      }
       (direct ? collisions : free) += 1;
     }
   }
