@@ -1,48 +1,48 @@
-# chain12: a point in the plane driven by a 6th-order integrator per axis (docs/problems.md,
-# "Integrator chains"). State x = [x, x', x'', x''', x^(4), x^(5), y, y', y'', y''', y^(4), y^(5)]
-# (position and its first 5 derivatives per axis); inputs u = [u_x, u_y] in [-1, 1]
-# (the 6-th derivatives). One family, chain4 ... chain12 (k = 2 .. 6 per axis), for a
-# sweep over the dimension.
+# chain12: a point mass in 6 dimensions, one double integrator per axis (docs/problems.md,
+# "Integrator chains"): chain4 ... chain12 are one family for a sweep over the dimension.
+# State x = [p1, v1, p2, v2, p3, v3, p4, v4, p5, v5, p6, v6] (position and velocity per axis); inputs
+# u = [a1, a2, a3, a4, a5, a6] in [-1, 1] (the accelerations). A block in (p1, p2) stands between the
+# start and the goal, at every value of the other coordinates.
 name: chain12
-description: "12-D: two 6th-order integrators (x and y), around a block in the plane"
+description: "12-D: a point mass in 6 dimensions (double integrators) around a block"
 dynamics:
   A:
-    - [0, 1, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0]   # d/dt x = x'
-    - [0, 0, 1, 0, 0, 0, 0, 0, 0, 0, 0, 0]   # d/dt x' = x''
-    - [0, 0, 0, 1, 0, 0, 0, 0, 0, 0, 0, 0]   # d/dt x'' = x'''
-    - [0, 0, 0, 0, 1, 0, 0, 0, 0, 0, 0, 0]   # d/dt x''' = x^(4)
-    - [0, 0, 0, 0, 0, 1, 0, 0, 0, 0, 0, 0]   # d/dt x^(4) = x^(5)
-    - [0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0]   # d/dt x^(5) = u_x
-    - [0, 0, 0, 0, 0, 0, 0, 1, 0, 0, 0, 0]   # d/dt y = y'
-    - [0, 0, 0, 0, 0, 0, 0, 0, 1, 0, 0, 0]   # d/dt y' = y''
-    - [0, 0, 0, 0, 0, 0, 0, 0, 0, 1, 0, 0]   # d/dt y'' = y'''
-    - [0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 1, 0]   # d/dt y''' = y^(4)
-    - [0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 1]   # d/dt y^(4) = y^(5)
-    - [0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0]   # d/dt y^(5) = u_y
+    - [0, 1, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0]   # p1' = v1
+    - [0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0]   # v1' = a1
+    - [0, 0, 0, 1, 0, 0, 0, 0, 0, 0, 0, 0]   # p2' = v2
+    - [0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0]   # v2' = a2
+    - [0, 0, 0, 0, 0, 1, 0, 0, 0, 0, 0, 0]   # p3' = v3
+    - [0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0]   # v3' = a3
+    - [0, 0, 0, 0, 0, 0, 0, 1, 0, 0, 0, 0]   # p4' = v4
+    - [0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0]   # v4' = a4
+    - [0, 0, 0, 0, 0, 0, 0, 0, 0, 1, 0, 0]   # p5' = v5
+    - [0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0]   # v5' = a5
+    - [0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 1]   # p6' = v6
+    - [0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0]   # v6' = a6
   B:
-    - [0, 0]
-    - [0, 0]
-    - [0, 0]
-    - [0, 0]
-    - [0, 0]
-    - [1, 0]
-    - [0, 0]
-    - [0, 0]
-    - [0, 0]
-    - [0, 0]
-    - [0, 0]
-    - [0, 1]
+    - [0, 0, 0, 0, 0, 0]
+    - [1, 0, 0, 0, 0, 0]
+    - [0, 0, 0, 0, 0, 0]
+    - [0, 1, 0, 0, 0, 0]
+    - [0, 0, 0, 0, 0, 0]
+    - [0, 0, 1, 0, 0, 0]
+    - [0, 0, 0, 0, 0, 0]
+    - [0, 0, 0, 1, 0, 0]
+    - [0, 0, 0, 0, 0, 0]
+    - [0, 0, 0, 0, 1, 0]
+    - [0, 0, 0, 0, 0, 0]
+    - [0, 0, 0, 0, 0, 1]
 controls:
-  box: {lower: [-1, -1], upper: [1, 1]}
-state_bounds:            # positions in [-3, 3], every derivative in [-2, 2]
-  lower: [-3, -2, -2, -2, -2, -2, -3, -2, -2, -2, -2, -2]
-  upper: [3, 2, 2, 2, 2, 2, 3, 2, 2, 2, 2, 2]
-start: [-2, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0]   # at rest at (-2, 0)
-goal: {center: [2, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0], radius: 1}   # at rest at (2, 0)
+  box: {lower: [-1, -1, -1, -1, -1, -1], upper: [1, 1, 1, 1, 1, 1]}
+state_bounds:            # positions in [-3, 3], velocities in [-2, 2]
+  lower: [-3, -2, -3, -2, -3, -2, -3, -2, -3, -2, -3, -2]
+  upper: [3, 2, 3, 2, 3, 2, 3, 2, 3, 2, 3, 2]
+start: [-2, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0]   # at rest at p1 = -2
+goal: {center: [2, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0], radius: 2}   # at rest at p1 = 2
 obstacles:
-  state_boxes:           # the block x in [-0.5, 0.5], y in [-1.5, 1.5], at any derivatives
-    - lower: [-0.5, -2, -2, -2, -2, -2, -1.5, -2, -2, -2, -2, -2]
-      upper: [0.5, 2, 2, 2, 2, 2, 1.5, 2, 2, 2, 2, 2]
+  state_boxes:           # p1 in [-0.5, 0.5], p2 in [-1.5, 1.5], anything else
+    - lower: [-0.5, -2, -1.5, -2, -3, -2, -3, -2, -3, -2, -3, -2]
+      upper: [0.5, 2, 1.5, 2, 3, 2, 3, 2, 3, 2, 3, 2]
 planner: {step: 0.05, min_steps: 1, max_steps: 20, selection_radius: 0.2, pruning_radius: 0.1,
           goal_bias: 0.05}
 tie: {delta: 0.1, n_s: 10, horizon: 20}

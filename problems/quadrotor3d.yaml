@@ -33,25 +33,25 @@ dynamics:
     - [0, 0, 0, 1]       # 1 / I_z
 controls:
   box: {lower: [-1, -1, -1, -1], upper: [1, 1, 1, 1]}
-state_bounds:   # x in [-4, 4]; y, z, u, v, w in [-3, 3]; phi, theta in [-0.6, 0.6]; psi in [-1, 1];
-                # p, q, r in [-2, 2]
-  lower: [-4, -3, -3, -3, -3, -3, -0.6, -0.6, -1, -2, -2, -2]
-  upper: [ 4,  3,  3,  3,  3,  3,  0.6,  0.6,  1,  2,  2,  2]
-start: [-2.5, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0]
-goal: {center: [2.5, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0], radius: 1}
+state_bounds:   # x in [-3.5, 3.5]; y, z in [-1, 1]; u, v, w in [-1.5, 1.5]; phi, theta, psi in
+                # [-0.5, 0.5]; p, q, r in [-1.5, 1.5]
+  lower: [-3.5, -1, -1, -1.5, -1.5, -1.5, -0.5, -0.5, -0.5, -1.5, -1.5, -1.5]
+  upper: [ 3.5,  1,  1,  1.5,  1.5,  1.5,  0.5,  0.5,  0.5,  1.5,  1.5,  1.5]
+start: [-1, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0]
+goal: {center: [2.5, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0], radius: 2}
 obstacles:
   workspace3d:
     position: [0, 1, 2]                           # (x, y, z)
     orientation: {roll: 6, pitch: 7, yaw: 8}      # the body turns with phi, theta, psi
     robot: {size: [0.5, 0.5, 0.1]}                # a flat box
     boxes:
-      # A wall at x = 0 with a window y in (0.5, 1.5), z in (-0.5, 0.5):
-      - {center: [0, -1.25, 0], size: [0.4, 3.5, 6]}     # y < 0.5
-      - {center: [0, 2.25, 0], size: [0.4, 1.5, 6]}      # y > 1.5
-      - {center: [0, 1, 1.75], size: [0.4, 1, 2.5]}      # above the window
-      - {center: [0, 1, -1.75], size: [0.4, 1, 2.5]}     # below the window
-      # A square pillar behind it, turned by 45 degrees about z:
-      - {center: [1.5, 0.5, 0], size: [0.4, 0.4, 6], rpy: [0, 0, 0.7853981633974483]}
+      # A wall at x = 0 with a window y in (-0.75, 0.75), z in (-0.75, 0.75):
+      - {center: [0, -1.125, 0], size: [0.4, 0.75, 3]}   # y < -0.75
+      - {center: [0, 1.125, 0], size: [0.4, 0.75, 3]}    # y > 0.75
+      - {center: [0, 0, 1.125], size: [0.4, 1.5, 0.75]}  # above the window
+      - {center: [0, 0, -1.125], size: [0.4, 1.5, 0.75]} # below the window
+      # A square pillar behind it, turned by 45 degrees about z (y in (0.32, 0.88) at x = 1.5):
+      - {center: [1.5, 0.6, 0], size: [0.4, 0.4, 3], rpy: [0, 0, 0.7853981633974483]}
 planner:        # SST; L2 distance on the full state
   step: 0.05
   min_steps: 1
