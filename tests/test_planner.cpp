@@ -22,13 +22,15 @@ PlanResult plan(const Problem& p, const std::string& strategy_name, std::uint64_
 
 struct Case {
   std::string problem, strategy;
+  std::uint64_t iterations = 40000;
+  int batch = 16;
 };
 
 class ShippedPlans : public ::testing::TestWithParam<Case> {};
 
 TEST_P(ShippedPlans, SolvesWithAValidResimulatedPath) {
   const Problem p = test::shippedProblem(GetParam().problem);
-  const PlanResult r = plan(p, GetParam().strategy, 40000, 2, 16);
+  const PlanResult r = plan(p, GetParam().strategy, GetParam().iterations, 2, GetParam().batch);
   test::expectValidPlan(p, r);
 }
 
@@ -39,9 +41,20 @@ std::vector<Case> allCases() {
   return cases;
 }
 
-INSTANTIATE_TEST_SUITE_P(All, ShippedPlans, ::testing::ValuesIn(allCases()), [](const auto& info) {
+std::string caseName(const ::testing::TestParamInfo<Case>& info) {
   return info.param.problem + "_" + info.param.strategy;
-});
+}
+
+INSTANTIATE_TEST_SUITE_P(All, ShippedPlans, ::testing::ValuesIn(allCases()), caseName);
+
+// TIE on the 12-D problems: the largest chain (a state box in 12-D) and the quadrotor in a 3-D
+// workspace (FCL boxes, a body turned by roll, pitch and yaw; every re-simulated state checked by
+// the separating-axis oracle). The quadrotor's window is a narrow passage in 12-D: classic SST
+// (batch 1) is through it after about 40 000 samples with seed 1, batches of 16 need 300 000.
+INSTANTIATE_TEST_SUITE_P(TwelveD, ShippedPlans,
+                         ::testing::Values(Case{"chain12", "tie", 40000, 16},
+                                           Case{test::kSpatialProblem, "tie", 60000, 1}),
+                         caseName);
 
 // A problem the project has never seen whose goal is reachable: the goal is where a random
 // admissible control takes the start, and two state-space boxes block parts of the space.

@@ -5,9 +5,11 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <numbers>
 #include <random>
 #include <sstream>
 #include <string>
@@ -270,15 +272,135 @@ TEST(ShippedProblems, QuadrotorFree) {
   EXPECT_FALSE(p.obstacles.workspace.has_value());
 }
 
-TEST(ShippedProblems, PassValidateProblem) {
-  for (const std::string& name : kShippedProblems) {
-    EXPECT_NO_THROW(tie::validateProblem(tie::loadProblem(problemPath(name)))) << name;
+// docs/problems.md, "Integrator chains": chain<2a> is a point mass in a dimensions, a double
+// integrator per axis, moving from rest at p1 = -2 to rest at p1 = 2 around a block in (p1, p2).
+TEST(ShippedProblems, IntegratorChains) {
+  for (int a = 2; a <= 6; ++a) {
+    const int n = 2 * a;
+    const std::string name = "chain" + std::to_string(n);
+    SCOPED_TRACE(name);
+    const Problem p = tie::loadProblem(problemPath(name));
+    EXPECT_EQ(p.name, name);
+    ASSERT_EQ(p.dimension(), n);
+    ASSERT_EQ(p.system.controlDimension(), a);
+    Eigen::MatrixXd A = Eigen::MatrixXd::Zero(n, n), B = Eigen::MatrixXd::Zero(n, a);
+    Eigen::VectorXd lo(n), hi(n), start = Eigen::VectorXd::Zero(n), goal = start;
+    for (int i = 0; i < a; ++i) {
+      A(2 * i, 2 * i + 1) = 1;
+      B(2 * i + 1, i) = 1;
+      lo.segment(2 * i, 2) << -3, -2;
+      hi.segment(2 * i, 2) << 3, 2;
+    }
+    start[0] = -2;
+    goal[0] = 2;
+    EXPECT_EQ(p.system.A, A);
+    EXPECT_EQ(p.system.B, B);
+    EXPECT_EQ(p.system.c, Eigen::VectorXd::Zero(n));
+    EXPECT_EQ(p.system.controls.kind, tie::ControlSet::Kind::box);
+    EXPECT_EQ(p.system.controls.lower, Eigen::VectorXd::Constant(a, -1));
+    EXPECT_EQ(p.system.controls.upper, Eigen::VectorXd::Constant(a, 1));
+    EXPECT_EQ(p.state_bounds.lower, lo);
+    EXPECT_EQ(p.state_bounds.upper, hi);
+    EXPECT_EQ(p.start, start);
+    EXPECT_EQ(p.goal.center, goal);
+    EXPECT_EQ(p.goal.radius, 2.0);
+    // The block: p1 in [-0.5, 0.5], p2 in [-1.5, 1.5], the bounds in every other coordinate.
+    ASSERT_EQ(p.obstacles.state_boxes.size(), 1u);
+    Eigen::VectorXd olo = lo, ohi = hi;
+    olo[0] = -0.5;
+    ohi[0] = 0.5;
+    olo[2] = -1.5;
+    ohi[2] = 1.5;
+    EXPECT_EQ(p.obstacles.state_boxes[0].lower, olo);
+    EXPECT_EQ(p.obstacles.state_boxes[0].upper, ohi);
+    EXPECT_FALSE(p.obstacles.workspace || p.obstacles.workspace3d);
+    expectSharedParameters(p, 20.0);
   }
 }
 
-TEST(ShippedProblems, OmitDirections) {
-  // "directions" is written only where it differs from tie::kDefaultDirections.
-  for (const std::string& name : kShippedProblems) {
+// docs/problems.md, "quadrotor3d".
+TEST(ShippedProblems, Quadrotor3d) {
+  const Problem p = tie::loadProblem(problemPath("quadrotor3d"));
+  EXPECT_EQ(p.name, "quadrotor3d");
+  ASSERT_EQ(p.dimension(), 12);
+  ASSERT_EQ(p.system.controlDimension(), 4);
+  // x = [x, y, z, u, v, w, phi, theta, psi, p, q, r]; g = 9.81, m = I_x = I_y = I_z = 1.
+  Eigen::MatrixXd A = Eigen::MatrixXd::Zero(12, 12), B = Eigen::MatrixXd::Zero(12, 4);
+  for (int i = 0; i < 3; ++i) {
+    A(i, 3 + i) = 1;      // position' = velocity
+    A(6 + i, 9 + i) = 1;  // angle' = rate
+    B(9 + i, 1 + i) = 1;  // rate' = torque / inertia
+  }
+  A(3, 7) = 9.81;   // u' = g theta
+  A(4, 6) = -9.81;  // v' = -g phi
+  B(5, 0) = 1;      // w' = f_t / m
+  EXPECT_EQ(p.system.A, A);
+  EXPECT_EQ(p.system.B, B);
+  EXPECT_EQ(p.system.c, Eigen::VectorXd::Zero(12));
+  EXPECT_EQ(p.system.controls.lower, Eigen::Vector4d(-1, -1, -1, -1));
+  EXPECT_EQ(p.system.controls.upper, Eigen::Vector4d(1, 1, 1, 1));
+  Eigen::VectorXd hi(12), start = Eigen::VectorXd::Zero(12), goal = start;
+  hi << 3.5, 1, 1, 1.5, 1.5, 1.5, 0.5, 0.5, 0.5, 1.5, 1.5, 1.5;
+  start[0] = -1;
+  goal[0] = 2.5;
+  EXPECT_EQ(p.state_bounds.lower, -hi);
+  EXPECT_EQ(p.state_bounds.upper, hi);
+  EXPECT_EQ(p.start, start);
+  EXPECT_EQ(p.goal.center, goal);
+  EXPECT_EQ(p.goal.radius, 2.0);
+  EXPECT_TRUE(p.obstacles.state_boxes.empty());
+  EXPECT_FALSE(p.obstacles.workspace.has_value());
+  ASSERT_TRUE(p.obstacles.workspace3d.has_value());
+  const tie::Workspace3d& w = *p.obstacles.workspace3d;
+  EXPECT_EQ(w.position, (std::array<int, 3>{0, 1, 2}));
+  EXPECT_EQ(w.roll, 6);
+  EXPECT_EQ(w.pitch, 7);
+  EXPECT_EQ(w.yaw, 8);
+  EXPECT_EQ(w.robot_size, Eigen::Vector3d(0.5, 0.5, 0.1));
+  ASSERT_EQ(w.boxes.size(), 5u);
+  // The wall x in [-0.2, 0.2] leaves the window |y| < 0.75, |z| < 0.75 and covers the rest of
+  // |y|, |z| <= 1.5 (beyond where the body, centred within the bounds |y|, |z| <= 1, can reach).
+  const auto face = [&](int k, int axis, double sign) {
+    return w.boxes[std::size_t(k)].center[axis] + sign * w.boxes[std::size_t(k)].size[axis] / 2;
+  };
+  for (int k = 0; k < 4; ++k) {
+    EXPECT_EQ(face(k, 0, -1), -0.2);
+    EXPECT_EQ(face(k, 0, 1), 0.2);
+    EXPECT_EQ(w.boxes[std::size_t(k)].rpy, Eigen::Vector3d::Zero());
+  }
+  EXPECT_EQ(face(0, 1, -1), -1.5);
+  EXPECT_EQ(face(0, 1, 1), -0.75);
+  EXPECT_EQ(face(1, 1, -1), 0.75);
+  EXPECT_EQ(face(1, 1, 1), 1.5);
+  EXPECT_EQ(face(2, 2, -1), 0.75);
+  EXPECT_EQ(face(2, 2, 1), 1.5);
+  EXPECT_EQ(face(3, 2, -1), -1.5);
+  EXPECT_EQ(face(3, 2, 1), -0.75);
+  for (const int k : {2, 3}) {
+    EXPECT_EQ(face(k, 1, -1), -0.75);
+    EXPECT_EQ(face(k, 1, 1), 0.75);
+  }
+  // The pillar, turned by 45 degrees about z.
+  EXPECT_EQ(w.boxes[4].center, Eigen::Vector3d(1.5, 0.6, 0));
+  EXPECT_EQ(w.boxes[4].size, Eigen::Vector3d(0.4, 0.4, 3));
+  EXPECT_EQ(w.boxes[4].rpy, Eigen::Vector3d(0, 0, std::numbers::pi / 4));
+  expectSharedParameters(p, 20.0);
+}
+
+// Every file in problems/ is one of the problems the tests know, and all of them are valid.
+TEST(ShippedProblems, EveryFileIsKnownAndValid) {
+  std::vector<std::string> known = kShippedProblems, found;
+  known.insert(known.end(), tie::test::kChainProblems.begin(), tie::test::kChainProblems.end());
+  known.push_back(tie::test::kSpatialProblem);
+  for (const auto& entry : fs::directory_iterator(std::string(TIE_SOURCE_DIR) + "/problems")) {
+    if (entry.path().extension() == ".yaml") found.push_back(entry.path().stem().string());
+  }
+  std::sort(known.begin(), known.end());
+  std::sort(found.begin(), found.end());
+  EXPECT_EQ(found, known);
+  for (const std::string& name : found) {
+    EXPECT_NO_THROW(tie::validateProblem(tie::loadProblem(problemPath(name)))) << name;
+    // "directions" is written only where it differs from tie::kDefaultDirections.
     const std::string text = readText(problemPath(name));
     EXPECT_EQ(text.find("directions"), std::string::npos) << name;
     EXPECT_NE(text.find("description:"), std::string::npos) << name;

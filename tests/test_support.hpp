@@ -15,6 +15,12 @@ namespace tie::test {
 
 inline const std::vector<std::string> kShippedProblems = {"toy2d", "eightd", "moonlander",
                                                           "quadrotor", "quadrotor_free"};
+// The dimension sweep (4 to 12) and the 12-D quadrotor in a 3-D workspace (docs/problems.md). Not
+// in kShippedProblems: the tests that run every strategy and sampler on each of those would take
+// minutes on them; the tests that name these run what they need.
+inline const std::vector<std::string> kChainProblems = {"chain4", "chain6", "chain8", "chain10",
+                                                        "chain12"};
+inline const std::string kSpatialProblem = "quadrotor3d";
 
 inline std::string problemPath(const std::string& name) {
   return std::string(TIE_SOURCE_DIR) + "/problems/" + name + ".yaml";
