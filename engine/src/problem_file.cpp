@@ -12,6 +12,7 @@
 
 #include <Eigen/Core>
 #include <string>
+#include <vector>
 
 #include "problem_checks.hpp"
 #include "problem_workspace3d.hpp"
@@ -96,15 +97,10 @@ WorkspaceBox readWorkspaceBox(Reporter& r, const Field& f) {
 Workspace readWorkspace(Reporter& r, const Field& f) {
   const MapView map(r, f, {"position", "heading", "robot", "boxes"});
   Workspace w;
-  const Field pos = map.require("position");
-  const auto idx = elements(r, pos, "a list of 2 state indices");
-  if (idx.size() != 2) {
-    r.failAt(pos.line(), pos.path(),
-             "has " + input::countOf(static_cast<Eigen::Index>(idx.size()), "entry", "entries") +
-                 ", expected 2 (the state indices of the planar x and y)");
-  }
-  w.x_index = readInt(r, idx[0]);
-  w.y_index = readInt(r, idx[1]);
+  const std::vector<int> pos =
+      readStateIndices(r, map.require("position"), 2, "the planar x and y");
+  w.x_index = pos[0];
+  w.y_index = pos[1];
   if (const auto h = map.get("heading")) w.heading = readInt(r, *h);
   const MapView robot(r, map.require("robot"), {"size"});
   w.robot_size = readPair(r, robot.require("size"), "width and height");

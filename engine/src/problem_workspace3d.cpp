@@ -1,5 +1,6 @@
 #include "problem_workspace3d.hpp"
 
+#include <algorithm>
 #include <array>
 #include <optional>
 #include <string>
@@ -45,17 +46,24 @@ std::array<const std::optional<int>*, 3> angles(const Workspace3d& w) {
 
 }  // namespace
 
+std::vector<int> readStateIndices(Reporter& r, const Field& f, std::size_t count,
+                                  const std::string& what) {
+  const auto idx = elements(r, f, "a list of " + std::to_string(count) + " state indices");
+  if (idx.size() != count) {
+    r.failAt(f.line(), f.path(),
+             "has " + input::countOf(static_cast<Eigen::Index>(idx.size()), "entry", "entries") +
+                 ", expected " + std::to_string(count) + " (the state indices of " + what + ")");
+  }
+  std::vector<int> out;
+  for (const Field& i : idx) out.push_back(readInt(r, i));
+  return out;
+}
+
 Workspace3d readWorkspace3d(Reporter& r, const Field& f) {
   const MapView map(r, f, {"position", "orientation", "robot", "boxes"});
   Workspace3d w;
-  const Field pos = map.require("position");
-  const auto idx = elements(r, pos, "a list of 3 state indices");
-  if (idx.size() != 3) {
-    r.failAt(pos.line(), pos.path(),
-             "has " + input::countOf(static_cast<Eigen::Index>(idx.size()), "entry", "entries") +
-                 ", expected 3 (the state indices of x, y and z)");
-  }
-  for (std::size_t i = 0; i < 3; ++i) w.position[i] = readInt(r, idx[i]);
+  const std::vector<int> pos = readStateIndices(r, map.require("position"), 3, "x, y and z");
+  std::copy(pos.begin(), pos.end(), w.position.begin());
   if (const auto o = map.get("orientation")) {
     const MapView orientation(r, *o, {kAngleNames[0], kAngleNames[1], kAngleNames[2]});
     for (std::size_t a = 0; a < 3; ++a) {
