@@ -261,9 +261,11 @@ TEST(Study, AnUnknownProblemExitsTwoAndCreatesNothing) {
   const Result r = runTie({"study", "--problems", "toy2d,nosuch", "--out", out.string()});
   EXPECT_EQ(r.status, 2);
   EXPECT_TRUE(r.out.empty());
-  EXPECT_EQ(r.err,
-            "tie: error: --problems: 'nosuch' is neither a problem file nor a shipped problem "
-            "(eightd, moonlander, quadrotor, quadrotor_free, toy2d)\n");
+  EXPECT_EQ(
+      r.err,
+      "tie: error: --problems: 'nosuch' is neither a problem file nor a shipped problem "
+      "(chain10, chain12, chain4, chain6, chain8, eightd, moonlander, quadrotor, quadrotor3d, "
+      "quadrotor_free, toy2d)\n");
   EXPECT_FALSE(fs::exists(out));
 }
 
