@@ -12,8 +12,10 @@
 
 #include <Eigen/Core>
 #include <string>
+#include <vector>
 
 #include "problem_checks.hpp"
+#include "problem_workspace3d.hpp"
 #include "tie/engine/yaml_reader.hpp"
 
 namespace tie {
@@ -95,15 +97,10 @@ WorkspaceBox readWorkspaceBox(Reporter& r, const Field& f) {
 Workspace readWorkspace(Reporter& r, const Field& f) {
   const MapView map(r, f, {"position", "heading", "robot", "boxes"});
   Workspace w;
-  const Field pos = map.require("position");
-  const auto idx = elements(r, pos, "a list of 2 state indices");
-  if (idx.size() != 2) {
-    r.failAt(pos.line(), pos.path(),
-             "has " + input::countOf(static_cast<Eigen::Index>(idx.size()), "entry", "entries") +
-                 ", expected 2 (the state indices of the planar x and y)");
-  }
-  w.x_index = readInt(r, idx[0]);
-  w.y_index = readInt(r, idx[1]);
+  const std::vector<int> pos =
+      readStateIndices(r, map.require("position"), 2, "the planar x and y");
+  w.x_index = pos[0];
+  w.y_index = pos[1];
   if (const auto h = map.get("heading")) w.heading = readInt(r, *h);
   const MapView robot(r, map.require("robot"), {"size"});
   w.robot_size = readPair(r, robot.require("size"), "width and height");
@@ -116,13 +113,14 @@ Workspace readWorkspace(Reporter& r, const Field& f) {
 }
 
 Obstacles readObstacles(Reporter& r, const Field& f) {
-  const MapView map(r, f, {"state_boxes", "workspace"});
+  const MapView map(r, f, {"state_boxes", "workspace", "workspace3d"});
   Obstacles o;
   if (const auto sb = map.get("state_boxes")) {
     for (const Field& b : elements(r, *sb, "a list of boxes"))
       o.state_boxes.push_back(readBox(r, b));
   }
   if (const auto w = map.get("workspace")) o.workspace = readWorkspace(r, *w);
+  if (const auto w = map.get("workspace3d")) o.workspace3d = readWorkspace3d(r, *w);
   return o;
 }
 
