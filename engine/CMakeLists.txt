@@ -12,6 +12,7 @@ tie_add_library(engine
   src/ellipsoid.cpp
   src/reach_set.cpp
   src/reach_library.cpp
+  src/reach_limits.cpp
   src/ellipsoid_recursion.cpp
   src/random_stream.cpp
   src/ball_sampler.cpp

@@ -31,8 +31,20 @@ target_include_directories(test_point_index PRIVATE ${PROJECT_SOURCE_DIR}/planne
 target_link_libraries(test_point_index PRIVATE nanoflann::nanoflann)
 tie_add_test(test_plan_setup)
 target_link_libraries(test_plan_setup PRIVATE tie::planners)
+# The limits at the library boundary: ReachLibrary::build, BatchSST / PlanSetup, Alg. 2's grid.
+tie_add_test(test_library_limits)
+target_link_libraries(test_library_limits PRIVATE tie::planners tie::kernels)
 add_dependencies(test_cli tie)
 target_link_libraries(test_cli PRIVATE nlohmann_json::nlohmann_json)
+# The limits of every input (numbers, problem sizes, magnitudes) and the shell-free plot.
+tie_add_test(test_cli_limits)
+add_dependencies(test_cli_limits tie)
+# Mutated problem and points files through reach/plan/sample/inside: exit 0 or 2 only, no crash,
+# hang or memory blow-up (tools/mutation_check.py; `--count 1500` is the full run of issue 12).
+add_test(NAME mutation_check
+         COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/tools/mutation_check.py
+                 --tie $<TARGET_FILE:tie> --count 60 --jobs 2)
+set_tests_properties(mutation_check PROPERTIES LABELS mutation_check TIMEOUT 900)
 
 # Batched kernels (kernels/): same answers as the engine's scalar reference, deterministic; the
 # batch views' checks.

@@ -7,6 +7,11 @@
 #include <cmath>
 #include <string>
 
+#include "tie/engine/limits.hpp"
+#include "tie/engine/reach_library.hpp"
+#include "tie/engine/reach_limits.hpp"
+#include "tie/engine/zero_order_hold.hpp"
+
 namespace tie {
 namespace {
 
@@ -201,6 +206,90 @@ void checkTie(const TieParams& t, const Reporter& r) {
   input::checkAtLeast(r, t.directions, 0, "tie.directions");
 }
 
+// limits.hpp: magnitudes of every real entry, then the sizes of the run (the library, the
+// sampler, the propagation), so that what passes validation can be built and planned on.
+void checkMagnitude(const Reporter& r, const Eigen::MatrixXd& m, const std::string& path) {
+  for (Eigen::Index i = 0; i < m.rows(); ++i)
+    for (Eigen::Index j = 0; j < m.cols(); ++j) {
+      if (std::abs(m(i, j)) <= kMaxMagnitude) continue;
+      const std::string at =
+          m.cols() > 1 ? elementPath(path, i, j) : m.rows() > 1 ? elementPath(path, i) : path;
+      r.fail(at, numberText(m(i, j)) + " is above the maximum magnitude of " +
+                     numberText(kMaxMagnitude));
+    }
+}
+
+void checkMagnitude(const Reporter& r, double v, const std::string& path) {
+  checkMagnitude(r, Eigen::MatrixXd::Constant(1, 1, v), path);
+}
+
+void checkMagnitudes(const Problem& p, const Reporter& r) {
+  const auto vector = [](const Eigen::VectorXd& v) { return Eigen::MatrixXd(v); };
+  checkMagnitude(r, p.system.A, "dynamics.A");
+  checkMagnitude(r, p.system.B, "dynamics.B");
+  checkMagnitude(r, vector(p.system.c), "dynamics.c");
+  const ControlSet& u = p.system.controls;
+  if (u.kind == ControlSet::Kind::box) {
+    checkMagnitude(r, vector(u.lower), "controls.box.lower");
+    checkMagnitude(r, vector(u.upper), "controls.box.upper");
+  } else {
+    checkMagnitude(r, vector(u.center), "controls.ellipsoid.center");
+    checkMagnitude(r, u.shape, "controls.ellipsoid.shape");
+  }
+  checkMagnitude(r, vector(p.state_bounds.lower), "state_bounds.lower");
+  checkMagnitude(r, vector(p.state_bounds.upper), "state_bounds.upper");
+  checkMagnitude(r, vector(p.start), "start");
+  checkMagnitude(r, vector(p.goal.center), "goal.center");
+  checkMagnitude(r, p.goal.radius, "goal.radius");
+  for (std::size_t k = 0; k < p.obstacles.state_boxes.size(); ++k) {
+    const std::string bp = elementPath("obstacles.state_boxes", static_cast<Eigen::Index>(k));
+    checkMagnitude(r, vector(p.obstacles.state_boxes[k].lower), bp + ".lower");
+    checkMagnitude(r, vector(p.obstacles.state_boxes[k].upper), bp + ".upper");
+  }
+  if (const auto& w = p.obstacles.workspace) {
+    const std::string path = "obstacles.workspace";
+    checkMagnitude(r, vector(w->robot_size), path + ".robot.size");
+    for (std::size_t k = 0; k < w->boxes.size(); ++k) {
+      const std::string bp = elementPath(path + ".boxes", static_cast<Eigen::Index>(k));
+      checkMagnitude(r, vector(w->boxes[k].center), bp + ".center");
+      checkMagnitude(r, vector(w->boxes[k].size), bp + ".size");
+      checkMagnitude(r, w->boxes[k].angle, bp + ".angle");
+    }
+  }
+  checkMagnitude(r, p.planner.step, "planner.step");
+  checkMagnitude(r, p.planner.selection_radius, "planner.selection_radius");
+  checkMagnitude(r, p.planner.pruning_radius, "planner.pruning_radius");
+  checkMagnitude(r, p.tie.delta, "tie.delta");
+  checkMagnitude(r, p.tie.horizon, "tie.horizon");
+}
+
+void checkSizes(const Problem& p, const Reporter& r) {
+  if (p.planner.max_steps > kMaxStepsPerControl)
+    r.fail("planner.max_steps", std::to_string(p.planner.max_steps) +
+                                    " is above the maximum of " +
+                                    std::to_string(kMaxStepsPerControl));
+  if (p.tie.n_s > kMaxAttempts)
+    r.fail("tie.n_s", std::to_string(p.tie.n_s) + " is above the maximum of " +
+                          std::to_string(kMaxAttempts));
+  if (p.tie.directions > kMaxDirections)
+    r.fail("tie.directions", std::to_string(p.tie.directions) + " is above the maximum of " +
+                                 std::to_string(kMaxDirections));
+  if (gridPoints(p.tie.delta, p.tie.horizon) > kMaxGridPoints)
+    r.fail("tie.horizon", numberText(p.tie.horizon) + " / tie.delta = " +
+                              numberText(p.tie.delta) + " makes more than " +
+                              std::to_string(kMaxGridPoints) + " grid points (the maximum)");
+  if (const std::string why = reachOptionsViolation(ReachOptions::fromProblem(p), p.dimension());
+      !why.empty())
+    r.fail("tie", "the reachability library is too large: " + why);
+  const double radius = reachRadiusBound(p.system, p.start, p.goal, p.tie.horizon);
+  if (!(radius <= kMaxReachRadius))
+    r.fail("tie.horizon",
+           "the reachable sets over " + numberText(p.tie.horizon) + " s may reach a radius of " +
+               numberText(radius) + " (Gronwall bound, ||dynamics.A||_2 = " +
+               numberText(spectralNorm(p.system.A)) + "), above the maximum of " +
+               numberText(kMaxReachRadius) + "; shorten the horizon");
+}
+
 }  // namespace
 
 void checkProblem(const Problem& p, const Reporter& r) {
@@ -212,6 +301,8 @@ void checkProblem(const Problem& p, const Reporter& r) {
   checkObstacles(p, n, r);
   checkPlanner(p.planner, r);
   checkTie(p.tie, r);
+  checkMagnitudes(p, r);
+  checkSizes(p, r);
 }
 
 }  // namespace tie

@@ -3,6 +3,7 @@
 #include <tbb/parallel_for.h>
 #include <tbb/task_arena.h>
 
+#include <Eigen/Cholesky>
 #include <cmath>
 #include <numbers>
 #include <sstream>
@@ -12,6 +13,8 @@
 #include "ellipsoid_recursion.hpp"
 #include "tie/engine/input_error.hpp"
 #include "tie/engine/instrumented_threads.hpp"
+#include "tie/engine/limits.hpp"
+#include "tie/engine/reach_limits.hpp"
 #include "tie/engine/random_stream.hpp"
 #include "tie/engine/zero_order_hold.hpp"
 
@@ -144,6 +147,92 @@ std::string timeLabel(double t) {
   return out.str();
 }
 
+// The inputs of a library built in code, refused with InputError before any work (limits.hpp):
+// messages describe the values ("reach: A is 2 x 3, it must be square"), as no file is involved.
+[[noreturn]] void refuse(const std::string& what) {
+  throw InputError("reach: " + what);
+}
+
+void checkEntries(const Eigen::MatrixXd& m, const std::string& name) {
+  for (Eigen::Index i = 0; i < m.rows(); ++i)
+    for (Eigen::Index j = 0; j < m.cols(); ++j) {
+      const double v = m(i, j);
+      if (std::isfinite(v) && std::abs(v) <= kMaxMagnitude) continue;
+      std::ostringstream out;
+      out << name << "[" << i << "]";
+      if (m.cols() > 1) out << "[" << j << "]";
+      out << " = " << v << " is not a finite number of magnitude at most " << kMaxMagnitude;
+      refuse(out.str());
+    }
+}
+
+void checkSize(Eigen::Index got, Eigen::Index expected, const std::string& what) {
+  if (got != expected)
+    refuse(what + " has " + std::to_string(got) + " entries, expected " +
+           std::to_string(expected));
+}
+
+void checkLibraryInputs(const LinearSystem& sys, const Eigen::VectorXd& start,
+                        const GoalRegion& goal, const ReachOptions& opt) {
+  const Eigen::Index n = sys.A.rows(), m = sys.B.cols();
+  if (n != sys.A.cols() || n < 1 || n > kMaxDimension)
+    refuse("A is " + std::to_string(n) + " x " + std::to_string(sys.A.cols()) +
+           "; it must be square, n x n with n from 1 to " + std::to_string(kMaxDimension));
+  if (sys.B.rows() != n || m < 1 || m > kMaxDimension)
+    refuse("B is " + std::to_string(sys.B.rows()) + " x " + std::to_string(m) +
+           "; it must be n x m with n = " + std::to_string(n) + " and m from 1 to " +
+           std::to_string(kMaxDimension));
+  checkSize(sys.c.size(), n, "c");
+  checkSize(start.size(), n, "the start");
+  checkSize(goal.center.size(), n, "the goal centre");
+  const ControlSet& u = sys.controls;
+  if (u.kind == ControlSet::Kind::box) {
+    checkSize(u.lower.size(), m, "the control box's lower corner");
+    checkSize(u.upper.size(), m, "the control box's upper corner");
+  } else {
+    checkSize(u.center.size(), m, "the control ellipsoid's centre");
+    if (u.shape.rows() != m || u.shape.cols() != m)
+      refuse("the control ellipsoid's shape is " + std::to_string(u.shape.rows()) + " x " +
+             std::to_string(u.shape.cols()) + ", expected " + std::to_string(m) + " x " +
+             std::to_string(m));
+  }
+  checkEntries(sys.A, "A");
+  checkEntries(sys.B, "B");
+  checkEntries(sys.c, "c");
+  if (u.kind == ControlSet::Kind::box) {
+    checkEntries(u.lower, "the control box's lower corner");
+    checkEntries(u.upper, "the control box's upper corner");
+    if ((u.lower.array() > u.upper.array()).any())
+      refuse("the control box's lower corner exceeds its upper corner");
+  } else {
+    checkEntries(u.center, "the control ellipsoid's centre");
+    checkEntries(u.shape, "the control ellipsoid's shape");
+    if (Eigen::LLT<Eigen::MatrixXd>(u.shape).info() != Eigen::Success)
+      refuse("the control ellipsoid's shape is not positive definite");
+  }
+  checkEntries(start, "the start");
+  checkEntries(goal.center, "the goal centre");
+  if (!(goal.radius >= 0.0 && goal.radius <= kMaxMagnitude))
+    refuse("the goal radius " + timeLabel(goal.radius) + " is not a number from 0 to " +
+           timeLabel(kMaxMagnitude));
+  if (!(opt.delta > 0.0) || !std::isfinite(opt.delta)) refuse("delta must be > 0 and finite");
+  if (!(opt.horizon > opt.delta) || !std::isfinite(opt.horizon))
+    refuse("horizon must be > delta and finite");
+  if (opt.directions < 0) refuse("directions must be >= 0");
+  if (opt.substeps < 1) refuse("substeps must be >= 1");
+  if (!(opt.start_radius > 0.0) || !(opt.start_radius <= kMaxMagnitude))
+    refuse("the start radius must be > 0 and at most " + timeLabel(kMaxMagnitude));
+  if (!(opt.weight_floor > 0.0) || !(opt.weight_floor <= 1.0))
+    refuse("the weight floor must be in (0, 1]");
+  if (const std::string why = reachOptionsViolation(opt, int(n)); !why.empty()) refuse(why);
+  const double radius = reachRadiusBound(sys, start, goal, opt.horizon);
+  if (!(radius <= kMaxReachRadius))
+    refuse("the reachable sets over the horizon " + timeLabel(opt.horizon) +
+           " may reach a radius of " + timeLabel(radius) + " (Gronwall bound, ||A|| = " +
+           timeLabel(spectralNorm(sys.A)) + "), above the maximum of " +
+           timeLabel(kMaxReachRadius));
+}
+
 }  // namespace
 
 double goalInflation(const LinearSystem& sys, const GoalRegion& goal, double delta) {
@@ -155,8 +244,8 @@ double goalInflation(const LinearSystem& sys, const GoalRegion& goal, double del
 }
 
 int ReachLibrary::nearestIndex(double t) const {
-  const int k = static_cast<int>(std::lround(t / options_.delta));
-  return std::clamp(k, 0, lastIndex());
+  // Clamped as a double: an index beyond int range must not wrap.
+  return static_cast<int>(std::round(std::clamp(t / options_.delta, 0.0, double(lastIndex()))));
 }
 
 double ReachLibrary::lowerBound(const Eigen::Ref<const Eigen::VectorXd>& start) const {
@@ -178,10 +267,7 @@ ReachLibrary ReachLibrary::build(const Problem& problem, const ReachOptions& opt
 
 ReachLibrary ReachLibrary::build(const LinearSystem& sys, const Eigen::VectorXd& start,
                                  const GoalRegion& goal, const ReachOptions& opt) {
-  if (!(opt.delta > 0.0)) throw InputError("reach: delta must be > 0");
-  if (!(opt.horizon > opt.delta)) throw InputError("reach: horizon must be > delta");
-  if (opt.directions < 0) throw InputError("reach: directions must be >= 0");
-  if (opt.substeps < 1) throw InputError("reach: substeps must be >= 1");
+  checkLibraryInputs(sys, start, goal, opt);
 
   ReachLibrary lib;
   const int n = sys.stateDimension();

@@ -1,26 +1,20 @@
 #include "tie/engine/vertex_inclusion.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 namespace tie {
 
 void VertexInclusion::horizonRange(double t, double T, int& first, int& last, bool& beyond) const {
   const double steps = (T - t) / library_->delta();
-  beyond = false;
-  if (grid_ == TauGrid::sound) {
-    // If a trajectory through v reaches the goal at h* <= T - t, then at k = ceil(h*/delta) <=
-    // ceil((T - t)/delta) it is inside the inflated goal, so v is in backward(k).
-    first = 0;
-    last = static_cast<int>(std::ceil(steps));
-  } else {
-    // The paper: tau in {t + delta, t + 2 delta, ..., T}.
-    first = 1;
-    last = static_cast<int>(std::floor(steps));
-  }
-  if (last > library_->lastIndex()) {
-    beyond = true;
-    last = library_->lastIndex();
-  }
+  // If a trajectory through v reaches the goal at h* <= T - t, then at k = ceil(h*/delta) <=
+  // ceil((T - t)/delta) it is inside the inflated goal, so v is in backward(k) (sound grid); the
+  // paper's grid is tau in {t + delta, t + 2 delta, ..., T}.
+  first = grid_ == TauGrid::sound ? 0 : 1;
+  const double k = grid_ == TauGrid::sound ? std::ceil(steps) : std::floor(steps);
+  // Compared as doubles: a horizon beyond int range must not wrap to a negative index.
+  beyond = !(k <= double(library_->lastIndex()));
+  last = beyond ? library_->lastIndex() : static_cast<int>(std::max(k, -1.0));
 }
 
 bool VertexInclusion::include(const Eigen::VectorXd& v, double t, double T) const {
@@ -36,8 +30,8 @@ bool VertexInclusion::include(const Eigen::VectorXd& v, double t, double T) cons
 }
 
 bool VertexInclusion::inTimeInformedSet(const Eigen::VectorXd& x, double T) const {
-  const int last =
-      std::min(library_->lastIndex(), static_cast<int>(std::floor(T / library_->delta())));
+  const int last = static_cast<int>(
+      std::clamp(std::floor(T / library_->delta()), -1.0, double(library_->lastIndex())));
   for (int k = 0; k <= last; ++k) {
     if (library_->forward(k).contains(x) && include(x, k * library_->delta(), T)) return true;
   }

@@ -13,9 +13,10 @@ template <int N>
 bool includeOne(const PackedLibrary& lib, const double* x, double t, double T, double* d) {
   if (t > T) return false;  // line 2
   // Exactly VertexInclusion::horizonRange (sound grid): k = 0 .. ceil((T - t)/delta).
-  const double steps = (T - t) / lib.delta();
-  const int last = static_cast<int>(std::ceil(steps));
-  if (last > lib.lastIndex()) return true;  // untestable horizons: keep (sound)
+  // Compared as doubles: a horizon beyond int range must not wrap to a negative index.
+  const double steps = std::ceil((T - t) / lib.delta());
+  if (!(steps <= double(lib.lastIndex()))) return true;  // untestable horizons: keep (sound)
+  const int last = static_cast<int>(steps);
   const int n = N > 0 ? N : lib.dimension();
   const PackedSets& B = lib.backward();
   const std::size_t Kp = std::size_t(B.padded_count);

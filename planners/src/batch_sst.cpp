@@ -417,15 +417,60 @@ struct BatchSST::Impl {
   }
 };
 
-BatchSST::BatchSST(const Problem& problem, const StateValidityChecker& validity,
-                   ExplorationStrategy& strategy, SstSettings settings) {
+namespace {
+
+// A problem built in code, before any work: the sizes the planner indexes with and the
+// parameters it steps with (a problem file has had the same checks, with its field names).
+void checkPlannerInputs(const Problem& p, const PlannerParams& pl) {
+  const Eigen::Index n = p.system.A.rows();
+  const auto refuse = [](const std::string& what) { throw InputError("planner: " + what); };
+  if (n < 1 || n > kMaxDimension || p.system.A.cols() != n || p.system.B.rows() != n ||
+      p.system.B.cols() < 1 || p.system.B.cols() > kMaxDimension || p.system.c.size() != n)
+    refuse("the system's A, B, c do not form an n-dimensional system with n and m from 1 to " +
+           std::to_string(kMaxDimension));
+  if (p.start.size() != n || p.goal.center.size() != n || p.state_bounds.lower.size() != n ||
+      p.state_bounds.upper.size() != n)
+    refuse("the start, the goal centre and the state bounds must have " + std::to_string(n) +
+           " entries (the state dimension)");
+  if (!p.start.allFinite() || !p.goal.center.allFinite() || !p.state_bounds.lower.allFinite() ||
+      !p.state_bounds.upper.allFinite() || !p.system.A.allFinite() || !p.system.B.allFinite() ||
+      !p.system.c.allFinite())
+    refuse("the system, the start, the goal and the state bounds must be finite");
+  if (!(pl.step > 0.0 && pl.step <= kMaxMagnitude))
+    refuse("the propagation step must be > 0 and at most 1e15, got " + std::to_string(pl.step));
+  if (pl.min_steps < 1 || pl.max_steps < pl.min_steps || pl.max_steps > kMaxStepsPerControl)
+    refuse("steps per control must satisfy 1 <= min_steps <= max_steps <= " +
+           std::to_string(kMaxStepsPerControl) + ", got " + std::to_string(pl.min_steps) +
+           " and " + std::to_string(pl.max_steps));
+  if (!(pl.selection_radius > 0.0 && std::isfinite(pl.selection_radius)) ||
+      !(pl.pruning_radius > 0.0 && std::isfinite(pl.pruning_radius)))
+    refuse("the selection and pruning radii must be > 0 and finite");
+  if (!(pl.goal_bias >= 0.0 && pl.goal_bias <= 1.0))
+    refuse("the goal bias must be in [0, 1], got " + std::to_string(pl.goal_bias));
+}
+
+}  // namespace
+
+void BatchSST::checkInputs(const Problem& problem, const SstSettings& settings) {
   if (!settings.iterations && !settings.time_limit && !settings.stop)
     throw InputError("planner: give an iteration budget, a time limit or a stop predicate");
-  if (settings.batch < 1)
-    throw InputError("planner: the batch size must be >= 1, got " + std::to_string(settings.batch));
-  if (settings.threads < 1)
-    throw InputError("planner: the thread count must be >= 1, got " +
-                     std::to_string(settings.threads));
+  if (settings.batch < 1 || settings.batch > kMaxBatch)
+    throw InputError("planner: the batch size must be from 1 to " + std::to_string(kMaxBatch) +
+                     ", got " + std::to_string(settings.batch));
+  if (settings.threads < 1 || settings.threads > kMaxThreads)
+    throw InputError("planner: the thread count must be from 1 to " + std::to_string(kMaxThreads) +
+                     ", got " + std::to_string(settings.threads));
+  if (settings.iterations && *settings.iterations < 1)
+    throw InputError("planner: the iteration budget must be >= 1");
+  if (settings.time_limit && !(*settings.time_limit > 0.0 && std::isfinite(*settings.time_limit)))
+    throw InputError("planner: the time limit must be > 0 and finite, got " +
+                     std::to_string(*settings.time_limit));
+  checkPlannerInputs(problem, settings.planner);
+}
+
+BatchSST::BatchSST(const Problem& problem, const StateValidityChecker& validity,
+                   ExplorationStrategy& strategy, SstSettings settings) {
+  checkInputs(problem, settings);
   if (!validity.isValid(problem.start)) throw InputError("planner: the start state is invalid");
   impl_ = std::make_unique<Impl>(problem, validity, strategy, settings);
 }

@@ -81,11 +81,12 @@ struct PlanSetup::Impl {
 
   void setup() {
     if (sst) return;
+    SstSettings run_settings = settings;
+    run_settings.planner = problem.planner;
+    BatchSST::checkInputs(problem, run_settings);  // before anything is built from the problem
     const ReachLibrary* lib = strategy_info.uses_library ? ensureLibrary().get() : nullptr;
     const StateValidityChecker& checker = validity();
     auto s = strategy_info.make(problem, lib, strategy_options);
-    SstSettings run_settings = settings;
-    run_settings.planner = problem.planner;
     sst = std::make_unique<BatchSST>(problem, checker, *s, run_settings);
     strategy = std::move(s);
   }

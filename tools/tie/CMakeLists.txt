@@ -18,7 +18,7 @@ add_executable(tie
   atomic_file.cpp
   study/study_config.cpp
   study/json_fields.cpp
-  study/option_values.cpp
+  option_values.cpp
   study/sha256.cpp
   study/trial_record.cpp
   study/run_trial.cpp
@@ -29,7 +29,7 @@ add_executable(tie
   study/study_lock.cpp
   study/progress_line.cpp
   study/local_executor.cpp
-  study/subprocess.cpp
+  subprocess.cpp
   study/slurm_commands.cpp
   study/slurm_folder.cpp
   study/batch_scripts.cpp

@@ -29,6 +29,9 @@ namespace tie::cli {
 namespace {
 
 constexpr std::size_t kMaxFileBytes = std::size_t{1} << 30;  // 1 GiB
+// Rows of a points file (memory: the points and the answers are held until the document is
+// printed).
+constexpr std::size_t kMaxPoints = 10'000'000;
 
 struct InsideArgs {
   std::string problem;
@@ -106,6 +109,9 @@ std::vector<Point> parsePoints(const std::string& text, const std::string& name,
     const std::string_view content = trim(line);
     if (content.empty() || content.front() == '#') continue;
     const std::string where = name + ":" + std::to_string(line_number) + ": ";
+    if (points.size() == kMaxPoints)
+      throw InputError(where + "more than " + std::to_string(kMaxPoints) +
+                       " points (the maximum of a points file)");
 
     fields.clear();
     std::string_view row = content;

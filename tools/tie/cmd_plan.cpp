@@ -9,20 +9,21 @@
 
 #include "atomic_file.hpp"
 #include "cli_common.hpp"
+#include "option_values.hpp"
 #include "plan_request.hpp"
 #include "strategy_flags.hpp"
+#include "subprocess.hpp"
+#include "tie/engine/limits.hpp"
 #include "tie/engine/input_error.hpp"
 #include "tie/planners/plan_setup.hpp"
 
 namespace tie::cli {
 namespace {
 
+// Numbers as given: read strictly (option_values.hpp) before anything else happens.
 struct PlanArgs {
   std::string problem, strategy, plot, save_tree;
-  double time = 0.0;
-  std::uint64_t iterations = 0, seed = 1;
-  int threads = 1, batch = 1;
-  int directions = -1;
+  std::string time, iterations, seed = "1", threads = "1", batch = "1", directions;
   StrategyOptionFlags options;
 };
 
@@ -65,15 +66,26 @@ nlohmann::ordered_json plotDocument(const Problem& p, const nlohmann::ordered_js
   return doc;
 }
 
+// The plotting script runs without a shell (an argument vector, so no character of the paths is
+// interpreted); its own output goes to stderr, never to stdout.
 void writePlot(const nlohmann::ordered_json& doc, const std::string& out) {
   const auto tmp =
       std::filesystem::temp_directory_path() / ("tie-plot-" + std::to_string(::getpid()) + ".json");
   writeFileAtomically(tmp, doc.dump());
-  const std::string cmd = "/usr/bin/python3 '" + toolsDir() + "/plot_plan.py' '" + tmp.string() +
-                          "' --out '" + out + "'";
-  const int rc = std::system(cmd.c_str());
+  const std::string script = toolsDir() + "/plot_plan.py";
+  ProgramOutput r;
+  try {
+    r = runProgram("/usr/bin/python3", {script, tmp.string(), "--out", out});
+  } catch (...) {
+    std::filesystem::remove(tmp);
+    throw;
+  }
   std::filesystem::remove(tmp);
-  if (rc != 0) throw EngineError("--plot: the plotting script failed (" + cmd + ")");
+  std::fputs(r.out.c_str(), stderr);
+  std::fputs(r.err.c_str(), stderr);
+  if (r.status != 0)
+    throw EngineError("--plot: the plotting script " + script + " failed with exit status " +
+                      std::to_string(r.status));
 }
 
 }  // namespace
@@ -85,38 +97,43 @@ void addPlanCommand(CLI::App& app) {
   cmd->add_option("problem", args->problem, "Problem file (YAML)")->required();
   addStrategyFlag(*cmd, args->strategy)->required();
   addStrategyOptionFlags(*cmd, args->options, false);
-  auto* time = cmd->add_option("--time", args->time, "Planning time budget in seconds")
-                   ->check(CLI::PositiveNumber);
-  auto* iters = cmd->add_option("--iterations", args->iterations, "Iteration (sample) budget")
-                    ->check(CLI::PositiveNumber);
+  auto* time = cmd->add_option("--time", args->time,
+                               "Planning time budget in seconds (> 0, at most 1e6; default 5)");
+  auto* iters = cmd->add_option("--iterations", args->iterations,
+                                "Iteration (sample) budget, 1 to 10^12");
   time->excludes(iters);
-  cmd->add_option("--seed", args->seed, "Random seed (default 1)");
-  cmd->add_option("--threads", args->threads, "Worker threads (default 1)")
-      ->check(CLI::Range(1, 256));
-  cmd->add_option("--batch", args->batch, "Samples per round (default 1 = classic SST)")
-      ->check(CLI::Range(1, 1 << 16));
-  cmd->add_option("--directions", args->directions,
-                  "Direction-tight ellipsoids per grid point (tie; default from the problem)")
-      ->check(CLI::NonNegativeNumber);
+  cmd->add_option("--seed", args->seed, "Random seed, 0 to 2^64 - 1 (default 1)");
+  cmd->add_option("--threads", args->threads,
+                  "Worker threads, 1 to " + std::to_string(kMaxThreads) + " (default 1)");
+  cmd->add_option("--batch", args->batch,
+                  "Samples per round, 1 to " + std::to_string(kMaxBatch) +
+                      " (default 1 = classic SST)");
+  auto* directions = cmd->add_option(
+      "--directions", args->directions,
+      "Direction-tight ellipsoids per grid point, 0 to " + std::to_string(kMaxDirections) +
+          " (tie; default from the problem)");
   cmd->add_option("--plot", args->plot, "Draw the tree and the path to this PNG (2-D problems)");
   cmd->add_option("--save-tree", args->save_tree,
                   "Write the plan with its tree (the plot document, for tools/plot_plan.py) here");
-  cmd->callback([args, time, iters] {
+  cmd->callback([args, time, iters, directions] {
+    // Options first (cheap, and independent of the file), then the problem.
+    PlanRequest request;
+    request.strategy = args->strategy;
+    request.options = strategyOptionsFrom(findStrategy(args->strategy), args->options);
+    if (directions->count())
+      request.directions = parseInt("--directions", args->directions, 0, kMaxDirections);
+    // --iterations or --time (exclusive); neither: 5 seconds.
+    if (iters->count())
+      request.iterations = parseUnsigned("--iterations", args->iterations, 1, kMaxIterations);
+    if (time->count()) request.time = parseSeconds("--time", args->time, kMaxSeconds);
+    request.seed = parseSeed("--seed", args->seed);
+    request.threads = parseInt("--threads", args->threads, 1, kMaxThreads);
+    request.batch = parseInt("--batch", args->batch, 1, kMaxBatch);
     const Problem problem = loadProblemArgument(args->problem);
     if (!args->plot.empty() && problem.dimension() != 2) {
       throw InputError("--plot: only 2-D problems can be drawn; " + problem.name + " is " +
                        std::to_string(problem.dimension()) + "-D");
     }
-    PlanRequest request;
-    request.strategy = args->strategy;
-    request.options = strategyOptionsFrom(findStrategy(args->strategy), args->options);
-    if (args->directions >= 0) request.directions = args->directions;
-    // --iterations or --time (exclusive); neither: 5 seconds.
-    if (iters->count()) request.iterations = args->iterations;
-    if (time->count()) request.time = args->time;
-    request.seed = args->seed;
-    request.threads = args->threads;
-    request.batch = args->batch;
     PlanSetup setup = makePlanSetup(problem, request);
     const SstSettings& settings = setup.settings();
     setup.setup();  // the library is built here, before the planning clock starts
@@ -134,7 +151,7 @@ void addPlanCommand(CLI::App& app) {
     });
     const PlanResult result = setup.solve();
     if (tty && next_report > 1.0) std::fputc('\n', stderr);
-    const nlohmann::ordered_json doc = planDocument(problem, args->strategy, args->seed, result);
+    const nlohmann::ordered_json doc = planDocument(problem, args->strategy, request.seed, result);
     if (!args->plot.empty() || !args->save_tree.empty()) {
       const nlohmann::ordered_json plot_doc = plotDocument(problem, doc, sst);
       if (!args->save_tree.empty()) writeFileAtomically(args->save_tree, plot_doc.dump());

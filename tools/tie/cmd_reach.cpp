@@ -5,15 +5,15 @@
 //    "forward":  [{"t": t_k, "ellipsoids": [{"center": [...], "shape": [[...]]}, ...]}, ...],
 //    "backward": [{"h": h_k, "ellipsoids": [...]}, ...]}
 #include <CLI/CLI.hpp>
-#include <charconv>
 #include <cmath>
 #include <memory>
 #include <nlohmann/json.hpp>
 #include <string>
-#include <system_error>
 
 #include "cli_common.hpp"
+#include "option_values.hpp"
 #include "tie/engine/input_error.hpp"
+#include "tie/engine/limits.hpp"
 #include "tie/engine/reach_library.hpp"
 
 namespace tie::cli {
@@ -25,19 +25,6 @@ struct ReachArgs {
   std::string directions;
   std::string substeps;
 };
-
-// A whole-string decimal integer >= `minimum`, or an InputError naming the option.
-int parseIntOption(const std::string& option, const std::string& text, int minimum,
-                   const char* expected) {
-  int value = 0;
-  const char* first = text.data();
-  const char* last = first + text.size();
-  const auto [ptr, ec] = std::from_chars(first, last, value);
-  if (text.empty() || ec != std::errc() || ptr != last || value < minimum) {
-    throw InputError(option + ": must be " + expected + ", got '" + text + "'");
-  }
-  return value;
-}
 
 // Grid times are k * delta; print them without the rounding noise of the product.
 double gridTime(int k, double delta) {
@@ -65,10 +52,10 @@ void runReach(const ReachArgs& args, bool method_given, bool directions_given,
     if (method == ReachMethod::sphere) {
       throw InputError("--directions applies to --method ellipsoid only (the sphere has none)");
     }
-    directions = parseIntOption("--directions", args.directions, 0, "a non-negative integer");
+    directions = parseInt("--directions", args.directions, 0, kMaxDirections);
   }
   if (substeps_given) {
-    substeps = parseIntOption("--substeps", args.substeps, 1, "an integer >= 1");
+    substeps = parseInt("--substeps", args.substeps, 1, kMaxSubsteps);
   }
 
   const Problem problem = loadProblemArgument(args.problem);
@@ -107,10 +94,11 @@ void addReachCommand(CLI::App& app) {
       cmd->add_option("--method", args->method, "Library method: ellipsoid (default) or sphere");
   CLI::Option* directions = cmd->add_option(
       "--directions", args->directions,
-      "Direction-tight ellipsoids per set, a non-negative integer (default: the problem's "
-      "tie.directions); ellipsoid method only");
+      "Direction-tight ellipsoids per set, 0 to " + std::to_string(kMaxDirections) +
+          " (default: the problem's tie.directions); ellipsoid method only");
   CLI::Option* substeps = cmd->add_option("--substeps", args->substeps,
-                                          "Recursion steps per grid interval, >= 1 (default 10)");
+                                          "Recursion steps per grid interval, 1 to " +
+                                              std::to_string(kMaxSubsteps) + " (default 10)");
   cmd->callback([args, method, directions, substeps] {
     runReach(*args, method->count() > 0, directions->count() > 0, substeps->count() > 0);
   });

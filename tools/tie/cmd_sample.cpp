@@ -10,18 +10,18 @@
 // Every option is checked and the library is built before the first byte is written; the samples
 // are then drawn in chunks and streamed, so memory does not grow with --count.
 #include <CLI/CLI.hpp>
-#include <charconv>
 #include <cmath>
 #include <cstdint>
 #include <cstdio>
 #include <memory>
 #include <nlohmann/json.hpp>
 #include <string>
-#include <system_error>
 
 #include "cli_common.hpp"
+#include "option_values.hpp"
 #include "strategy_flags.hpp"
 #include "tie/engine/input_error.hpp"
+#include "tie/engine/limits.hpp"
 #include "tie/engine/reach_library.hpp"
 #include "tie/engine/uniform_time_informed_sampler.hpp"
 #include "tie/planners/strategy_registry.hpp"
@@ -40,19 +40,6 @@ struct SampleArgs {
   std::string n_s;
   std::string sampler = "paper", proposal = "member";
 };
-
-// The whole string as an integer of type T, or an InputError naming the option.
-template <typename T>
-T parseInteger(const std::string& option, const std::string& text, const char* expected) {
-  T value{};
-  const char* first = text.data();
-  const char* last = first + text.size();
-  const auto [ptr, ec] = std::from_chars(first, last, value);
-  if (text.empty() || ec != std::errc() || ptr != last) {
-    throw InputError(option + ": must be " + expected + ", got '" + text + "'");
-  }
-  return value;
-}
 
 // "key": value pairs of the document, written as they come (the document is one JSON object).
 class StreamedObject {
@@ -91,18 +78,10 @@ class StreamedObject {
 
 void runSample(const SampleArgs& args, bool n_s_given) {
   const double cost = parseCost(args.cost);
-  const auto count = parseInteger<std::int64_t>("--count", args.count, "an integer >= 1");
-  if (count < 1 || count > kMaxCount) {
-    throw InputError("--count: must be an integer in [1, " + std::to_string(kMaxCount) +
-                     "], got '" + args.count + "'");
-  }
-  const auto seed =
-      parseInteger<std::uint64_t>("--seed", args.seed, "a non-negative 64-bit integer");
+  const auto count = static_cast<std::int64_t>(parseUnsigned("--count", args.count, 1, kMaxCount));
+  const std::uint64_t seed = parseSeed("--seed", args.seed);
   int n_s = 0;
-  if (n_s_given) {
-    n_s = parseInteger<int>("--n-s", args.n_s, "an integer >= 1");
-    if (n_s < 1) throw InputError("--n-s: must be an integer >= 1, got '" + args.n_s + "'");
-  }
+  if (n_s_given) n_s = parseInt("--n-s", args.n_s, 1, kMaxAttempts);
   // The registry's options are the sampler's (their values, names and messages come from it).
   StrategyOptions choice;
   for (const auto& [key, text] :
@@ -149,10 +128,12 @@ void addSampleCommand(CLI::App& app) {
   cmd->add_option("--count", args->count,
                   "Number of samples N (1 .. " + std::to_string(kMaxCount) + ")")
       ->required();
-  cmd->add_option("--seed", args->seed, "Seed S; sample i uses stream (S, i)")
+  cmd->add_option("--seed", args->seed, "Seed S, 0 to 2^64 - 1; sample i uses stream (S, i)")
       ->capture_default_str();
   CLI::Option* n_s = cmd->add_option(
-      "--n-s", args->n_s, "Attempts before the uniform fallback (default: the problem's tie.n_s)");
+      "--n-s", args->n_s,
+      "Attempts before the uniform fallback, 1 to " + std::to_string(kMaxAttempts) +
+          " (default: the problem's tie.n_s)");
   for (const auto& [key, target] :
        {std::pair{"sampler", &args->sampler}, {"proposal", &args->proposal}}) {
     const StrategyOption& option = findStrategyOption(key);

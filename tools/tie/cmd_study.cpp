@@ -15,7 +15,7 @@
 #include "cli_common.hpp"
 #include "strategy_flags.hpp"
 #include "study/local_executor.hpp"
-#include "study/option_values.hpp"
+#include "option_values.hpp"
 #include "study/sha256.hpp"
 #include "study/slurm_executor.hpp"
 #include "study/study_lock.hpp"
@@ -37,8 +37,6 @@ std::vector<std::string> withOmplSst(std::vector<std::string> names) {
 
 // Limits of the numeric options (README, `tie study`).
 constexpr int kMaxTrials = 100000;
-constexpr double kMaxSeconds = 1e6;
-constexpr std::uint64_t kMaxIterations = 1000000000000ull;  // 10^12
 constexpr int kMaxJobs = 256;
 
 // As given on the command line; every number still text, read strictly in run().
@@ -275,7 +273,7 @@ void run(const StudyArgs& a, const CLI::App& cmd) {
   }
   const int jobs = !a.jobs.empty() ? parseInt("--jobs", a.jobs, 1, kMaxJobs) : 2;
   const std::uint64_t seed =
-      parseUnsigned("--seed", a.seed, 0, std::numeric_limits<std::uint64_t>::max());
+      parseSeed("--seed", a.seed);
   if (seed > std::numeric_limits<std::uint64_t>::max() - std::uint64_t(trials - 1))
     throw InputError("--seed: " + a.seed + " + --trials " + std::to_string(trials) +
                      " - 1 exceeds 18446744073709551615 (trial k uses seed + k - 1)");

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <cstdio>
 #include <iostream>
+#include <limits>
 #include <memory>
 #include <nlohmann/json.hpp>
 #include <sstream>
@@ -12,8 +13,10 @@
 #include <vector>
 
 #include "cli_common.hpp"
+#include "option_values.hpp"
 #include "tie/engine/exact_reach.hpp"
 #include "tie/engine/input_error.hpp"
+#include "tie/engine/limits.hpp"
 #include "tie/engine/reach_library.hpp"
 
 namespace tie::cli {
@@ -21,10 +24,11 @@ namespace {
 
 struct TightnessArgs {
   std::string problem;
-  std::vector<double> times{2.0, 5.0, 8.0};
-  std::vector<int> directions;
+  // As given; read strictly (option_values.hpp).
+  std::vector<std::string> times{"2", "5", "8"};
+  std::vector<std::string> directions;
   std::string method;
-  int substeps = 0;
+  std::string substeps;
   bool table = false;
 };
 
@@ -45,9 +49,8 @@ double cleanTime(double t) {
 }
 
 std::vector<RowSpec> rowSpecs(const TightnessArgs& args, bool method_given, bool directions_given) {
-  for (int k : args.directions) {
-    if (k < 0) throw InputError("--directions: must be >= 0, got " + std::to_string(k));
-  }
+  const std::vector<int> directions =
+      parseInts("--directions", args.directions, 0, kMaxDirections);
   std::vector<RowSpec> rows;
   if (!method_given && !directions_given) {
     rows.push_back({ReachMethod::sphere, 0});
@@ -67,7 +70,7 @@ std::vector<RowSpec> rowSpecs(const TightnessArgs& args, bool method_given, bool
     for (int k : {0, 4, kDefaultDirections, 16}) rows.push_back({ReachMethod::ellipsoid, k});
     return rows;
   }
-  for (int k : args.directions) rows.push_back({ReachMethod::ellipsoid, k});
+  for (int k : directions) rows.push_back({ReachMethod::ellipsoid, k});
   return rows;
 }
 
@@ -96,9 +99,8 @@ std::string markdownTable(const std::vector<double>& times, const std::vector<Ro
 
 void runTightness(const TightnessArgs& args, bool method_given, bool directions_given,
                   bool substeps_given) {
-  if (substeps_given && args.substeps < 1) {
-    throw InputError("--substeps: must be >= 1, got " + std::to_string(args.substeps));
-  }
+  const int substeps =
+      substeps_given ? parseInt("--substeps", args.substeps, 1, kMaxSubsteps) : 0;
   if (args.times.empty()) throw InputError("--times: no times given");
   const std::vector<RowSpec> specs = rowSpecs(args, method_given, directions_given);
   const Problem problem = loadProblemArgument(args.problem);
@@ -106,14 +108,19 @@ void runTightness(const TightnessArgs& args, bool method_given, bool directions_
     throw InputError(args.problem + ": tightness needs a 2-D problem, this one is " +
                      std::to_string(problem.dimension()) + "-D");
   }
+  // The stored sets exist up to the library's horizon only.
+  std::vector<double> times;
+  for (const std::string& t : args.times)
+    times.push_back(parseReal("--times", t, 0.0, problem.tie.horizon,
+                              "a time of the library (tie.horizon of the problem)"));
 
   std::vector<std::vector<TightnessRow>> results;
   for (const RowSpec& spec : specs) {
     ReachOptions options = ReachOptions::fromProblem(problem);
     options.method = spec.method;
     options.directions = spec.directions;
-    if (substeps_given) options.substeps = args.substeps;
-    results.push_back(measureTightness(problem, options, args.times));
+    if (substeps_given) options.substeps = substeps;
+    results.push_back(measureTightness(problem, options, times));
   }
   std::vector<double> grid_times;
   for (const TightnessRow& row : results.front()) grid_times.push_back(cleanTime(row.t));

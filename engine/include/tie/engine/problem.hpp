@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "tie/engine/limits.hpp"
 #include "tie/engine/linear_system.hpp"
 
 namespace tie {
@@ -65,8 +66,6 @@ struct TieParams {
   double horizon = 30.0;
   int directions = kDefaultDirections;
 };
-
-inline constexpr int kMaxDimension = 64;
 
 struct Problem {
   std::string name;

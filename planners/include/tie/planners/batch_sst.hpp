@@ -23,6 +23,10 @@
 
 namespace tie {
 
+// The largest batch and thread count a planner accepts (README's CLI reference).
+inline constexpr int kMaxBatch = 1 << 16;
+inline constexpr int kMaxThreads = 256;
+
 struct SstSettings {
   PlannerParams planner;
   int batch = 1;
@@ -67,6 +71,10 @@ struct PlanResult {
 
 class BatchSST {
  public:
+  // The checks of the constructor that need no validity checker or strategy: the budget, batch
+  // and thread count (kMaxBatch, kMaxThreads), the problem's sizes and the planner parameters;
+  // InputError "planner: ..." describing the value.
+  static void checkInputs(const Problem& problem, const SstSettings& settings);
   BatchSST(const Problem& problem, const StateValidityChecker& validity,
            ExplorationStrategy& strategy, SstSettings settings);
   ~BatchSST();

@@ -3,10 +3,11 @@
 #include <charconv>
 #include <cmath>
 #include <cstdio>
+#include <limits>
 
 #include "tie/engine/input_error.hpp"
 
-namespace tie::cli::study {
+namespace tie::cli {
 namespace {
 
 std::string quoted(std::string_view flag, std::string_view text) {
@@ -26,6 +27,19 @@ bool readUnsigned(std::string_view text, std::uint64_t& value) {
   if (!digitsOnly(text)) return false;
   const auto [end, ec] = std::from_chars(text.data(), text.data() + text.size(), value);
   return ec == std::errc() && end == text.data() + text.size();
+}
+
+// The whole text as a finite double (from_chars: no leading '+', no spaces).
+bool readReal(std::string_view text, double& value) {
+  const auto [end, ec] = std::from_chars(text.data(), text.data() + text.size(), value);
+  return !text.empty() && ec == std::errc() && end == text.data() + text.size() &&
+         std::isfinite(value);
+}
+
+std::string shortNumber(double value) {
+  char text[32];
+  std::snprintf(text, sizeof text, "%g", value);
+  return text;
 }
 
 }  // namespace
@@ -51,15 +65,24 @@ std::vector<int> parseInts(std::string_view flag, const std::vector<std::string>
   return out;
 }
 
+std::uint64_t parseSeed(std::string_view flag, std::string_view text) {
+  return parseUnsigned(flag, text, 0, std::numeric_limits<std::uint64_t>::max());
+}
+
 double parseSeconds(std::string_view flag, std::string_view text, double max) {
   double value = 0.0;
-  const auto [end, ec] = std::from_chars(text.data(), text.data() + text.size(), value);
-  char limit[32];
-  std::snprintf(limit, sizeof limit, "%g", max);
-  if (text.empty() || ec != std::errc() || end != text.data() + text.size() ||
-      !std::isfinite(value) || !(value > 0.0) || value > max)
+  if (!readReal(text, value) || !(value > 0.0) || value > max)
     throw InputError(quoted(flag, text) +
-                     " is not a number of seconds greater than 0 and at most " + limit);
+                     " is not a number of seconds greater than 0 and at most " + shortNumber(max));
+  return value;
+}
+
+double parseReal(std::string_view flag, std::string_view text, double min, double max,
+                 std::string_view what) {
+  double value = 0.0;
+  if (!readReal(text, value) || value < min || value > max)
+    throw InputError(quoted(flag, text) + " is not " + std::string(what) + " from " +
+                     shortNumber(min) + " to " + shortNumber(max));
   return value;
 }
 
@@ -106,4 +129,4 @@ std::string slurmTime(long seconds) {
   return buf;
 }
 
-}  // namespace tie::cli::study
+}  // namespace tie::cli

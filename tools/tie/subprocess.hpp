@@ -1,11 +1,12 @@
 #pragma once
-// Starting the programs a study needs (sbatch, squeue, scancel) without a shell: posix_spawn with
+// Starting other programs (the plotting script; a study's sbatch, squeue, scancel) without a
+// shell: posix_spawn with
 // an argument vector, stdout and stderr captured, the exit status returned.
 #include <optional>
 #include <string>
 #include <vector>
 
-namespace tie::cli::study {
+namespace tie::cli {
 
 struct ProgramOutput {
   int status = -1;  // exit status, or 128 + signal
@@ -19,4 +20,4 @@ std::optional<std::string> findOnPath(const std::string& name);
 // /dev/null; EngineError if it cannot be started.
 ProgramOutput runProgram(const std::string& program, const std::vector<std::string>& args);
 
-}  // namespace tie::cli::study
+}  // namespace tie::cli

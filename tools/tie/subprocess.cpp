@@ -16,7 +16,7 @@
 
 extern char** environ;
 
-namespace tie::cli::study {
+namespace tie::cli {
 
 std::optional<std::string> findOnPath(const std::string& name) {
   const char* path = std::getenv("PATH");
@@ -92,4 +92,4 @@ ProgramOutput runProgram(const std::string& program, const std::vector<std::stri
   return result;
 }
 
-}  // namespace tie::cli::study
+}  // namespace tie::cli
