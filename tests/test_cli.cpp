@@ -173,10 +173,10 @@ TEST(CliReach, BadOptionsExitTwo) {
   const std::string toy = problemPath("toy2d");
   Result r = runTie({"reach", toy, "--directions", "-1"});
   expectUsageError(r);
-  EXPECT_EQ(r.err, expectedError("--directions: must be a non-negative integer, got '-1'"));
+  EXPECT_EQ(r.err, expectedError("--directions: '-1' is not an integer from 0 to 1000"));
   r = runTie({"reach", toy, "--directions", "two"});
   expectUsageError(r);
-  EXPECT_EQ(r.err, expectedError("--directions: must be a non-negative integer, got 'two'"));
+  EXPECT_EQ(r.err, expectedError("--directions: 'two' is not an integer from 0 to 1000"));
   r = runTie({"reach", toy, "--method", "foo"});
   expectUsageError(r);
   EXPECT_EQ(r.err, expectedError("--method: unknown method 'foo' (expected ellipsoid or sphere)"));

@@ -9,6 +9,7 @@
 #include <unistd.h>
 
 #include <chrono>
+#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <regex>
@@ -43,8 +44,8 @@ std::string writeTemp(const std::string& name, const std::string& text) {
 std::string toy2dWith(const std::string& name, const std::string& pattern,
                       const std::string& replacement) {
   const std::string text = readFile(problemPath("toy2d"));
-  const std::string edited =
-      std::regex_replace(text, std::regex(pattern), replacement, std::regex_constants::format_first_only);
+  const std::string edited = std::regex_replace(text, std::regex(pattern), replacement,
+                                                std::regex_constants::format_first_only);
   EXPECT_NE(edited, text) << pattern;
   return writeTemp(name + ".yaml", edited);
 }
@@ -76,7 +77,8 @@ TEST(CliLimits, PlanNumbersAreStrict) {
     expectRefused(with({"--time", t}), "--time: '" + std::string(t) + "' " + seconds);
   const std::string iterations = "is not an integer from 1 to 1000000000000";
   for (const char* n : {"99999999999999999999", "1000000000001", "0", "-1", "1e3", "1.5", "+5"})
-    expectRefused(with({"--iterations", n}), "--iterations: '" + std::string(n) + "' " + iterations);
+    expectRefused(with({"--iterations", n}),
+                  "--iterations: '" + std::string(n) + "' " + iterations);
   const std::string seed = "is not an integer from 0 to 18446744073709551615";
   for (const char* s : {"-1", "18446744073709551616", "1e3", "nan", "x"})
     expectRefused(with({"--seed", s}), "--seed: '" + std::string(s) + "' " + seed);
@@ -86,7 +88,8 @@ TEST(CliLimits, PlanNumbersAreStrict) {
   expectRefused(with({"--batch", "-8"}), "--batch: '-8' is not an integer from 1 to 65536");
   expectRefused(with({"--directions", "100000"}),
                 "--directions: '100000' is not an integer from 0 to 1000");
-  expectRefused(with({"--directions", "-2"}), "--directions: '-2' is not an integer from 0 to 1000");
+  expectRefused(with({"--directions", "-2"}),
+                "--directions: '-2' is not an integer from 0 to 1000");
 }
 
 TEST(CliLimits, ReachSampleTightnessNumbersAreStrict) {
@@ -97,7 +100,8 @@ TEST(CliLimits, ReachSampleTightnessNumbersAreStrict) {
                 "--directions: '-1' is not an integer from 0 to 1000");
   expectRefused({"reach", p, "--substeps", "100000000"},
                 "--substeps: '100000000' is not an integer from 1 to 10000");
-  expectRefused({"reach", p, "--substeps", "0"}, "--substeps: '0' is not an integer from 1 to 10000");
+  expectRefused({"reach", p, "--substeps", "0"},
+                "--substeps: '0' is not an integer from 1 to 10000");
   expectRefused({"sample", p, "--cost", "10", "--count", "10000001"},
                 "--count: '10000001' is not an integer from 1 to 10000000");
   expectRefused({"sample", p, "--cost", "10", "--count", "5", "--seed", "-1"},
@@ -167,6 +171,26 @@ TEST(CliLimits, ProblemFilesBeyondTheLimits) {
   }
 }
 
+// `tie sample` streams its document: a million samples (about 80 MB of JSON) run in a small,
+// count-independent footprint (before streaming, 10^7 samples took 5.9 GB).
+TEST(CliLimits, SampleMemoryDoesNotGrowWithCount) {
+  const auto peakKiB = [](const std::string& count) {
+    const pid_t pid = fork();
+    if (pid == 0) {
+      if (!std::freopen("/dev/null", "w", stdout)) _exit(126);
+      tie_test::execTie({"sample", problemPath("toy2d"), "--cost", "10", "--count", count});
+    }
+    int status = 0;
+    rusage usage{};
+    EXPECT_EQ(wait4(pid, &status, 0, &usage), pid);
+    EXPECT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 0) << count;
+    return usage.ru_maxrss;
+  };
+  const long small = peakKiB("1000"), large = peakKiB("1000000");
+  EXPECT_LT(large, small + 16 * 1024)
+      << "peak RSS " << small << " KiB for 10^3 samples, " << large << " KiB for 10^6";
+}
+
 TEST(CliLimits, PlanPlotRunsNoShell) {
   const std::filesystem::path dir =
       std::filesystem::path(::testing::TempDir()) / ("tie_plot_" + std::to_string(getpid()));
@@ -177,8 +201,8 @@ TEST(CliLimits, PlanPlotRunsNoShell) {
   ASSERT_GE(pid, 0);
   if (pid == 0) {
     if (chdir(dir.c_str()) != 0) _exit(126);
-    tie_test::execTie({"plan", problemPath("toy2d"), "--strategy", "uniform", "--iterations",
-                       "200", "--plot", out});
+    tie_test::execTie({"plan", problemPath("toy2d"), "--strategy", "uniform", "--iterations", "200",
+                       "--plot", out});
   }
   int status = 0;
   ASSERT_EQ(waitpid(pid, &status, 0), pid);

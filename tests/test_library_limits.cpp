@@ -41,10 +41,12 @@ TEST(LibraryLimits, ReachLibraryBuildRefusesValuesBeyondTheLimits) {
   const ReachOptions o = ReachOptions::fromProblem(toy);
   Problem p = toy;
   p.system.A(0, 1) = 1e308;
-  EXPECT_EQ(buildError(p, o), "reach: A[0][1] = 1e+308 is not a finite number of magnitude at most 1e+15");
+  EXPECT_EQ(buildError(p, o),
+            "reach: A[0][1] = 1e+308 is not a finite number of magnitude at most 1e+15");
   p = toy;
   p.start[1] = std::numeric_limits<double>::quiet_NaN();
-  EXPECT_EQ(buildError(p, o), "reach: the start[1] = nan is not a finite number of magnitude at most 1e+15");
+  EXPECT_EQ(buildError(p, o),
+            "reach: the start[1] = nan is not a finite number of magnitude at most 1e+15");
   p = toy;
   p.goal.radius = 1e308;
   EXPECT_EQ(buildError(p, o), "reach: the goal radius 1e+308 is not a number from 0 to 1e+15");
@@ -54,8 +56,7 @@ TEST(LibraryLimits, ReachLibraryBuildRefusesValuesBeyondTheLimits) {
   EXPECT_EQ(buildError(p, o), "reach: the start has 3 entries, expected 2");
   p = toy;
   p.system.B.resize(3, 1);
-  EXPECT_EQ(buildError(p, o),
-            "reach: B is 3 x 1; it must be n x m with n = 2 and m from 1 to 64");
+  EXPECT_EQ(buildError(p, o), "reach: B is 3 x 1; it must be n x m with n = 2 and m from 1 to 64");
   p = toy;
   p.system.A(0, 1) = 20.0;  // ||A|| horizon = 600: e^600 is beyond what the library can square
   EXPECT_EQ(buildError(p, o).substr(0, 58),

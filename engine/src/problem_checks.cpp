@@ -212,8 +212,9 @@ void checkMagnitude(const Reporter& r, const Eigen::MatrixXd& m, const std::stri
   for (Eigen::Index i = 0; i < m.rows(); ++i)
     for (Eigen::Index j = 0; j < m.cols(); ++j) {
       if (std::abs(m(i, j)) <= kMaxMagnitude) continue;
-      const std::string at =
-          m.cols() > 1 ? elementPath(path, i, j) : m.rows() > 1 ? elementPath(path, i) : path;
+      const std::string at = m.cols() > 1   ? elementPath(path, i, j)
+                             : m.rows() > 1 ? elementPath(path, i)
+                                            : path;
       r.fail(at, numberText(m(i, j)) + " is above the maximum magnitude of " +
                      numberText(kMaxMagnitude));
     }
@@ -265,19 +266,18 @@ void checkMagnitudes(const Problem& p, const Reporter& r) {
 
 void checkSizes(const Problem& p, const Reporter& r) {
   if (p.planner.max_steps > kMaxStepsPerControl)
-    r.fail("planner.max_steps", std::to_string(p.planner.max_steps) +
-                                    " is above the maximum of " +
+    r.fail("planner.max_steps", std::to_string(p.planner.max_steps) + " is above the maximum of " +
                                     std::to_string(kMaxStepsPerControl));
   if (p.tie.n_s > kMaxAttempts)
-    r.fail("tie.n_s", std::to_string(p.tie.n_s) + " is above the maximum of " +
-                          std::to_string(kMaxAttempts));
+    r.fail("tie.n_s",
+           std::to_string(p.tie.n_s) + " is above the maximum of " + std::to_string(kMaxAttempts));
   if (p.tie.directions > kMaxDirections)
     r.fail("tie.directions", std::to_string(p.tie.directions) + " is above the maximum of " +
                                  std::to_string(kMaxDirections));
   if (gridPoints(p.tie.delta, p.tie.horizon) > kMaxGridPoints)
-    r.fail("tie.horizon", numberText(p.tie.horizon) + " / tie.delta = " +
-                              numberText(p.tie.delta) + " makes more than " +
-                              std::to_string(kMaxGridPoints) + " grid points (the maximum)");
+    r.fail("tie.horizon", numberText(p.tie.horizon) + " / tie.delta = " + numberText(p.tie.delta) +
+                              " makes more than " + std::to_string(kMaxGridPoints) +
+                              " grid points (the maximum)");
   if (const std::string why = reachOptionsViolation(ReachOptions::fromProblem(p), p.dimension());
       !why.empty())
     r.fail("tie", "the reachability library is too large: " + why);
@@ -285,9 +285,9 @@ void checkSizes(const Problem& p, const Reporter& r) {
   if (!(radius <= kMaxReachRadius))
     r.fail("tie.horizon",
            "the reachable sets over " + numberText(p.tie.horizon) + " s may reach a radius of " +
-               numberText(radius) + " (Gronwall bound, ||dynamics.A||_2 = " +
-               numberText(spectralNorm(p.system.A)) + "), above the maximum of " +
-               numberText(kMaxReachRadius) + "; shorten the horizon");
+               numberText(radius) +
+               " (Gronwall bound, ||dynamics.A||_2 = " + numberText(spectralNorm(p.system.A)) +
+               "), above the maximum of " + numberText(kMaxReachRadius) + "; shorten the horizon");
 }
 
 }  // namespace

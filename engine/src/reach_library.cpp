@@ -14,8 +14,8 @@
 #include "tie/engine/input_error.hpp"
 #include "tie/engine/instrumented_threads.hpp"
 #include "tie/engine/limits.hpp"
-#include "tie/engine/reach_limits.hpp"
 #include "tie/engine/random_stream.hpp"
+#include "tie/engine/reach_limits.hpp"
 #include "tie/engine/zero_order_hold.hpp"
 
 namespace tie {
@@ -168,8 +168,7 @@ void checkEntries(const Eigen::MatrixXd& m, const std::string& name) {
 
 void checkSize(Eigen::Index got, Eigen::Index expected, const std::string& what) {
   if (got != expected)
-    refuse(what + " has " + std::to_string(got) + " entries, expected " +
-           std::to_string(expected));
+    refuse(what + " has " + std::to_string(got) + " entries, expected " + std::to_string(expected));
 }
 
 void checkLibraryInputs(const LinearSystem& sys, const Eigen::VectorXd& start,
@@ -228,9 +227,9 @@ void checkLibraryInputs(const LinearSystem& sys, const Eigen::VectorXd& start,
   const double radius = reachRadiusBound(sys, start, goal, opt.horizon);
   if (!(radius <= kMaxReachRadius))
     refuse("the reachable sets over the horizon " + timeLabel(opt.horizon) +
-           " may reach a radius of " + timeLabel(radius) + " (Gronwall bound, ||A|| = " +
-           timeLabel(spectralNorm(sys.A)) + "), above the maximum of " +
-           timeLabel(kMaxReachRadius));
+           " may reach a radius of " + timeLabel(radius) +
+           " (Gronwall bound, ||A|| = " + timeLabel(spectralNorm(sys.A)) +
+           "), above the maximum of " + timeLabel(kMaxReachRadius));
 }
 
 }  // namespace

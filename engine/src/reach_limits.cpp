@@ -1,8 +1,8 @@
 #include "tie/engine/reach_limits.hpp"
 
+#include <charconv>
 #include <cmath>
 #include <limits>
-#include <charconv>
 
 #include "tie/engine/limits.hpp"
 #include "tie/engine/reach_library.hpp"
@@ -34,8 +34,7 @@ double reachRadiusBound(const LinearSystem& sys, const Eigen::VectorXd& start,
   const double carry = std::exp(a * horizon);
   const double growth = a > 0.0 ? std::expm1(a * horizon) / a : horizon;
   const double speed = spectralNorm(sys.B) * sys.controls.radius() + sys.c.norm();
-  const double bound =
-      carry * (start.norm() + goal.center.norm() + goal.radius) + growth * speed;
+  const double bound = carry * (start.norm() + goal.center.norm() + goal.radius) + growth * speed;
   return std::isnan(bound) ? std::numeric_limits<double>::infinity() : bound;
 }
 
@@ -43,8 +42,7 @@ std::string reachOptionsViolation(const ReachOptions& o, int n) {
   const std::int64_t points = gridPoints(o.delta, o.horizon);
   if (points > kMaxGridPoints)
     return "horizon " + numberText(o.horizon) + " / delta " + numberText(o.delta) +
-           " makes more than " + std::to_string(kMaxGridPoints) +
-           " grid points (the maximum)";
+           " makes more than " + std::to_string(kMaxGridPoints) + " grid points (the maximum)";
   if (o.directions > kMaxDirections)
     return std::to_string(o.directions) + " directions is above the maximum of " +
            std::to_string(kMaxDirections);

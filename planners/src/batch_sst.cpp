@@ -440,8 +440,8 @@ void checkPlannerInputs(const Problem& p, const PlannerParams& pl) {
     refuse("the propagation step must be > 0 and at most 1e15, got " + std::to_string(pl.step));
   if (pl.min_steps < 1 || pl.max_steps < pl.min_steps || pl.max_steps > kMaxStepsPerControl)
     refuse("steps per control must satisfy 1 <= min_steps <= max_steps <= " +
-           std::to_string(kMaxStepsPerControl) + ", got " + std::to_string(pl.min_steps) +
-           " and " + std::to_string(pl.max_steps));
+           std::to_string(kMaxStepsPerControl) + ", got " + std::to_string(pl.min_steps) + " and " +
+           std::to_string(pl.max_steps));
   if (!(pl.selection_radius > 0.0 && std::isfinite(pl.selection_radius)) ||
       !(pl.pruning_radius > 0.0 && std::isfinite(pl.pruning_radius)))
     refuse("the selection and pruning radii must be > 0 and finite");

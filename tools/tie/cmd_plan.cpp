@@ -13,8 +13,8 @@
 #include "plan_request.hpp"
 #include "strategy_flags.hpp"
 #include "subprocess.hpp"
-#include "tie/engine/limits.hpp"
 #include "tie/engine/input_error.hpp"
+#include "tie/engine/limits.hpp"
 #include "tie/planners/plan_setup.hpp"
 
 namespace tie::cli {
@@ -99,19 +99,19 @@ void addPlanCommand(CLI::App& app) {
   addStrategyOptionFlags(*cmd, args->options, false);
   auto* time = cmd->add_option("--time", args->time,
                                "Planning time budget in seconds (> 0, at most 1e6; default 5)");
-  auto* iters = cmd->add_option("--iterations", args->iterations,
-                                "Iteration (sample) budget, 1 to 10^12");
+  auto* iters =
+      cmd->add_option("--iterations", args->iterations, "Iteration (sample) budget, 1 to 10^12");
   time->excludes(iters);
   cmd->add_option("--seed", args->seed, "Random seed, 0 to 2^64 - 1 (default 1)");
   cmd->add_option("--threads", args->threads,
                   "Worker threads, 1 to " + std::to_string(kMaxThreads) + " (default 1)");
-  cmd->add_option("--batch", args->batch,
-                  "Samples per round, 1 to " + std::to_string(kMaxBatch) +
-                      " (default 1 = classic SST)");
-  auto* directions = cmd->add_option(
-      "--directions", args->directions,
-      "Direction-tight ellipsoids per grid point, 0 to " + std::to_string(kMaxDirections) +
-          " (tie; default from the problem)");
+  cmd->add_option(
+      "--batch", args->batch,
+      "Samples per round, 1 to " + std::to_string(kMaxBatch) + " (default 1 = classic SST)");
+  auto* directions =
+      cmd->add_option("--directions", args->directions,
+                      "Direction-tight ellipsoids per grid point, 0 to " +
+                          std::to_string(kMaxDirections) + " (tie; default from the problem)");
   cmd->add_option("--plot", args->plot, "Draw the tree and the path to this PNG (2-D problems)");
   cmd->add_option("--save-tree", args->save_tree,
                   "Write the plan with its tree (the plot document, for tools/plot_plan.py) here");

@@ -92,13 +92,13 @@ void addReachCommand(CLI::App& app) {
   cmd->add_option("problem", args->problem, "Problem file (YAML)")->required();
   CLI::Option* method =
       cmd->add_option("--method", args->method, "Library method: ellipsoid (default) or sphere");
-  CLI::Option* directions = cmd->add_option(
-      "--directions", args->directions,
-      "Direction-tight ellipsoids per set, 0 to " + std::to_string(kMaxDirections) +
-          " (default: the problem's tie.directions); ellipsoid method only");
-  CLI::Option* substeps = cmd->add_option("--substeps", args->substeps,
-                                          "Recursion steps per grid interval, 1 to " +
-                                              std::to_string(kMaxSubsteps) + " (default 10)");
+  CLI::Option* directions =
+      cmd->add_option("--directions", args->directions,
+                      "Direction-tight ellipsoids per set, 0 to " + std::to_string(kMaxDirections) +
+                          " (default: the problem's tie.directions); ellipsoid method only");
+  CLI::Option* substeps = cmd->add_option(
+      "--substeps", args->substeps,
+      "Recursion steps per grid interval, 1 to " + std::to_string(kMaxSubsteps) + " (default 10)");
   cmd->callback([args, method, directions, substeps] {
     runReach(*args, method->count() > 0, directions->count() > 0, substeps->count() > 0);
   });

@@ -130,10 +130,10 @@ void addSampleCommand(CLI::App& app) {
       ->required();
   cmd->add_option("--seed", args->seed, "Seed S, 0 to 2^64 - 1; sample i uses stream (S, i)")
       ->capture_default_str();
-  CLI::Option* n_s = cmd->add_option(
-      "--n-s", args->n_s,
-      "Attempts before the uniform fallback, 1 to " + std::to_string(kMaxAttempts) +
-          " (default: the problem's tie.n_s)");
+  CLI::Option* n_s =
+      cmd->add_option("--n-s", args->n_s,
+                      "Attempts before the uniform fallback, 1 to " + std::to_string(kMaxAttempts) +
+                          " (default: the problem's tie.n_s)");
   for (const auto& [key, target] :
        {std::pair{"sampler", &args->sampler}, {"proposal", &args->proposal}}) {
     const StrategyOption& option = findStrategyOption(key);

@@ -13,9 +13,9 @@
 #include <set>
 
 #include "cli_common.hpp"
+#include "option_values.hpp"
 #include "strategy_flags.hpp"
 #include "study/local_executor.hpp"
-#include "option_values.hpp"
 #include "study/sha256.hpp"
 #include "study/slurm_executor.hpp"
 #include "study/study_lock.hpp"
@@ -272,8 +272,7 @@ void run(const StudyArgs& a, const CLI::App& cmd) {
         !a.time.empty() ? parseSeconds("--time", a.time, kMaxSeconds) : (a.quick ? 1.0 : 20.0);
   }
   const int jobs = !a.jobs.empty() ? parseInt("--jobs", a.jobs, 1, kMaxJobs) : 2;
-  const std::uint64_t seed =
-      parseSeed("--seed", a.seed);
+  const std::uint64_t seed = parseSeed("--seed", a.seed);
   if (seed > std::numeric_limits<std::uint64_t>::max() - std::uint64_t(trials - 1))
     throw InputError("--seed: " + a.seed + " + --trials " + std::to_string(trials) +
                      " - 1 exceeds 18446744073709551615 (trial k uses seed + k - 1)");

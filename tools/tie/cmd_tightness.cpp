@@ -49,8 +49,7 @@ double cleanTime(double t) {
 }
 
 std::vector<RowSpec> rowSpecs(const TightnessArgs& args, bool method_given, bool directions_given) {
-  const std::vector<int> directions =
-      parseInts("--directions", args.directions, 0, kMaxDirections);
+  const std::vector<int> directions = parseInts("--directions", args.directions, 0, kMaxDirections);
   std::vector<RowSpec> rows;
   if (!method_given && !directions_given) {
     rows.push_back({ReachMethod::sphere, 0});
@@ -99,8 +98,7 @@ std::string markdownTable(const std::vector<double>& times, const std::vector<Ro
 
 void runTightness(const TightnessArgs& args, bool method_given, bool directions_given,
                   bool substeps_given) {
-  const int substeps =
-      substeps_given ? parseInt("--substeps", args.substeps, 1, kMaxSubsteps) : 0;
+  const int substeps = substeps_given ? parseInt("--substeps", args.substeps, 1, kMaxSubsteps) : 0;
   if (args.times.empty()) throw InputError("--times: no times given");
   const std::vector<RowSpec> specs = rowSpecs(args, method_given, directions_given);
   const Problem problem = loadProblemArgument(args.problem);

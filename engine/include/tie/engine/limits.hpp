@@ -14,8 +14,8 @@ inline constexpr int kMaxDimension = 64;
 // library squares and multiplies them, so larger values overflow or make its Cholesky fail.
 inline constexpr double kMaxMagnitude = 1e15;
 // The Gronwall bound on how far the reachable sets extend over the library's horizon H,
-// e^(||A|| H) (|start| + |goal.center| + goal.radius) + (e^(||A|| H) - 1) / ||A|| (||B|| u_max + |c|):
-// the library squares it (shapes), so it must stay far inside double range.
+// e^(||A|| H) (|start| + |goal.center| + goal.radius) + (e^(||A|| H) - 1) / ||A|| (||B|| u_max +
+// |c|): the library squares it (shapes), so it must stay far inside double range.
 inline constexpr double kMaxReachRadius = 1e130;
 // Grid points of the library, ceil(horizon / delta) + 1.
 inline constexpr std::int64_t kMaxGridPoints = 100'000;
