@@ -22,7 +22,9 @@
 #include "study/study_outputs.hpp"
 #include "study/study_store.hpp"
 #include "tie/engine/input_error.hpp"
+#include "tie/engine/limits.hpp"
 #include "tie/engine/problem_file.hpp"
+#include "tie/planners/batch_sst.hpp"
 
 namespace tie::cli {
 namespace {
@@ -253,10 +255,10 @@ void run(const StudyArgs& a, const CLI::App& cmd) {
   // Inputs first: nothing is created before they are all known to be good.
   const std::vector<StudyProblemFile> problems = loadProblems(a.problems);
   StudyAxes axes;
-  axes.n_s = parseInts("--n-s", a.n_s, 1, 100000);
-  axes.directions = parseInts("--directions", a.directions, 0, 1000);
-  axes.batch = parseInts("--batch", a.batch, 1, 1 << 16);
-  axes.threads = parseInts("--threads", a.threads, 1, 256);
+  axes.n_s = parseInts("--n-s", a.n_s, 1, kMaxAttempts);
+  axes.directions = parseInts("--directions", a.directions, 0, kMaxDirections);
+  axes.batch = parseInts("--batch", a.batch, 1, kMaxBatch);
+  axes.threads = parseInts("--threads", a.threads, 1, kMaxThreads);
   for (const auto& [key, values] : a.option_flags.values) {
     const StrategyOption& option = findStrategyOption(key);
     for (const std::string& v : values) axes.options[key].push_back(option.parse(v));
