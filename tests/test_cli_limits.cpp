@@ -139,7 +139,7 @@ TEST(CliLimits, ProblemFilesBeyondTheLimits) {
   };
   const std::vector<Case> cases = {
       {"grid", "horizon: 30", "horizon: 1e9",
-       "tie.horizon: 1000000000 / tie.delta = 0.1 makes more than 100000 grid points (the "
+       "tie.horizon: 1e+09 / tie.delta = 0.1 makes more than 100000 grid points (the "
        "maximum)"},
       {"grid_fine", "delta: 0.1 ", "delta: 1e-6 ",
        "tie.horizon: 30 / tie.delta = 1e-06 makes more than 100000 grid points (the maximum)"},

@@ -69,7 +69,7 @@ TEST(LibraryLimits, ReachLibraryBuildRefusesValuesBeyondTheLimits) {
   big.horizon = 1e9;
   big.delta = 1e-6;
   EXPECT_EQ(buildError(toy, big),
-            "reach: horizon 1000000000 / delta 1e-06 makes more than 100000 grid points (the "
+            "reach: horizon 1e+09 / delta 1e-06 makes more than 100000 grid points (the "
             "maximum)");
   big = o;
   big.horizon = 1e5;
