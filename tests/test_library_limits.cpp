@@ -75,7 +75,7 @@ TEST(LibraryLimits, ReachLibraryBuildRefusesValuesBeyondTheLimits) {
   big.horizon = 1e5;
   big.delta = 1e-3;
   EXPECT_EQ(buildError(toy, big),
-            "reach: horizon 100000 / delta 0.001 makes more than 100000 grid points (the maximum)");
+            "reach: horizon 1e+05 / delta 0.001 makes more than 100000 grid points (the maximum)");
   big = o;
   big.substeps = 100000000;
   EXPECT_EQ(buildError(toy, big), "reach: 100000000 substeps is above the maximum of 10000");
