@@ -98,7 +98,7 @@ TEST(PlanSetup, BuildsNoLibraryForAStrategyThatNeedsNone) {
     setup.setup();
     FAIL() << "no exception";
   } catch (const InputError& e) {
-    EXPECT_STREQ(e.what(), "reach: delta must be > 0");
+    EXPECT_STREQ(e.what(), "reach: delta must be > 0 and finite");
   }
 }
 
@@ -151,7 +151,7 @@ TEST(PlanSetup, RefusesAnInvalidStartAndBadSettingsWithTheValueNamed) {
     bad.setup();
     FAIL() << "no exception";
   } catch (const InputError& e) {
-    EXPECT_STREQ(e.what(), "planner: the batch size must be >= 1, got 0");
+    EXPECT_STREQ(e.what(), "planner: the batch size must be from 1 to 65536, got 0");
   }
 }
 
