@@ -155,7 +155,8 @@ def test_bad_arguments_raise_value_error_with_a_message(toy2d):
     problem = tie.load_problem(problem_path("toy2d"))
     assert message(lambda: tie.ReachLibrary.build(problem, method="box")) == (
         "method: unknown method 'box' (expected ellipsoid or sphere)")
-    assert message(lambda: tie.ReachLibrary.build(problem, delta=-1)) == "reach: delta must be > 0"
+    assert message(lambda: tie.ReachLibrary.build(problem, delta=-1)) == (
+        "reach: delta must be > 0 and finite")
     assert message(lambda: tie.ReachLibrary.build(problem, horizon=float("inf"))) == (
         "horizon: must be a finite number, got inf")
     assert message(lambda: tie.ReachLibrary.build(problem, substeps=0)) == (
