@@ -40,10 +40,10 @@ std::string writeTemp(const std::string& name, const std::string& text) {
   return path;
 }
 
-// toy2d with the first match of `pattern` replaced.
-std::string toy2dWith(const std::string& name, const std::string& pattern,
-                      const std::string& replacement) {
-  const std::string text = readFile(problemPath("toy2d"));
+// A shipped problem with the first match of `pattern` replaced.
+std::string problemWith(const std::string& problem, const std::string& name,
+                        const std::string& pattern, const std::string& replacement) {
+  const std::string text = readFile(problemPath(problem));
   const std::string edited = std::regex_replace(text, std::regex(pattern), replacement,
                                                 std::regex_constants::format_first_only);
   EXPECT_NE(edited, text) << pattern;
@@ -156,7 +156,7 @@ TEST(CliLimits, ProblemFilesBeyondTheLimits) {
        "tie.directions: 1001 is above the maximum of 1000"},
   };
   for (const Case& c : cases) {
-    const std::string path = toy2dWith(c.name, c.pattern, c.replacement);
+    const std::string path = problemWith("toy2d", c.name, c.pattern, c.replacement);
     for (const std::vector<std::string>& args :
          {std::vector<std::string>{"reach", path},
           {"plan", path, "--strategy", "tie", "--iterations", "10"},
@@ -189,6 +189,21 @@ TEST(CliLimits, SampleMemoryDoesNotGrowWithCount) {
   const long small = peakKiB("1000"), large = peakKiB("1000000");
   EXPECT_LT(large, small + 16 * 1024)
       << "peak RSS " << small << " KiB for 10^3 samples, " << large << " KiB for 10^6";
+}
+
+// Found by tools/mutation_check.py: a workspace box at -1e308 crashed the collision checker
+// (signal 11 in `tie plan`); it is refused at validation now.
+TEST(CliLimits, HugeWorkspaceBoxIsRefused) {
+  const std::string path = problemWith("moonlander", "workspace_box", R"(center: \[2.0, -3.0\])",
+                                       "center: [-1e308, -3.0]");
+  const Result r =
+      runTie({"plan", path, "--strategy", "ip", "--iterations", "300", "--batch", "8"});
+  EXPECT_EQ(r.status, 2) << r.err;
+  EXPECT_EQ(r.out, "");
+  EXPECT_NE(r.err.find(": obstacles.workspace.boxes[1].center[0]: -1e+308 is above the maximum "
+                       "magnitude of 1e+15\n"),
+            std::string::npos)
+      << r.err;
 }
 
 TEST(CliLimits, PlanPlotRunsNoShell) {
