@@ -13,16 +13,18 @@
 #include <set>
 
 #include "cli_common.hpp"
+#include "option_values.hpp"
 #include "strategy_flags.hpp"
 #include "study/local_executor.hpp"
-#include "study/option_values.hpp"
 #include "study/sha256.hpp"
 #include "study/slurm_executor.hpp"
 #include "study/study_lock.hpp"
 #include "study/study_outputs.hpp"
 #include "study/study_store.hpp"
 #include "tie/engine/input_error.hpp"
+#include "tie/engine/limits.hpp"
 #include "tie/engine/problem_file.hpp"
+#include "tie/planners/batch_sst.hpp"
 
 namespace tie::cli {
 namespace {
@@ -37,8 +39,6 @@ std::vector<std::string> withOmplSst(std::vector<std::string> names) {
 
 // Limits of the numeric options (README, `tie study`).
 constexpr int kMaxTrials = 100000;
-constexpr double kMaxSeconds = 1e6;
-constexpr std::uint64_t kMaxIterations = 1000000000000ull;  // 10^12
 constexpr int kMaxJobs = 256;
 
 // As given on the command line; every number still text, read strictly in run().
@@ -255,10 +255,10 @@ void run(const StudyArgs& a, const CLI::App& cmd) {
   // Inputs first: nothing is created before they are all known to be good.
   const std::vector<StudyProblemFile> problems = loadProblems(a.problems);
   StudyAxes axes;
-  axes.n_s = parseInts("--n-s", a.n_s, 1, 100000);
-  axes.directions = parseInts("--directions", a.directions, 0, 1000);
-  axes.batch = parseInts("--batch", a.batch, 1, 1 << 16);
-  axes.threads = parseInts("--threads", a.threads, 1, 256);
+  axes.n_s = parseInts("--n-s", a.n_s, 1, kMaxAttempts);
+  axes.directions = parseInts("--directions", a.directions, 0, kMaxDirections);
+  axes.batch = parseInts("--batch", a.batch, 1, kMaxBatch);
+  axes.threads = parseInts("--threads", a.threads, 1, kMaxThreads);
   for (const auto& [key, values] : a.option_flags.values) {
     const StrategyOption& option = findStrategyOption(key);
     for (const std::string& v : values) axes.options[key].push_back(option.parse(v));
@@ -274,8 +274,7 @@ void run(const StudyArgs& a, const CLI::App& cmd) {
         !a.time.empty() ? parseSeconds("--time", a.time, kMaxSeconds) : (a.quick ? 1.0 : 20.0);
   }
   const int jobs = !a.jobs.empty() ? parseInt("--jobs", a.jobs, 1, kMaxJobs) : 2;
-  const std::uint64_t seed =
-      parseUnsigned("--seed", a.seed, 0, std::numeric_limits<std::uint64_t>::max());
+  const std::uint64_t seed = parseSeed("--seed", a.seed);
   if (seed > std::numeric_limits<std::uint64_t>::max() - std::uint64_t(trials - 1))
     throw InputError("--seed: " + a.seed + " + --trials " + std::to_string(trials) +
                      " - 1 exceeds 18446744073709551615 (trial k uses seed + k - 1)");
