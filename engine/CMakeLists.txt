@@ -25,6 +25,13 @@ tie_add_library(engine
   src/uniform_time_informed_sampler.cpp
 )
 target_link_libraries(tie_engine PUBLIC Eigen3::Eigen PRIVATE TBB::tbb yaml-cpp)
+# No implicit FMA contraction, here and in everything that includes our headers (PUBLIC): the
+# batched kernels reproduce the engine's samples bit for bit, which needs a * b + c to round the
+# same way in both, whatever the optimisation level or instrumentation (GCC contracts by default
+# in C++, and where it does depends on -O and -fsanitize). Inline functions of these headers are
+# compiled into every consumer, and the linker keeps one copy of each: all copies must round
+# alike. The kernels write the FMAs they want explicitly (kernels/src/simd.hpp, madd).
+target_compile_options(tie_engine PUBLIC -ffp-contract=off)
 # Eigen's object layout and heap alignment depend on the vector ISA it is compiled for. Debian's
 # OMPL and FCL are built for baseline x86-64 (16-byte alignment) and take Eigen types across their
 # APIs, so everything that links with us must agree on 16 bytes, whatever -march says (else:

@@ -45,7 +45,7 @@ endfunction()
 # The hot loops live in Eigen-free translation units, so they may use AVX-512 even though GCC 12
 # + Eigen forces the rest of the project to AVX2 + FMA (see the top-level CMakeLists.txt). Every
 # source that includes simd.hpp (directly or through the private sampler_*.hpp, simd_math.hpp,
-# philox_streams.hpp and simd_ellipsoid.hpp headers) must be in this list.
+# philox_streams.hpp, sample_stream.hpp, sampler_coverage.hpp and simd_ellipsoid.hpp headers) must be in this list.
 set(_tie_simd_sources
   src/simd_membership.cpp
   src/simd_inclusion.cpp
@@ -53,6 +53,7 @@ set(_tie_simd_sources
   src/simd_sampler_lanes.cpp    # Alg. 1: group driver for n = 2, 4, 6, 8
   src/simd_sampler_dynamic.cpp  # Alg. 1: group driver for any n <= 64
   src/simd_sampler_slot.cpp     # Alg. 1: per-sample set-up
+  src/simd_sampler_sequential.cpp  # Alg. 1 with fused proposals, the uniform sampler
   src/simd_math.cpp             # the prefilter's approximations, for the accuracy test
 )
 tie_add_library(kernels
@@ -63,10 +64,11 @@ tie_add_library(kernels
   src/membership.cpp
   src/batched_inclusion.cpp
   src/batched_sampler.cpp
+  src/sampler_tables.cpp
   ${_tie_simd_sources}
 )
 target_link_libraries(tie_kernels PUBLIC tie::engine TBB::tbb)
 tie_simd_sources(tie_kernels ${_tie_simd_sources})
-# Bit-identical Alg. 1 draws: no FMA contraction in the exact arithmetic (see exact_math.cpp).
-set_source_files_properties(src/exact_math.cpp PROPERTIES COMPILE_OPTIONS "-ffp-contract=off")
+# Bit-identical Alg. 1 draws need -ffp-contract=off, which tie::engine's PUBLIC options give every
+# source here (exact_math.cpp reproduces the engine's rounding through Eigen itself).
 message(STATUS "tie_kernels: SIMD=${TIE_KERNELS_SIMD} AVX512=${TIE_KERNELS_AVX512}")

@@ -37,7 +37,7 @@ target_link_libraries(test_cli PRIVATE nlohmann_json::nlohmann_json)
 # Batched kernels (kernels/): same answers as the engine's scalar reference, deterministic; the
 # batch views' checks.
 foreach(_tie_kernel_test test_kernels_inclusion test_kernels_sampler test_kernels_membership
-        test_kernels_determinism test_kernels_batch)
+        test_kernels_determinism test_kernels_batch test_kernels_sampler_options)
   tie_add_test(${_tie_kernel_test})
   target_link_libraries(${_tie_kernel_test} PRIVATE tie::kernels)
 endforeach()

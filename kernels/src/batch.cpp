@@ -35,11 +35,19 @@ template class BasicStatesView<double>;
 
 SampleOutputView::SampleOutputView(std::span<double> x, int dimension, std::span<double> t,
                                    std::span<std::uint8_t> fallback,
-                                   std::span<std::int32_t> attempts)
-    : x_(x, dimension, t.size()), t_(t), fallback_(fallback), attempts_(attempts) {
+                                   std::span<std::int32_t> attempts,
+                                   std::span<std::int32_t> candidates)
+    : x_(x, dimension, t.size()),
+      t_(t),
+      fallback_(fallback),
+      attempts_(attempts),
+      candidates_(candidates) {
   const char* per = "one per entry of t";
   detail::checkEntries("sample output view", "fallback", fallback.size(), t.size(), per);
   detail::checkEntries("sample output view", "attempts", attempts.size(), t.size(), per);
+  if (!candidates.empty()) {
+    detail::checkEntries("sample output view", "candidates", candidates.size(), t.size(), per);
+  }
 }
 
 namespace detail {

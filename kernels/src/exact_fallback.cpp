@@ -23,16 +23,6 @@ bool engineContains(const ReachLibrary& lib, bool forward, int k, int member, co
   return set.members()[member].contains(v);
 }
 
-void engineAffine(const ReachLibrary& lib, bool forward, int k, const double* z, double* x) {
-  const int n = lib.dimension();
-  const Ellipsoid& e = (forward ? lib.forward(k) : lib.backward(k)).smallest();
-  Eigen::VectorXd& zv = scratch(n);
-  for (int d = 0; d < n; ++d) zv[d] = z[d];
-  // The same expression (and so the same Eigen kernels) as Ellipsoid::fromUnitBall.
-  const Eigen::VectorXd r = e.fromUnitBall(zv);
-  for (int d = 0; d < n; ++d) x[d] = r[d];
-}
-
 void oracleSample(const ReachLibrary& lib, const double* lower, const double* upper, int n_s,
                   double T, std::uint64_t seed, std::uint64_t index, double* x, double* t,
                   std::uint8_t* fallback, std::int32_t* attempts) {

@@ -1,9 +1,15 @@
-// The engine's exact arithmetic for Alg. 1 (RandomStream::normal, sampleUnitBall's squared norm,
-// Ellipsoid::fromUnitBall's GEMV), reproduced operation by operation. This file is compiled with
-// -ffp-contract=off: every FMA the engine's compiled code performs is written out as std::fma and
-// no other multiply-add may be fused (GCC fuses a * b + c by default in C++ with -march=native,
-// which is why the engine has FMAs at all). Eigen-free; the hot loops call it once per accepted
-// attempt, never per rejected one.
+// The engine's exact arithmetic for Alg. 1 (RandomStream::normal, sampleUnitBall's squared norm
+// and scaling, Ellipsoid::fromUnitBall's q + L z), for the kernels' exact attempts. The rounding
+// is the engine's by construction, not by imitation: the same libm calls in the same order, and
+// Eigen itself for the reductions and the matrix-vector product, on maps of the kernels' arrays
+// (an expression over a Map runs the same Eigen kernels, in the same summation order, as over the
+// engine's VectorXd / MatrixXd). This file is compiled with the engine's flags (it is not a
+// hot-loop source), and the whole project with -ffp-contract=off (engine/CMakeLists.txt), so
+// that the only fused multiply-adds on either side are the ones Eigen writes as intrinsics, and
+// neither the optimisation level nor instrumentation (sanitizers) can change where a * b + c is
+// fused. The hot loops call this once per attempt that survived the prefilter, never per
+// rejected one.
+#include <Eigen/Dense>
 #include <cmath>
 #include <numbers>
 
@@ -20,35 +26,8 @@ void exactPairs(const double* u1, const double* u2, int count, double* c, double
   }
 }
 
-// Eigen 3.4's squaredNorm of a dynamic vector with AVX packets of 4, as compiled in the engine:
-// n <= 3 scalar (z0^2, then FMAs); else p0 = z[0:4]^2 and (n >= 8) p1 = z[4:8]^2, FMAs over further
-// pairs of packets, p0 + p1, one more packet by FMA if any, the horizontal sum
-// (p2 + p0) + (p3 + p1), then the remaining (< 4) coefficients by scalar FMA.
 double eigenSquaredNorm(const double* z, int n) {
-  if (n < 4) {
-    double r = z[0] * z[0];
-    for (int i = 1; i < n; ++i) r = std::fma(z[i], z[i], r);
-    return r;
-  }
-  const int a = n & ~3, a2 = n & ~7;
-  double p0[4], p1[4];
-  for (int l = 0; l < 4; ++l) p0[l] = z[l] * z[l];
-  if (a > 4) {
-    for (int l = 0; l < 4; ++l) p1[l] = z[4 + l] * z[4 + l];
-    for (int idx = 8; idx < a2; idx += 8) {
-      for (int l = 0; l < 4; ++l) {
-        p0[l] = std::fma(z[idx + l], z[idx + l], p0[l]);
-        p1[l] = std::fma(z[idx + 4 + l], z[idx + 4 + l], p1[l]);
-      }
-    }
-    for (int l = 0; l < 4; ++l) p0[l] = p0[l] + p1[l];
-    if (a > a2) {
-      for (int l = 0; l < 4; ++l) p0[l] = std::fma(z[a2 + l], z[a2 + l], p0[l]);
-    }
-  }
-  double r = (p0[2] + p0[0]) + (p0[3] + p0[1]);
-  for (int i = a; i < n; ++i) r = std::fma(z[i], z[i], r);
-  return r;
+  return Eigen::Map<const Eigen::VectorXd>(z, n).squaredNorm();
 }
 
 double scaleToBall(double w, double inv_n, double norm2) {
@@ -56,14 +35,14 @@ double scaleToBall(double w, double inv_n, double norm2) {
   return radius / std::sqrt(norm2);
 }
 
-// Eigen's column-major GEMV for an even row count (packets of 4 and 2 cover every row): per row an
-// FMA chain over all columns starting from 0, then added to the centre (dst = q; dst += L z).
-void exactAffineEven(const double* q, const double* L, int n, int P, const double* z, double* x) {
-  for (int i = 0; i < n; ++i) {
-    double c = 0.0;
-    for (int j = 0; j < n; ++j) c = std::fma(L[std::size_t(j) * P + i], z[j], c);
-    x[i] = q[i] + c;
-  }
+void exactAffine(const double* q, const double* L, int n, int P, const double* z, double* x) {
+  using Factor = Eigen::Map<const Eigen::MatrixXd, 0, Eigen::OuterStride<>>;
+  Eigen::Map<Eigen::VectorXd> out(x, n);
+  // Ellipsoid::fromUnitBall is center_ + chol_ * z: Eigen evaluates it as dst = q; dst += L z
+  // (its rule for "xpr + product"), which noalias() keeps without a temporary.
+  out.noalias() =
+      Eigen::Map<const Eigen::VectorXd>(q, n) +
+      Factor(L, n, n, Eigen::OuterStride<>(P)) * Eigen::Map<const Eigen::VectorXd>(z, n);
 }
 
 }  // namespace tie::kernels::detail

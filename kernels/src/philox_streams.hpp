@@ -18,7 +18,7 @@
 
 #include "simd.hpp"
 
-namespace tie::kernels::detail {
+namespace tie::kernels::detail::inline TIE_KERNELS_ISA_NS {
 
 inline std::uint64_t pairPos(std::uint64_t q, int n) {
   return 1 + 2 * q + (2 * q) / n;
@@ -92,4 +92,30 @@ inline void philoxLanes(std::uint64_t seed, const std::uint64_t* streams, std::u
   for (int w = 0; w < 4; ++w) std::memcpy(dst + w * word_stride, &o[w], sizeof o[w]);
 }
 
-}  // namespace tie::kernels::detail
+// Block `block` of one stream (seed, stream), words in out[0 .. 4): the same numbers as philoxVec
+// (r123::Philox4x64-10 with 128-bit products).
+inline void philoxBlock(std::uint64_t seed, std::uint64_t stream, std::uint64_t block,
+                        std::uint64_t* out) {
+  const auto mulhilo = [](std::uint64_t a, std::uint64_t b, std::uint64_t& hi) {
+    const unsigned __int128 p = static_cast<unsigned __int128>(a) * b;
+    hi = static_cast<std::uint64_t>(p >> 64);
+    return static_cast<std::uint64_t>(p);
+  };
+  std::uint64_t c0 = block, c1 = 0, c2 = 0, c3 = 0, k0 = seed, k1 = stream;
+  for (int r = 0; r < 10; ++r) {
+    if (r > 0) {
+      k0 += 0x9E3779B97F4A7C15ULL;
+      k1 += 0xBB67AE8584CAA73BULL;
+    }
+    std::uint64_t hi0, hi1;
+    const std::uint64_t lo0 = mulhilo(c0, 0xD2E7470EE14C6C93ULL, hi0);
+    const std::uint64_t lo1 = mulhilo(c2, 0xCA5A826395121157ULL, hi1);
+    c0 = hi1 ^ c1 ^ k0;
+    c1 = lo1;
+    c2 = hi0 ^ c3 ^ k1;
+    c3 = lo0;
+  }
+  out[0] = c0, out[1] = c1, out[2] = c2, out[3] = c3;
+}
+
+}  // namespace tie::kernels::detail::inline TIE_KERNELS_ISA_NS

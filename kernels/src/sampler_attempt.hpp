@@ -11,7 +11,7 @@
 #include "sampler_slot.hpp"
 #include "simd_ellipsoid.hpp"
 
-namespace tie::kernels::detail {
+namespace tie::kernels::detail::inline TIE_KERNELS_ISA_NS {
 
 // x_approx = q + L z for the dynamic path (rows padded to P, a multiple of W); any column order,
 // the result only feeds margins. (The lane path does this across samples, in groupRunLanes.)
@@ -20,7 +20,7 @@ inline void affineApprox(const double* q, const double* L, const double* z, int 
   using namespace simd;
   for (int r0 = 0; r0 < P; r0 += W) {
     vd acc = load<W>(q + r0);
-    for (int j = 0; j < n; ++j) acc += load<W>(L + std::size_t(j) * P + r0) * splat<W>(z[j]);
+    for (int j = 0; j < n; ++j) acc = madd(load<W>(L + std::size_t(j) * P + r0), z[j], acc);
     store<W>(x + r0, acc);
   }
 }
@@ -47,7 +47,7 @@ inline Verdict classify(const Sampler& s, bool forward, int k, int skip, const d
     for (int c = 0; c < C; ++c) {
       const V dv = load<RW>(xa + c * RW) - load<RW>(q + c * RW);
       store<RW>(d + c * RW, dv);
-      acc += dv * dv;
+      acc = madd<RW>(dv, dv, acc);
     }
     dist2 = hsum<RW>(acc);
   } else {
@@ -124,11 +124,7 @@ inline int exactAttempt(const Sampler& s, Slot& slot, int a, int ai, const doubl
   const double scale = scaleToBall(w, s.inv_n, norm2);
   for (int i = 0; i < n; ++i) g[i] *= scale;
   const PackedSets& src = slot.from_forward ? s.lib.forward() : s.lib.backward();
-  if (n % 2 == 0) {
-    exactAffineEven(src.centerOf(slot.src_k, P), src.cholOf(slot.src_k, n, P), n, P, g, x);
-  } else {  // Eigen's scalar remainder row has its own order: let Eigen do it
-    engineAffine(s.lib.library(), slot.from_forward, slot.src_k, g, x);
-  }
+  exactAffine(src.centerOf(slot.src_k, P), src.cholOf(slot.src_k, n, P), n, P, g, x);
   for (int i = 0; i < n; ++i) {
     if (!(x[i] >= s.lo[i] && x[i] <= s.hi[i])) return 0;  // Box::contains
   }
@@ -183,15 +179,17 @@ inline bool decideAttempt(const Sampler& s, Slot& sl, int a, int lane, bool appr
   if (r == 1) {
     out.fallback()[sl.j] = 0;
     out.attempts()[sl.j] = a + 1;
+    out.setCandidates(sl.j, a + 1);
     return true;
   }
   if (r < 0) {  // a zero normal vector: RandomStream redraws; the oracle replays the sample
     oracleSample(lib.library(), s.lo, s.hi, s.n_s, T, seed, first + sl.j, xo, &out.t()[sl.j],
                  &out.fallback()[sl.j], &out.attempts()[sl.j]);
+    out.setCandidates(sl.j, out.attempts()[sl.j]);  // the member proposal: one per attempt
     fallbacks += out.fallback()[sl.j];
     return true;
   }
   return false;
 }
 
-}  // namespace tie::kernels::detail
+}  // namespace tie::kernels::detail::inline TIE_KERNELS_ISA_NS

@@ -13,7 +13,7 @@
 #include "philox_streams.hpp"
 #include "sampler_slot.hpp"
 
-namespace tie::kernels::detail {
+namespace tie::kernels::detail::inline TIE_KERNELS_ISA_NS {
 
 // Philox blocks one attempt touches at most: its pairs, its radius and, for odd n, the previous
 // attempt's radius after the pair that straddles both, 2 npairs + 2 consecutive positions. The
@@ -97,7 +97,7 @@ AttemptPairs drawAttempt(std::uint64_t seed, int a, int dimension, std::uint64_t
 
 // Lines 14-15 for the samples in `lanes` (N as for drawAttempt): the uniform draw over the state
 // bounds from the positions after all n_s attempts (TimeInformedSampler's sampleBox:
-// lo + (hi - lo) u, one FMA), written to out with fallback 1 and attempts n_s. Returns the number
+// lo + (hi - lo) u, not fused), written to out with fallback 1 and attempts n_s. Returns the number
 // of samples drawn. Leaves the cache alone.
 template <int N, int kBlocks>
 std::size_t drawFallbacks(const Sampler& s, std::uint64_t seed, std::uint64_t first,
@@ -119,13 +119,14 @@ std::size_t drawFallbacks(const Sampler& s, std::uint64_t seed, std::uint64_t fi
       double* xo = out.x().state(j);
       for (int c = 0; c < n; ++c) {
         const std::uint64_t p = box + std::uint64_t(c);
-        xo[c] = std::fma(s.hi[c] - s.lo[c], toUniform(g.fresh[p / 4 - bb0][p & 3][l]), s.lo[c]);
+        xo[c] = s.lo[c] + (s.hi[c] - s.lo[c]) * toUniform(g.fresh[p / 4 - bb0][p & 3][l]);
       }
       out.fallback()[j] = 1;
       out.attempts()[j] = s.n_s;
+      out.setCandidates(j, s.n_s);
     }
   }
   return std::size_t(__builtin_popcountll(lanes));
 }
 
-}  // namespace tie::kernels::detail
+}  // namespace tie::kernels::detail::inline TIE_KERNELS_ISA_NS

@@ -9,8 +9,9 @@
 #include <cstdint>
 
 #include "detail.hpp"
+#include "simd.hpp"
 
-namespace tie::kernels::detail {
+namespace tie::kernels::detail::inline TIE_KERNELS_ISA_NS {
 
 inline constexpr int kGroup = 64;        // samples evaluated together, attempt by attempt
 inline constexpr double kEpsZ = 1e-10;   // bound on ||z_approx - z|| in the unit ball
@@ -24,7 +25,7 @@ struct Sampler {
   const double* hi;
   int n_s, n, P;
   double inv_n, thr, win, sqrt_thr_win, sqrt_thr_mwin;
-  std::atomic<std::uint8_t>* doomed;
+  DoomedCache doomed;
 };
 
 struct Slot {
@@ -47,4 +48,4 @@ bool initSlot(const Sampler& s, double T, std::size_t j, std::uint64_t word0, Sl
 // True if no attempt of a sample with grid pair (kf, kb) can succeed (see the definition).
 bool provablyDoomed(const Sampler& s, int kf, int kb);
 
-}  // namespace tie::kernels::detail
+}  // namespace tie::kernels::detail::inline TIE_KERNELS_ISA_NS

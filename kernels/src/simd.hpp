@@ -1,14 +1,36 @@
 #pragma once
 // Minimal portable SIMD layer over GCC/Clang vector extensions, for the Eigen-free kernel sources.
-// W doubles per register: 8 with AVX-512, 4 with AVX2, 1 when TIE_KERNELS_SIMD=0 (plain loops).
+// W doubles per register: 8 with AVX-512, 4 with AVX2, 1 otherwise (baseline x86-64, or
+// TIE_KERNELS_SIMD=0: plain loops).
+//
+// Everything the hot-loop sources define lives in an inline namespace named after the vector ISA
+// they are compiled for (TIE_KERNELS_ISA_NS: avx512, avx2, base or scalar), so that an inline
+// function or template compiled for AVX-512 has another symbol than the same code compiled for
+// AVX2 or the baseline: the linker can never hand one ISA's copy to another ISA's caller. Only the
+// entry points declared in detail.hpp (and bench/support's peak kernel) are outside it.
+//
+// The project is built with -ffp-contract=off (the engine's PUBLIC compile options), so a * b + c
+// is never fused behind our back; where a kernel wants a fused multiply-add (the prefilters'
+// dot products and polynomials, whose error margins hold with or without it), it says so with
+// madd(), which is one FMA instruction where the ISA has one and a multiply and an add elsewhere.
 #include <cstdint>
 #include <cstring>
 
-#if TIE_KERNELS_SIMD && (defined(__AVX512F__) || defined(__AVX2__))
+#if TIE_KERNELS_SIMD && (defined(__AVX512F__) || defined(__AVX2__) || defined(__FMA__))
 #include <immintrin.h>
 #endif
 
-namespace tie::kernels::simd {
+#if TIE_KERNELS_SIMD && defined(__AVX512F__)
+#define TIE_KERNELS_ISA_NS avx512
+#elif TIE_KERNELS_SIMD && defined(__AVX2__)
+#define TIE_KERNELS_ISA_NS avx2
+#elif TIE_KERNELS_SIMD
+#define TIE_KERNELS_ISA_NS base
+#else
+#define TIE_KERNELS_ISA_NS scalar
+#endif
+
+namespace tie::kernels::simd::inline TIE_KERNELS_ISA_NS {
 
 #if TIE_KERNELS_SIMD && defined(__AVX512F__)
 inline constexpr int W = 8;
@@ -79,9 +101,48 @@ inline unsigned bits(typename Vec<L>::i m) {
   for (int l = 0; l < L; ++l) r |= unsigned(m[l] != 0) << l;
   return r;
 }
+// a * b + c, fused where the ISA has an FMA instruction (see the top of this file).
+template <int L>
+inline typename Vec<L>::d madd(typename Vec<L>::d a, typename Vec<L>::d b, typename Vec<L>::d c) {
+#if TIE_KERNELS_SIMD && defined(__AVX512F__)
+  if constexpr (L == 8) {
+    return reinterpret_cast<typename Vec<L>::d>(_mm512_fmadd_pd(
+        reinterpret_cast<__m512d>(a), reinterpret_cast<__m512d>(b), reinterpret_cast<__m512d>(c)));
+  }
+#endif
+#if TIE_KERNELS_SIMD && defined(__FMA__)
+  if constexpr (L == 4) {
+    return reinterpret_cast<typename Vec<L>::d>(_mm256_fmadd_pd(
+        reinterpret_cast<__m256d>(a), reinterpret_cast<__m256d>(b), reinterpret_cast<__m256d>(c)));
+  } else if constexpr (L == 2) {
+    return reinterpret_cast<typename Vec<L>::d>(_mm_fmadd_pd(
+        reinterpret_cast<__m128d>(a), reinterpret_cast<__m128d>(b), reinterpret_cast<__m128d>(c)));
+  } else if constexpr (L == 1) {
+    return typename Vec<L>::d{__builtin_fma(a[0], b[0], c[0])};
+  }
+#endif
+  return a * b + c;
+}
+inline vd madd(vd a, vd b, vd c) {
+  return madd<W>(a, b, c);
+}
+inline vd madd(vd a, double b, vd c) {
+  return madd<W>(a, splat<W>(b), c);
+}
+inline vd madd(vd a, vd b, double c) {
+  return madd<W>(a, b, splat<W>(c));
+}
+inline double madd(double a, double b, double c) {
+#if TIE_KERNELS_SIMD && defined(__FMA__)
+  return __builtin_fma(a, b, c);
+#else
+  return a * b + c;
+#endif
+}
+
 template <int L>
 inline typename Vec<L>::d select(typename Vec<L>::i m, typename Vec<L>::d a, typename Vec<L>::d b) {
   return m ? a : b;
 }
 
-}  // namespace tie::kernels::simd
+}  // namespace tie::kernels::simd::inline TIE_KERNELS_ISA_NS

@@ -6,7 +6,7 @@
 #include "detail.hpp"
 #include "simd.hpp"
 
-namespace tie::kernels::detail {
+namespace tie::kernels::detail::inline TIE_KERNELS_ISA_NS {
 
 template <int N>
 struct Dims {
@@ -29,16 +29,16 @@ inline double invCholNorm2(const double* Li, const double* d, int n, int P) {
       for (int c = 0; c < C; ++c) {
         if ((c + 1) * RW <= j) continue;  // rows above the diagonal are zero
         if (j % 2 == 0) {
-          a0[c] += load<RW>(Li + j * Dims<N>::P + c * RW) * b;
+          a0[c] = madd<RW>(load<RW>(Li + j * Dims<N>::P + c * RW), b, a0[c]);
         } else {
-          a1[c] += load<RW>(Li + j * Dims<N>::P + c * RW) * b;
+          a1[c] = madd<RW>(load<RW>(Li + j * Dims<N>::P + c * RW), b, a1[c]);
         }
       }
     }
     V s{};
     for (int c = 0; c < C; ++c) {
       const V y = a0[c] + a1[c];
-      s += y * y;
+      s = madd<RW>(y, y, s);
     }
     return hsum<RW>(s);
   } else {
@@ -46,7 +46,7 @@ inline double invCholNorm2(const double* Li, const double* d, int n, int P) {
     for (int r0 = 0; r0 < P; r0 += W) {
       vd acc{};
       const int jend = std::min(n, r0 + W);  // columns j > last row of the chunk are zero there
-      for (int j = 0; j < jend; ++j) acc += load<W>(Li + std::size_t(j) * P + r0) * splat<W>(d[j]);
+      for (int j = 0; j < jend; ++j) acc = madd(load<W>(Li + std::size_t(j) * P + r0), d[j], acc);
       total += hsum<W>(acc * acc);
     }
     return total;
@@ -72,13 +72,13 @@ inline void invCholNorm2Many(const double* Li, int M, const double* d, double* o
         const double* col = Li + std::size_t(m0 + mm) * N * P + j * P;
         for (int c = 0; c < C; ++c) {
           if ((c + 1) * RW <= j) continue;
-          acc[mm][c] += load<RW>(col + c * RW) * b;
+          acc[mm][c] = madd<RW>(load<RW>(col + c * RW), b, acc[mm][c]);
         }
       }
     }
     for (int mm = 0; mm < g; ++mm) {
       V s{};
-      for (int c = 0; c < C; ++c) s += acc[mm][c] * acc[mm][c];
+      for (int c = 0; c < C; ++c) s = madd<RW>(acc[mm][c], acc[mm][c], s);
       out[m0 + mm] = hsum<RW>(s);
     }
   }
@@ -113,4 +113,4 @@ inline bool setContains(const PackedLibrary& lib, bool forward, int k, const dou
   return true;
 }
 
-}  // namespace tie::kernels::detail
+}  // namespace tie::kernels::detail::inline TIE_KERNELS_ISA_NS

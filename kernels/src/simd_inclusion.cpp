@@ -36,7 +36,7 @@ bool includeOne(const PackedLibrary& lib, const double* x, double t, double T, d
     for (int j = 0; j < n; ++j) {
       const vd diff = splat<W>(x[j]) - load<W>(cs + j * Kp + k0);
       dv[j] = diff;
-      dist2 += diff * diff;
+      dist2 = madd(diff, diff, dist2);
       const vd adiff = (vd)((vi)diff & 0x7fffffffffffffffLL);
       inbox &= adiff <= load<W>(hw + j * Kp + k0);
     }
@@ -50,8 +50,8 @@ bool includeOne(const PackedLibrary& lib, const double* x, double t, double T, d
     vd s0{};
     for (int i = 0, t = 0; i < n; ++i) {
       vd y{};
-      for (int j = 0; j <= i; ++j, ++t) y += load<W>(fs + t * Kp + k0) * dv[j];
-      s0 += y * y;
+      for (int j = 0; j <= i; ++j, ++t) y = madd(load<W>(fs + t * Kp + k0), dv[j], y);
+      s0 = madd(y, y, s0);
     }
     cand &= ~bits<W>(s0 > thr_hi);
     const unsigned near0 = bits<W>(s0 >= thr_lo);  // member 0 undecided: the full test redoes it

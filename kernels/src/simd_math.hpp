@@ -14,7 +14,7 @@
 
 #include "simd.hpp"
 
-namespace tie::kernels::simd {
+namespace tie::kernels::simd::inline TIE_KERNELS_ISA_NS {
 
 inline vd vsqrt(vd x) {
 #if TIE_KERNELS_SIMD && defined(__AVX512F__)
@@ -42,19 +42,19 @@ inline vd vlog(vd x) {
   const vd s2 = s * s;
   // log(m) = 2 atanh(s) = 2 s (1 + s^2/3 + s^4/5 + ...), |s| <= 0.1716
   vd p = splat<W>(1.0 / 23);
-  p = p * s2 + 1.0 / 21;
-  p = p * s2 + 1.0 / 19;
-  p = p * s2 + 1.0 / 17;
-  p = p * s2 + 1.0 / 15;
-  p = p * s2 + 1.0 / 13;
-  p = p * s2 + 1.0 / 11;
-  p = p * s2 + 1.0 / 9;
-  p = p * s2 + 1.0 / 7;
-  p = p * s2 + 1.0 / 5;
-  p = p * s2 + 1.0 / 3;
-  p = p * s2 + 1.0;
+  p = madd(p, s2, 1.0 / 21);
+  p = madd(p, s2, 1.0 / 19);
+  p = madd(p, s2, 1.0 / 17);
+  p = madd(p, s2, 1.0 / 15);
+  p = madd(p, s2, 1.0 / 13);
+  p = madd(p, s2, 1.0 / 11);
+  p = madd(p, s2, 1.0 / 9);
+  p = madd(p, s2, 1.0 / 7);
+  p = madd(p, s2, 1.0 / 5);
+  p = madd(p, s2, 1.0 / 3);
+  p = madd(p, s2, 1.0);
   const vd ed = __builtin_convertvector(e, vd);
-  return ed * std::numbers::ln2 + (s + s) * p;
+  return madd(ed, std::numbers::ln2, (s + s) * p);
 }
 
 // exp(y) for y in [-700, 0].
@@ -63,19 +63,19 @@ inline vd vexp(vd y) {
   const vd kd = (y * std::numbers::log2e + 0x1.8p52) - 0x1.8p52;
   const vd r = (y - kd * 0x1.62e42fefa3800p-1) - kd * 0x1.ef35793c76730p-45;
   vd p = splat<W>(1.0 / 6227020800.0);  // 1/13!
-  p = p * r + 1.0 / 479001600.0;        // 1/12!
-  p = p * r + 1.0 / 39916800.0;
-  p = p * r + 1.0 / 3628800.0;
-  p = p * r + 1.0 / 362880.0;
-  p = p * r + 1.0 / 40320.0;
-  p = p * r + 1.0 / 5040.0;
-  p = p * r + 1.0 / 720.0;
-  p = p * r + 1.0 / 120.0;
-  p = p * r + 1.0 / 24.0;
-  p = p * r + 1.0 / 6.0;
-  p = p * r + 0.5;
-  p = p * r + 1.0;
-  p = p * r + 1.0;
+  p = madd(p, r, 1.0 / 479001600.0);    // 1/12!
+  p = madd(p, r, 1.0 / 39916800.0);
+  p = madd(p, r, 1.0 / 3628800.0);
+  p = madd(p, r, 1.0 / 362880.0);
+  p = madd(p, r, 1.0 / 40320.0);
+  p = madd(p, r, 1.0 / 5040.0);
+  p = madd(p, r, 1.0 / 720.0);
+  p = madd(p, r, 1.0 / 120.0);
+  p = madd(p, r, 1.0 / 24.0);
+  p = madd(p, r, 1.0 / 6.0);
+  p = madd(p, r, 0.5);
+  p = madd(p, r, 1.0);
+  p = madd(p, r, 1.0);
   const vi ki = __builtin_convertvector(kd, vi);
   return p * (vd)((ki + 1023) << 52);
 }
@@ -88,22 +88,22 @@ inline void vsincos2pi(vd u, vd& c, vd& s) {
   const vi q = __builtin_convertvector(qd, vi) & 3;
   const vd r2 = r * r;
   vd sp = splat<W>(-1.0 / 1307674368000.0);  // -1/15!
-  sp = sp * r2 + 1.0 / 6227020800.0;
-  sp = sp * r2 - 1.0 / 39916800.0;
-  sp = sp * r2 + 1.0 / 362880.0;
-  sp = sp * r2 - 1.0 / 5040.0;
-  sp = sp * r2 + 1.0 / 120.0;
-  sp = sp * r2 - 1.0 / 6.0;
-  const vd sn = r + r * r2 * sp;
+  sp = madd(sp, r2, 1.0 / 6227020800.0);
+  sp = madd(sp, r2, -1.0 / 39916800.0);
+  sp = madd(sp, r2, 1.0 / 362880.0);
+  sp = madd(sp, r2, -1.0 / 5040.0);
+  sp = madd(sp, r2, 1.0 / 120.0);
+  sp = madd(sp, r2, -1.0 / 6.0);
+  const vd sn = madd(r * r2, sp, r);
   vd cp = splat<W>(1.0 / 20922789888000.0);  // 1/16!
-  cp = cp * r2 - 1.0 / 87178291200.0;
-  cp = cp * r2 + 1.0 / 479001600.0;
-  cp = cp * r2 - 1.0 / 3628800.0;
-  cp = cp * r2 + 1.0 / 40320.0;
-  cp = cp * r2 - 1.0 / 720.0;
-  cp = cp * r2 + 1.0 / 24.0;
-  cp = cp * r2 - 0.5;
-  const vd cs = 1.0 + r2 * cp;
+  cp = madd(cp, r2, -1.0 / 87178291200.0);
+  cp = madd(cp, r2, 1.0 / 479001600.0);
+  cp = madd(cp, r2, -1.0 / 3628800.0);
+  cp = madd(cp, r2, 1.0 / 40320.0);
+  cp = madd(cp, r2, -1.0 / 720.0);
+  cp = madd(cp, r2, 1.0 / 24.0);
+  cp = madd(cp, r2, -0.5);
+  const vd cs = madd(r2, cp, 1.0);
   // quadrant q: (cos, sin) = (c, s), (-s, c), (-c, -s), (s, -c) of the reduced angle
   const vi odd = (q & 1) != 0;
   const vd base_c = odd ? sn : cs, base_s = odd ? cs : sn;
@@ -131,4 +131,4 @@ inline void rootArrays(const double* w, double inv_n, double* r, std::size_t cou
   }
 }
 
-}  // namespace tie::kernels::simd
+}  // namespace tie::kernels::simd::inline TIE_KERNELS_ISA_NS

@@ -32,11 +32,11 @@ inline unsigned passOne(const double* x, std::size_t ld, const double* q, const 
     vd y0 = d0[0] * row[0], y1 = d1[0] * row[0];
     for (int j = 1; j <= i; ++j) {
       const double l = row[std::size_t(j) * P];
-      y0 += d0[j] * l;
-      y1 += d1[j] * l;
+      y0 = madd(d0[j], l, y0);
+      y1 = madd(d1[j], l, y1);
     }
-    s0 += y0 * y0;
-    s1 += y1 * y1;
+    s0 = madd(y0, y0, s0);
+    s1 = madd(y1, y1, s1);
   }
   const vd lo = splat<W>(thr - win), hi = splat<W>(thr + win);
   near = bits<W>((s0 >= lo) & (s0 <= hi)) | (bits<W>((s1 >= lo) & (s1 <= hi)) << W);

@@ -9,7 +9,7 @@
 #include "sampler_groups.hpp"
 #include "simd_math.hpp"
 
-namespace tie::kernels::detail {
+namespace tie::kernels::detail::inline TIE_KERNELS_ISA_NS {
 
 namespace {
 std::uint64_t lowLanes(int count) {
@@ -102,4 +102,4 @@ std::size_t groupRunDynamic(const Sampler& s, double T, std::uint64_t seed, std:
   return fallbacks + drawFallbacks<0>(s, seed, first, lowLanes(nactive), streams, out);
 }
 
-}  // namespace tie::kernels::detail
+}  // namespace tie::kernels::detail::inline TIE_KERNELS_ISA_NS

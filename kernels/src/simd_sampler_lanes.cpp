@@ -12,7 +12,7 @@
 #include "sampler_groups.hpp"
 #include "simd_math.hpp"
 
-namespace tie::kernels::detail {
+namespace tie::kernels::detail::inline TIE_KERNELS_ISA_NS {
 
 namespace {
 
@@ -108,7 +108,7 @@ std::size_t groupRunLanes(const Sampler& s, double T, std::uint64_t seed, std::u
       vd g[N], norm2{};
       for (int i = 0; i < N; ++i) {
         g[i] = load<W>((i % 2 == 0 ? lg.GC[i / 2] : lg.GS[i / 2]) + off);
-        norm2 += g[i] * g[i];
+        norm2 = madd(g[i], g[i], norm2);
       }
       const vi small = ~(norm2 > 1e-200);  // also NaN, like the scalar test
       const vd scale = load<W>(lg.RR + off) / vsqrt(small ? splat<W>(1.0) : norm2);
@@ -116,7 +116,7 @@ std::size_t groupRunLanes(const Sampler& s, double T, std::uint64_t seed, std::u
       for (int r = 0; r < N; ++r) x[r] = load<W>(lg.SQ[r] + off);
       for (int j = 0, t = 0; j < N; ++j) {
         const vd zj = g[j] * scale;
-        for (int r = j; r < N; ++r, ++t) x[r] += load<W>(lg.SL[t] + off) * zj;
+        for (int r = j; r < N; ++r, ++t) x[r] = madd(load<W>(lg.SL[t] + off), zj, x[r]);
       }
       const vd dx = load<W>(lg.DX + off);
       vi outside = vi{};
@@ -124,8 +124,8 @@ std::size_t groupRunLanes(const Sampler& s, double T, std::uint64_t seed, std::u
       for (int r = 0; r < N; ++r) {
         outside |= (x[r] < s.lo[r] - dx) | (x[r] > s.hi[r] + dx);
         const vd dvo = x[r] - load<W>(lg.SO[r] + off), dvs = x[r] - load<W>(lg.SQ[r] + off);
-        so += dvo * dvo;
-        ss += dvs * dvs;
+        so = madd(dvo, dvo, so);
+        ss = madd(dvs, dvs, ss);
         store<W>(lg.XS[r] + off, x[r]);
       }
       const vi rej = outside | (so > load<W>(lg.RO + off)) | (ss > load<W>(lg.RS + off));
@@ -159,4 +159,4 @@ template std::size_t groupRunLanes<6>(const Sampler&, double, std::uint64_t, std
 template std::size_t groupRunLanes<8>(const Sampler&, double, std::uint64_t, std::uint64_t,
                                       std::size_t, std::size_t, const SampleOutputView&);
 
-}  // namespace tie::kernels::detail
+}  // namespace tie::kernels::detail::inline TIE_KERNELS_ISA_NS

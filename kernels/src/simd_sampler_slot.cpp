@@ -7,7 +7,7 @@
 #include "philox_streams.hpp"
 #include "sampler_slot.hpp"
 
-namespace tie::kernels::detail {
+namespace tie::kernels::detail::inline TIE_KERNELS_ISA_NS {
 
 namespace {
 
@@ -107,8 +107,8 @@ bool initSlot(const Sampler& s, double T, std::size_t j, std::uint64_t word0, Sl
   const int last = lib.lastIndex();
   const double delta = lib.delta();
   sl.j = j;
-  // TimeInformedSampler::sample: t = 0 + (T - 0) * uniform() (contracted to an FMA).
-  sl.t = std::fma(toUniform(word0), T - 0.0, 0.0);
+  // TimeInformedSampler::sample: t = 0 + (T - 0) * uniform() (RandomStream::uniform(lo, hi)).
+  sl.t = 0.0 + (T - 0.0) * toUniform(word0);
   sl.kf = std::clamp(nearestStep(sl.t / delta), 0, last);
   sl.kb = std::clamp(nearestStep((T - sl.t) / delta), 0, last);
   sl.from_forward = lib.forward().log_det[sl.kf] <= lib.backward().log_det[sl.kb];
@@ -123,13 +123,18 @@ bool initSlot(const Sampler& s, double T, std::size_t j, std::uint64_t word0, Sl
   sl.rB2 = rb * rb;
   sl.hint_other = sl.hint_src = -1;
   out.t()[j] = sl.t;
-  std::atomic<std::uint8_t>& known = s.doomed[std::size_t(sl.kf) * (last + 1) + sl.kb];
-  std::uint8_t state = known.load(std::memory_order_relaxed);
+  // The bounded cache of detail.hpp (DoomedCache); the slot is a multiplicative hash of the key.
+  const std::uint64_t key =
+      std::uint64_t(sl.kf) * std::uint64_t(last + 1) + std::uint64_t(sl.kb) + 1;
+  std::atomic<std::uint64_t>& entry =
+      s.doomed.entries[(key * 0x9E3779B97F4A7C15ULL >> 40) & s.doomed.mask];
+  const std::uint64_t known = entry.load(std::memory_order_relaxed);
+  std::uint64_t state = known >> 2 == key ? known & 3u : 0;
   if (state == 0) {
     state = provablyDoomed(s, sl.kf, sl.kb) ? 1 : 2;
-    known.store(state, std::memory_order_relaxed);
+    entry.store(key << 2 | state, std::memory_order_relaxed);
   }
   return state == 1 && s.n_s > 0;
 }
 
-}  // namespace tie::kernels::detail
+}  // namespace tie::kernels::detail::inline TIE_KERNELS_ISA_NS

@@ -18,17 +18,7 @@ double peakFma(std::int64_t iterations, double* sink) {
   const vd a = splat<W>(0.999999999), b = splat<W>(1e-9);
   for (std::int64_t it = 0; it < iterations; ++it) {
     for (int c = 0; c < kChains; ++c) {
-#if TIE_KERNELS_SIMD && defined(__AVX512F__)
-      acc[c] = reinterpret_cast<vd>(_mm512_fmadd_pd(reinterpret_cast<__m512d>(acc[c]),
-                                                    reinterpret_cast<__m512d>(a),
-                                                    reinterpret_cast<__m512d>(b)));
-#elif TIE_KERNELS_SIMD && defined(__AVX2__)
-      acc[c] = reinterpret_cast<vd>(_mm256_fmadd_pd(reinterpret_cast<__m256d>(acc[c]),
-                                                    reinterpret_cast<__m256d>(a),
-                                                    reinterpret_cast<__m256d>(b)));
-#else
-      acc[c] = acc[c] * a + b;
-#endif
+      acc[c] = madd(acc[c], a, b);  // one FMA instruction where the ISA has one
     }
   }
   vd total{};

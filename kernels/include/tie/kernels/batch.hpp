@@ -41,26 +41,35 @@ extern template class BasicStatesView<const double>;
 extern template class BasicStatesView<double>;
 
 // Where BatchedSampler writes count = t.size() samples: sample j is state j of x, drawn at time
-// t[j]; fallback[j] = 1 if it is the uniform draw over the state bounds after n_s failed attempts;
-// attempts[j] = the successful attempt (1-based), n_s for a fallback.
+// t[j]; fallback[j] = 1 if it is the uniform draw over the state bounds after the sampler's
+// attempts failed; attempts[j] = the successful attempt (1-based; for a fallback n_s, or for the
+// uniform sampler the points drawn); candidates[j] = the points drawn from proposals
+// (InformedSample::candidates). candidates may be left out (empty): then it is not written.
 class SampleOutputView {
  public:
   // Throws std::invalid_argument unless x has t.size() * dimension values (see BasicStatesView)
-  // and fallback and attempts have t.size() entries each.
+  // and fallback, attempts (and candidates, when given) have t.size() entries each.
   SampleOutputView(std::span<double> x, int dimension, std::span<double> t,
-                   std::span<std::uint8_t> fallback, std::span<std::int32_t> attempts);
+                   std::span<std::uint8_t> fallback, std::span<std::int32_t> attempts,
+                   std::span<std::int32_t> candidates = {});
 
   std::size_t count() const { return t_.size(); }
   const MutableStatesView& x() const { return x_; }
   std::span<double> t() const { return t_; }
   std::span<std::uint8_t> fallback() const { return fallback_; }
   std::span<std::int32_t> attempts() const { return attempts_; }
+  std::span<std::int32_t> candidates() const { return candidates_; }
+  // Writes candidates[j] if the view has candidates.
+  void setCandidates(std::size_t j, std::int32_t value) const {
+    if (!candidates_.empty()) candidates_[j] = value;
+  }
 
  private:
   MutableStatesView x_;
   std::span<double> t_;
   std::span<std::uint8_t> fallback_;
   std::span<std::int32_t> attempts_;
+  std::span<std::int32_t> candidates_;
 };
 
 }  // namespace tie::kernels
