@@ -1,8 +1,11 @@
 // Batched kernels against the scalar reference, per shipped problem (docs/performance.md):
 //   BM_Inclusion/{scalar,batched,parallel}/<p>  vertices decided per second (Alg. 2)
-//   BM_Sample/{scalar,batched,parallel}/<p>     samples returned per second (Alg. 1),
-//   fallback_ratio BM_Membership/<p>                           point-ellipsoid tests per second,
-//   flops BM_PeakFma                                  attainable FP64 FMA rate, flops
+//   BM_Sample/{scalar,batched,parallel}/<p>     samples returned per second (Alg. 1, the paper's
+//                                               member proposal), fallback_ratio, acceptance
+//   BM_Sample/{paper-member,paper-fused,uniform}[/scalar|/parallel]/<p>   the same per sampler
+//   (issue 13; quadrotor-T6: quadrotor at T = 6); BM_SampleTable/<variant>/<p>: a new T's table
+//   BM_Membership/<p>                           point-ellipsoid tests per second, flops
+//   BM_PeakFma                                  attainable FP64 FMA rate, flops
 // scalar = the engine (VertexInclusion / TimeInformedSampler), batched = the SIMD kernel on the
 // calling thread, parallel = the same kernel in a 2-thread tbb::task_arena.
 #include <benchmark/benchmark.h>
@@ -16,7 +19,9 @@
 #include "tie/bench/workload.hpp"
 #include "tie/engine/problem_file.hpp"
 #include "tie/engine/reach_library.hpp"
+#include "tie/engine/sampler_options.hpp"
 #include "tie/engine/time_informed_sampler.hpp"
+#include "tie/engine/uniform_time_informed_sampler.hpp"
 #include "tie/engine/vertex_inclusion.hpp"
 #include "tie/kernels/batched_inclusion.hpp"
 #include "tie/kernels/batched_sampler.hpp"
@@ -126,37 +131,89 @@ void inclusionBatched(benchmark::State& state, std::string name, bool parallel) 
   state.counters["T"] = s.T;
 }
 
-void sampleScalar(benchmark::State& state, std::string name) {
+// The sampler of a BM_Sample/<variant>/... name: paper-member (the problem's n_s), paper-fused
+// (the same n_s), uniform (fused proposals, the default guard).
+tie::SamplerOptions samplerOptions(const std::string& variant, const Setup& s) {
+  tie::SamplerOptions o;
+  o.n_s = s.problem.tie.n_s;
+  o.sampler = variant == "uniform" ? tie::SamplerKind::uniform : tie::SamplerKind::paper;
+  o.proposal = variant == "paper-member" ? tie::ProposalKind::member : tie::ProposalKind::fused;
+  return o;
+}
+
+// Counters of a sampler benchmark: the fallback ratio, and the acceptance (samples that are not
+// fallbacks per candidate drawn from a proposal).
+void sampleCounters(benchmark::State& state, std::uint64_t samples, std::uint64_t fallbacks,
+                    std::uint64_t candidates, double T) {
+  state.SetItemsProcessed(state.iterations() * kSamples);
+  state.counters["fallback_ratio"] = samples ? double(fallbacks) / double(samples) : 0.0;
+  state.counters["acceptance"] =
+      candidates ? double(samples - fallbacks) / double(candidates) : 0.0;
+  state.counters["T"] = T;
+}
+
+void sampleScalar(benchmark::State& state, std::string name, std::string variant, double T) {
   const Setup& s = setup(name);
-  tie::TimeInformedSampler sampler(s.library, s.problem.state_bounds, s.problem.tie.n_s);
-  std::uint64_t index = 0;
+  if (T == 0.0) T = s.T;
+  const tie::SamplerOptions o = samplerOptions(variant, s);
+  tie::TimeInformedSampler paper(s.library, s.problem.state_bounds, o.n_s, o.proposal);
+  tie::UniformTimeInformedSampler uniform(s.library, s.problem.state_bounds, o.proposal,
+                                          o.max_candidates);
+  std::uint64_t index = 0, fallbacks = 0, candidates = 0;
   for (auto _ : state) {
     for (std::size_t i = 0; i < kSamples; ++i) {
-      auto sample = sampler.sample(s.T, 42, index++);
+      const tie::InformedSample sample = o.sampler == tie::SamplerKind::uniform
+                                             ? uniform.sample(T, 42, index++)
+                                             : paper.sample(T, 42, index++);
+      fallbacks += sample.fallback;
+      candidates += std::uint64_t(sample.candidates);
       benchmark::DoNotOptimize(sample.x.data());
     }
   }
-  state.SetItemsProcessed(state.iterations() * kSamples);
-  state.counters["fallback_ratio"] = sampler.fallbackRatio();
+  sampleCounters(state, index, fallbacks, candidates, T);
 }
 
-void sampleBatched(benchmark::State& state, std::string name, bool parallel) {
+void sampleBatched(benchmark::State& state, std::string name, std::string variant, double T,
+                   bool parallel) {
   const Setup& s = setup(name);
-  const tie::kernels::BatchedSampler sampler(*s.packed, s.problem.state_bounds, s.problem.tie.n_s);
+  if (T == 0.0) T = s.T;
+  const tie::kernels::BatchedSampler sampler(*s.packed, s.problem.state_bounds,
+                                             samplerOptions(variant, s));
   const int n = s.library.dimension();
   std::vector<double> x(kSamples * n), t(kSamples);
   std::vector<std::uint8_t> fb(kSamples);
-  std::vector<std::int32_t> att(kSamples);
-  const tie::kernels::SampleOutputView view(x, n, t, fb, att);
-  std::uint64_t index = 0, fallbacks = 0;
+  std::vector<std::int32_t> att(kSamples), cand(kSamples);
+  const tie::kernels::SampleOutputView view(x, n, t, fb, att, cand);
+  // The per-T table (paper-fused, uniform) is built by the first call for a T: not timed here
+  // (BM_SampleTable/<variant>/<p> times it).
+  sampler.sample(T, 41, 0, view);
+  std::uint64_t index = 0, fallbacks = 0, candidates = 0;
   for (auto _ : state) {
-    fallbacks += parallel ? sampler.sampleParallel(s.T, 42, index, view, &arena2())
-                          : sampler.sample(s.T, 42, index, view);
+    fallbacks += parallel ? sampler.sampleParallel(T, 42, index, view, &arena2())
+                          : sampler.sample(T, 42, index, view);
     index += kSamples;
+    for (const std::int32_t c : cand) candidates += std::uint64_t(c);
     benchmark::DoNotOptimize(x.data());
   }
-  state.SetItemsProcessed(state.iterations() * kSamples);
-  state.counters["fallback_ratio"] = index ? double(fallbacks) / double(index) : 0.0;
+  sampleCounters(state, index, fallbacks, candidates, T);
+}
+
+// What a new T costs the table-based samplers: a fresh sampler (its ProposalCache empty) draws
+// one sample, i.e. fuses every pair of T (in parallel on 2 threads) and packs the table.
+void sampleTable(benchmark::State& state, std::string name, std::string variant, double T) {
+  const Setup& s = setup(name);
+  if (T == 0.0) T = s.T;
+  const int n = s.library.dimension();
+  std::vector<double> x(n), t(1);
+  std::vector<std::uint8_t> fb(1);
+  std::vector<std::int32_t> att(1);
+  const tie::kernels::SampleOutputView view(x, n, t, fb, att);
+  for (auto _ : state) {
+    const tie::kernels::BatchedSampler sampler(*s.packed, s.problem.state_bounds,
+                                               samplerOptions(variant, s));
+    sampler.sampleParallel(T, 42, 0, view, &arena2());
+    benchmark::DoNotOptimize(x.data());
+  }
 }
 
 void membership(benchmark::State& state, std::string name) {
@@ -193,12 +250,39 @@ const bool registered = [] {
         ->UseRealTime();
     benchmark::RegisterBenchmark(("BM_Inclusion/parallel/" + p).c_str(), inclusionBatched, p, true)
         ->UseRealTime();
-    benchmark::RegisterBenchmark(("BM_Sample/scalar/" + p).c_str(), sampleScalar, p)->UseRealTime();
-    benchmark::RegisterBenchmark(("BM_Sample/batched/" + p).c_str(), sampleBatched, p, false)
+    // Alg. 1 as the paper: the engine, the kernel, the kernel on 2 threads.
+    benchmark::RegisterBenchmark(("BM_Sample/scalar/" + p).c_str(), sampleScalar, p, "paper-member",
+                                 0.0)
         ->UseRealTime();
-    benchmark::RegisterBenchmark(("BM_Sample/parallel/" + p).c_str(), sampleBatched, p, true)
+    benchmark::RegisterBenchmark(("BM_Sample/batched/" + p).c_str(), sampleBatched, p,
+                                 "paper-member", 0.0, false)
+        ->UseRealTime();
+    benchmark::RegisterBenchmark(("BM_Sample/parallel/" + p).c_str(), sampleBatched, p,
+                                 "paper-member", 0.0, true)
         ->UseRealTime();
     benchmark::RegisterBenchmark(("BM_Membership/" + p).c_str(), membership, p)->UseRealTime();
+  }
+  // Every sampler (issue 13): BM_Sample/<variant>/<p> is the kernel on the calling thread,
+  // .../scalar/<p> the engine's reference, .../parallel/<p> the kernel on 2 threads; <p> at the
+  // problems' typical T, and quadrotor-T6 at T = 6.
+  for (const std::string v : {"paper-member", "paper-fused", "uniform"}) {
+    for (const std::string p : {"toy2d", "eightd", "moonlander", "quadrotor", "quadrotor-T6"}) {
+      const std::string problem = p == "quadrotor-T6" ? "quadrotor" : p;
+      const double T = p == "quadrotor-T6" ? 6.0 : 0.0;
+      const std::string base = "BM_Sample/" + v + "/";
+      benchmark::RegisterBenchmark((base + p).c_str(), sampleBatched, problem, v, T, false)
+          ->UseRealTime();
+      if (v == "paper-member") continue;  // BM_Sample/{scalar,parallel}/<p> above
+      benchmark::RegisterBenchmark(("BM_SampleTable/" + v + "/" + p).c_str(), sampleTable, problem,
+                                   v, T)
+          ->UseRealTime()
+          ->Unit(benchmark::kMillisecond);
+      benchmark::RegisterBenchmark((base + "scalar/" + p).c_str(), sampleScalar, problem, v, T)
+          ->UseRealTime();
+      benchmark::RegisterBenchmark((base + "parallel/" + p).c_str(), sampleBatched, problem, v, T,
+                                   true)
+          ->UseRealTime();
+    }
   }
   benchmark::RegisterBenchmark("BM_PeakFma", peakFma)->UseRealTime();
   return true;

@@ -49,10 +49,11 @@ struct BatchedSampler::Impl {
       p.table = tab.get();
       p.source = &source;
     }
+    // Alg. 1 (either proposal) through the group drivers, the uniform sampler sample by sample.
     const auto range = [&](std::size_t begin, std::size_t end) {
-      return p.mode == detail::SamplerMode::paper_member
-                 ? detail::samplerRange(p, T, seed, first, begin, end, out)
-                 : detail::sequentialRange(p, T, seed, first, begin, end, out);
+      return p.mode == detail::SamplerMode::uniform
+                 ? detail::sequentialRange(p, T, seed, first, begin, end, out)
+                 : detail::samplerRange(p, T, seed, first, begin, end, out);
     };
     if (!parallel) return range(0, out.count());
     std::atomic<std::size_t> fallbacks{0};

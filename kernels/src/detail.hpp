@@ -27,8 +27,8 @@ bool engineContains(const ReachLibrary& lib, bool forward, int k, int member, co
 // The whole sample from the scalar oracle (TimeInformedSampler::sample): used only when a normal
 // vector is exactly zero (probability ~2^-106), where RandomStream redraws.
 void oracleSample(const ReachLibrary& lib, const double* lower, const double* upper, int n_s,
-                  double T, std::uint64_t seed, std::uint64_t index, double* x, double* t,
-                  std::uint8_t* fallback, std::int32_t* attempts);
+                  bool fused, double T, std::uint64_t seed, std::uint64_t index, double* x,
+                  double* t, std::uint8_t* fallback, std::int32_t* attempts);
 
 // ---- exact_math.cpp (the engine's rounding: its libm calls and Eigen's own kernels) ----
 // RandomStream::normal for `count` pairs (u1 from uniformOpenZero, u2 from uniform).

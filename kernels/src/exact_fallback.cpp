@@ -24,11 +24,11 @@ bool engineContains(const ReachLibrary& lib, bool forward, int k, int member, co
 }
 
 void oracleSample(const ReachLibrary& lib, const double* lower, const double* upper, int n_s,
-                  double T, std::uint64_t seed, std::uint64_t index, double* x, double* t,
-                  std::uint8_t* fallback, std::int32_t* attempts) {
+                  bool fused, double T, std::uint64_t seed, std::uint64_t index, double* x,
+                  double* t, std::uint8_t* fallback, std::int32_t* attempts) {
   const int n = lib.dimension();
   Box box{Eigen::Map<const Eigen::VectorXd>(lower, n), Eigen::Map<const Eigen::VectorXd>(upper, n)};
-  TimeInformedSampler sampler(lib, box, n_s);
+  TimeInformedSampler sampler(lib, box, n_s, fused ? ProposalKind::fused : ProposalKind::member);
   const InformedSample s = sampler.sample(T, seed, index);
   for (int d = 0; d < n; ++d) x[d] = s.x[d];
   *t = s.t;

@@ -123,8 +123,7 @@ inline int exactAttempt(const Sampler& s, Slot& slot, int a, int ai, const doubl
   if (norm2 == 0.0) return -1;
   const double scale = scaleToBall(w, s.inv_n, norm2);
   for (int i = 0; i < n; ++i) g[i] *= scale;
-  const PackedSets& src = slot.from_forward ? s.lib.forward() : s.lib.backward();
-  exactAffine(src.centerOf(slot.src_k, P), src.cholOf(slot.src_k, n, P), n, P, g, x);
+  exactAffine(slot.sq, slot.sL, n, P, g, x);
   for (int i = 0; i < n; ++i) {
     if (!(x[i] >= s.lo[i] && x[i] <= s.hi[i])) return 0;  // Box::contains
   }
@@ -183,9 +182,11 @@ inline bool decideAttempt(const Sampler& s, Slot& sl, int a, int lane, bool appr
     return true;
   }
   if (r < 0) {  // a zero normal vector: RandomStream redraws; the oracle replays the sample
-    oracleSample(lib.library(), s.lo, s.hi, s.n_s, T, seed, first + sl.j, xo, &out.t()[sl.j],
-                 &out.fallback()[sl.j], &out.attempts()[sl.j]);
-    out.setCandidates(sl.j, out.attempts()[sl.j]);  // the member proposal: one per attempt
+    oracleSample(lib.library(), s.lo, s.hi, s.n_s, s.params.mode == SamplerMode::paper_fused, T,
+                 seed, first + sl.j, xo, &out.t()[sl.j], &out.fallback()[sl.j],
+                 &out.attempts()[sl.j]);
+    // One candidate per attempt (an ellipsoid proposal: the fused one is not empty here).
+    out.setCandidates(sl.j, out.attempts()[sl.j]);
     fallbacks += out.fallback()[sl.j];
     return true;
   }

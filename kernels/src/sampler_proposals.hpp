@@ -26,6 +26,8 @@ struct PackedProposal {
   const double* L = nullptr;   // ellipsoid: factor, column-major, columns P apart
   const double* lo = nullptr;  // box: n values each
   const double* hi = nullptr;
+  double factor_norm = 0.0;  // ellipsoid: ||L||_F and max_i |q_i| (the prefilter's margins)
+  double center_abs_max = 0.0;
 };
 
 struct ProposalTable {

@@ -9,6 +9,7 @@
 #include <cstdint>
 
 #include "detail.hpp"
+#include "sampler_proposals.hpp"
 #include "simd.hpp"
 
 namespace tie::kernels::detail::inline TIE_KERNELS_ISA_NS {
@@ -25,25 +26,45 @@ struct Sampler {
   const double* hi;
   int n_s, n, P;
   double inv_n, thr, win, sqrt_thr_win, sqrt_thr_mwin;
-  DoomedCache doomed;
+  const SamplerParams& params;  // mode (paper_member or paper_fused), doomed cache, table
 };
 
 struct Slot {
   std::size_t j = 0;  // position in the output batch (its stream is first + j)
   double t = 0.0;
   int kf = 0, kb = 0;
+  // The set tested with a skip (member proposals: the one sampled from; fused: forward, nothing
+  // skipped) and the other set.
   bool from_forward = true;
-  int src_k = 0, src_skip = 0;         // sampled set / its least-volume member
+  int src_k = 0, src_skip = 0;
+  const double* sq = nullptr;          // the sampled ellipsoid: centre (P values), factor
+  const double* sL = nullptr;          // (n x P, column-major)
   double dx = 0.0;                     // bound on |x_approx - x| (2-norm)
   double rF2 = 0.0, rB2 = 0.0;         // squared bounding-ball radii inflated by dx
   int hint_other = -1, hint_src = -1;  // members that rejected the previous attempt
 };
 
 // The set-up of sample j: t from word 0 of block 0 of its stream (word0), the grid pair, the
-// sampled set, the error margins; writes out.t()[j]. Returns true if every attempt provably fails
-// (the sample is a fallback).
-bool initSlot(const Sampler& s, double T, std::size_t j, std::uint64_t word0, Slot& sl,
-              const SampleOutputView& out);
+// sampled ellipsoid, the error margins; writes out.t()[j]. kDraw: the attempts follow; kDoomed:
+// every attempt provably fails (the sample is a fallback); kAlone: the pair's fused proposal is
+// a box or empty, whose draws the drivers do not lay out: sampleAlone does the sample.
+enum SlotStart { kDraw, kDoomed, kAlone };
+SlotStart initSlot(const Sampler& s, double T, std::size_t j, std::uint64_t word0, Slot& sl,
+                   const SampleOutputView& out);
+// Sample j of the batch on its own (simd_sampler_sequential.cpp); 1 for a fallback.
+std::size_t sampleAlone(const SamplerParams& p, double T, std::uint64_t seed, std::uint64_t first,
+                        std::size_t j, const SampleOutputView& out);
+
+// The packed proposal of pair (kf, kb) in the paper table of p (or computed outside it, rare).
+inline const PackedProposal& paperProposal(const SamplerParams& p, int kf, int kb) {
+  const ProposalTable& tab = *p.table;
+  if (kf + 1 < int(tab.first_of_kf.size())) {
+    for (int e = tab.first_of_kf[std::size_t(kf)]; e < tab.first_of_kf[std::size_t(kf) + 1]; ++e) {
+      if (tab.pairs[std::size_t(e)].kb == kb) return tab.pairs[std::size_t(e)];
+    }
+  }
+  return proposalOutsideTable(*p.source, kf, kb);
+}
 
 // True if no attempt of a sample with grid pair (kf, kb) can succeed (see the definition).
 bool provablyDoomed(const Sampler& s, int kf, int kb);

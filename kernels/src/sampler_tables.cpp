@@ -39,6 +39,8 @@ class Packer {
         const int k = prop.skip_forward ? kf : kb;
         out.q = S.centerOf(k, P);
         out.L = S.cholOf(k, n, P);
+        out.factor_norm = S.chol_fro[std::size_t(k)];
+        out.center_abs_max = S.center_abs_max[std::size_t(k)];
       } else {
         const Ellipsoid& e = *prop.ellipsoid;
         o.q = append(P);
@@ -46,6 +48,8 @@ class Packer {
         o.L = append(std::size_t(n) * P);
         for (int j = 0; j < n; ++j)
           for (int i = 0; i < n; ++i) numbers_[o.L + std::size_t(j) * P + i] = e.chol()(i, j);
+        out.factor_norm = e.chol().norm();
+        out.center_abs_max = e.center().cwiseAbs().maxCoeff();
       }
     } else if (prop.box) {
       out.shape = PackedProposal::kBox;

@@ -44,7 +44,7 @@ std::size_t samplerRange(const SamplerParams& p, double T, std::uint64_t seed, s
                   win,
                   std::sqrt(thr + win),
                   std::sqrt(thr - win),
-                  p.doomed};
+                  p};
   switch (lib.dimension()) {
     case 2:
       return samplerImpl<2>(s, T, seed, first, begin, end, out);

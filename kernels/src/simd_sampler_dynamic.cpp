@@ -21,7 +21,6 @@ std::size_t groupRunDynamic(const Sampler& s, double T, std::uint64_t seed, std:
                             std::size_t begin, std::size_t end, const SampleOutputView& out) {
   using namespace simd;
   const int n = s.n, P = s.P;
-  const PackedLibrary& lib = s.lib;
   Slot slots[kGroup];  // lane l holds the sample slots[l]
   GroupStreams<blocksPerAttempt(kMaxPairs)> streams;
   constexpr int kLanes = kGroup * kMaxPairs;  // pair pp of lane l at pp * kGroup + l
@@ -32,13 +31,18 @@ std::size_t groupRunDynamic(const Sampler& s, double T, std::uint64_t seed, std:
   unsigned char status[kGroup];        // pass 1: 0 rejected, 1 go on, 2 exact only
   const int m = static_cast<int>(end - begin);
   streams.start(seed, first + begin, m);
-  std::uint64_t doomed = 0;
+  std::uint64_t doomed = 0, alone = 0;  // alone: done by sampleAlone (kAlone)
+  std::size_t fallbacks = 0;
   for (int i = 0; i < m; ++i) {
-    if (initSlot(s, T, begin + std::size_t(i), streams.cached[0][i], slots[i], out)) {
-      doomed |= 1ull << i;  // every attempt fails: straight to the fallback draws
+    const SlotStart start =
+        initSlot(s, T, begin + std::size_t(i), streams.cached[0][i], slots[i], out);
+    if (start == kDoomed) doomed |= 1ull << i;  // every attempt fails: the fallback draws
+    if (start == kAlone) {
+      alone |= 1ull << i;
+      fallbacks += sampleAlone(s.params, T, seed, first, begin + std::size_t(i), out);
     }
   }
-  std::size_t fallbacks = drawFallbacks<0>(s, seed, first, doomed, streams, out);
+  fallbacks += drawFallbacks<0>(s, seed, first, doomed, streams, out);
   // The lanes [0, nactive) hold the drawing samples, in sample order.
   int nactive = 0;
   const auto keep = [&](int lane) {
@@ -49,7 +53,7 @@ std::size_t groupRunDynamic(const Sampler& s, double T, std::uint64_t seed, std:
     ++nactive;
   };
   for (int i = 0; i < m; ++i) {
-    if (((doomed >> i) & 1u) == 0) keep(i);
+    if ((((doomed | alone) >> i) & 1u) == 0) keep(i);
   }
   for (int a = 0; a < s.n_s && nactive > 0; ++a) {
     // Stage A: this attempt's draws of every drawing sample.
@@ -69,7 +73,6 @@ std::size_t groupRunDynamic(const Sampler& s, double T, std::uint64_t seed, std:
         const int lane = (gi / 2 - pairs.pair0) * kGroup + ai;
         g[i] = gi % 2 == 0 ? GC[lane] : GS[lane];
       }
-      const PackedSets& src = sl.from_forward ? lib.forward() : lib.backward();
       double* xs = XA + std::size_t(ai) * P;
       double norm2 = 0.0;
       for (int i = 0; i < n; ++i) norm2 += g[i] * g[i];
@@ -79,7 +82,7 @@ std::size_t groupRunDynamic(const Sampler& s, double T, std::uint64_t seed, std:
       }
       const double scale = RR[ai] / std::sqrt(norm2);
       for (int i = 0; i < n; ++i) z[i] = g[i] * scale;
-      affineApprox(src.centerOf(sl.src_k, P), src.cholOf(sl.src_k, n, P), z, n, P, xs);
+      affineApprox(sl.sq, sl.sL, z, n, P, xs);
       bool reject = false;
       for (int i = 0; i < n && !reject; ++i) {
         reject = xs[i] < s.lo[i] - sl.dx || xs[i] > s.hi[i] + sl.dx;

@@ -21,7 +21,8 @@ using namespace simd;
 template <int N>
 struct LaneGroup {
   static constexpr int P = Dims<N>::P, TRI = N * (N + 1) / 2, NP = N / 2, G = kGroup;
-  alignas(64) double SQ[N][G], SO[N][G], SL[TRI][G], DX[G], RO[G], RS[G];
+  // SQ + SL z: the sampled ellipsoid; SC, SO: centres of the source and the other set.
+  alignas(64) double SQ[N][G], SC[N][G], SO[N][G], SL[TRI][G], DX[G], RO[G], RS[G];
   alignas(64) double U1[NP * G], U2[NP * G], GC[NP][G], GS[NP][G], WR[G], RR[G], XS[N][G];
   GroupStreams<blocksPerAttempt(NP)> streams;
   Slot slots[G];
@@ -29,7 +30,8 @@ struct LaneGroup {
   // Lane `from`'s sample and its lane-ordered data move to lane `to`.
   void move(int from, int to) {
     slots[to] = slots[from];
-    for (int r = 0; r < N; ++r) SQ[r][to] = SQ[r][from], SO[r][to] = SO[r][from];
+    for (int r = 0; r < N; ++r) SQ[r][to] = SQ[r][from], SC[r][to] = SC[r][from];
+    for (int r = 0; r < N; ++r) SO[r][to] = SO[r][from];
     for (int t = 0; t < TRI; ++t) SL[t][to] = SL[t][from];
     DX[to] = DX[from], RO[to] = RO[from], RS[to] = RS[from];
     streams.move(from, to);
@@ -49,34 +51,41 @@ std::size_t groupRunLanes(const Sampler& s, double T, std::uint64_t seed, std::u
   const int m = static_cast<int>(end - begin);
   const int nb = (m + W - 1) / W;  // lane blocks in use
   std::uint64_t active = 0, doomed = 0;
+  std::size_t alone = 0;  // fallbacks among the samples done alone (kAlone)
   alignas(64) double xs[P], d[64];
   lg.streams.start(seed, first + begin, m);
   for (int i = 0; i < nb * W; ++i) {
     if (i >= m) {  // padding lanes: finite values, never active
-      for (int r = 0; r < N; ++r) lg.SQ[r][i] = lg.SO[r][i] = 0.0;
+      for (int r = 0; r < N; ++r) lg.SQ[r][i] = lg.SC[r][i] = lg.SO[r][i] = 0.0;
       for (int t = 0; t < LG::TRI; ++t) lg.SL[t][i] = 0.0;
       lg.DX[i] = lg.RO[i] = lg.RS[i] = 0.0;
       continue;
     }
     Slot& sl = lg.slots[i];
-    if (initSlot(s, T, begin + std::size_t(i), lg.streams.cached[0][i], sl, out)) {
-      doomed |= 1ull << i;  // every attempt fails: straight to the fallback draws
+    const SlotStart start =
+        initSlot(s, T, begin + std::size_t(i), lg.streams.cached[0][i], sl, out);
+    if (start != kDraw) {
+      for (int r = 0; r < N; ++r) lg.SQ[r][i] = lg.SC[r][i] = lg.SO[r][i] = 0.0;
+      for (int t = 0; t < LG::TRI; ++t) lg.SL[t][i] = 0.0;
+      lg.DX[i] = lg.RO[i] = lg.RS[i] = 0.0;
+      if (start == kDoomed) doomed |= 1ull << i;  // every attempt fails: the fallback draws
+      if (start == kAlone)
+        alone += sampleAlone(s.params, T, seed, first, begin + std::size_t(i), out);
       continue;
     }
     active |= 1ull << i;
     const PackedSets& src = sl.from_forward ? lib.forward() : lib.backward();
     const PackedSets& oth = sl.from_forward ? lib.backward() : lib.forward();
-    const double* qs = src.centerOf(sl.src_k, P);
-    const double* L = src.cholOf(sl.src_k, N, P);
+    const double* qc = src.centerOf(sl.src_k, P);
     const double* qo = oth.centerOf(sl.from_forward ? sl.kb : sl.kf, P);
-    for (int r = 0; r < N; ++r) lg.SQ[r][i] = qs[r], lg.SO[r][i] = qo[r];
+    for (int r = 0; r < N; ++r) lg.SQ[r][i] = sl.sq[r], lg.SC[r][i] = qc[r], lg.SO[r][i] = qo[r];
     for (int j = 0, t = 0; j < N; ++j)
-      for (int r = j; r < N; ++r, ++t) lg.SL[t][i] = L[j * P + r];
+      for (int r = j; r < N; ++r, ++t) lg.SL[t][i] = sl.sL[j * P + r];
     lg.DX[i] = sl.dx;
     lg.RO[i] = sl.from_forward ? sl.rB2 : sl.rF2;
     lg.RS[i] = sl.from_forward ? sl.rF2 : sl.rB2;
   }
-  std::size_t fallbacks = drawFallbacks<N>(s, seed, first, doomed, lg.streams, out);
+  std::size_t fallbacks = alone + drawFallbacks<N>(s, seed, first, doomed, lg.streams, out);
   int nb_live = nb;  // lane blocks that may hold a drawing sample
   for (int a = 0; a < s.n_s && active; ++a) {
     // Once finished samples leave a block's worth of idle lanes, the drawing samples in the
@@ -123,7 +132,7 @@ std::size_t groupRunLanes(const Sampler& s, double T, std::uint64_t seed, std::u
       vd so{}, ss{};
       for (int r = 0; r < N; ++r) {
         outside |= (x[r] < s.lo[r] - dx) | (x[r] > s.hi[r] + dx);
-        const vd dvo = x[r] - load<W>(lg.SO[r] + off), dvs = x[r] - load<W>(lg.SQ[r] + off);
+        const vd dvo = x[r] - load<W>(lg.SO[r] + off), dvs = x[r] - load<W>(lg.SC[r] + off);
         so = madd(dvo, dvo, so);
         ss = madd(dvs, dvs, ss);
         store<W>(lg.XS[r] + off, x[r]);

@@ -12,6 +12,7 @@
 #include "sample_stream.hpp"
 #include "sampler_coverage.hpp"
 #include "sampler_proposals.hpp"
+#include "sampler_slot.hpp"
 #include "simd_ellipsoid.hpp"
 
 namespace tie::kernels::detail {
@@ -76,17 +77,6 @@ bool accepts(const Context& c, const PackedProposal& prop, const double* x, doub
 // Lines 14-15: the uniform draw over the state bounds (sampleBox).
 void fallbackBox(const Context& c, SampleStream& rng, double* x) {
   for (int i = 0; i < c.n; ++i) x[i] = c.p.lower[i] + (c.p.upper[i] - c.p.lower[i]) * rng.uniform();
-}
-
-// The pair of (kf, kb) in the paper table, or computed outside it (rare).
-const PackedProposal& paperProposal(const SamplerParams& p, int kf, int kb) {
-  const ProposalTable& tab = *p.table;
-  if (kf + 1 < int(tab.first_of_kf.size())) {
-    for (int e = tab.first_of_kf[std::size_t(kf)]; e < tab.first_of_kf[std::size_t(kf) + 1]; ++e) {
-      if (tab.pairs[std::size_t(e)].kb == kb) return tab.pairs[std::size_t(e)];
-    }
-  }
-  return proposalOutsideTable(*p.source, kf, kb);
 }
 
 // UniformPairTable::draw: the first pair whose cumulative weight exceeds u * total.
@@ -181,6 +171,14 @@ std::size_t sequentialImpl(const Context& c, double T, std::uint64_t seed, std::
 }
 
 }  // namespace
+
+// Defined here, declared in sampler_slot.hpp (ISA namespace): the drivers' box / empty pairs.
+inline namespace TIE_KERNELS_ISA_NS {
+std::size_t sampleAlone(const SamplerParams& p, double T, std::uint64_t seed, std::uint64_t first,
+                        std::size_t j, const SampleOutputView& out) {
+  return sequentialRange(p, T, seed, first, j, j + 1, out);
+}
+}  // namespace TIE_KERNELS_ISA_NS
 
 std::size_t sequentialRange(const SamplerParams& p, double T, std::uint64_t seed,
                             std::uint64_t first, std::size_t begin, std::size_t end,

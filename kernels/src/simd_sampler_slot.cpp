@@ -101,8 +101,8 @@ bool provablyDoomed(const Sampler& s, int kf, int kb) {
   return false;
 }
 
-bool initSlot(const Sampler& s, double T, std::size_t j, std::uint64_t word0, Slot& sl,
-              const SampleOutputView& out) {
+SlotStart initSlot(const Sampler& s, double T, std::size_t j, std::uint64_t word0, Slot& sl,
+                   const SampleOutputView& out) {
   const PackedLibrary& lib = s.lib;
   const int last = lib.lastIndex();
   const double delta = lib.delta();
@@ -111,30 +111,48 @@ bool initSlot(const Sampler& s, double T, std::size_t j, std::uint64_t word0, Sl
   sl.t = 0.0 + (T - 0.0) * toUniform(word0);
   sl.kf = std::clamp(nearestStep(sl.t / delta), 0, last);
   sl.kb = std::clamp(nearestStep((T - sl.t) / delta), 0, last);
-  sl.from_forward = lib.forward().log_det[sl.kf] <= lib.backward().log_det[sl.kb];
-  const PackedSets& src = sl.from_forward ? lib.forward() : lib.backward();
-  sl.src_k = sl.from_forward ? sl.kf : sl.kb;
-  sl.src_skip = src.smallest[sl.src_k];
-  const double lf = src.chol_fro[sl.src_k];
-  sl.dx = lf * kEpsZ + kRound * (1.0 + src.center_abs_max[sl.src_k] + lf);
+  out.t()[j] = sl.t;
+  double lf = 0.0, q_abs = 0.0;  // Frobenius norm of the sampled factor, max |centre_i|
+  const bool fused = s.params.mode == SamplerMode::paper_fused;
+  if (fused) {
+    const PackedProposal& prop = paperProposal(s.params, sl.kf, sl.kb);
+    if (prop.shape != PackedProposal::kEllipsoid) return kAlone;
+    sl.from_forward = true;  // both sets are tested whole; "source" = forward
+    sl.src_k = sl.kf;
+    sl.src_skip = -1;
+    sl.sq = prop.q;
+    sl.sL = prop.L;
+    lf = prop.factor_norm;
+    q_abs = prop.center_abs_max;
+  } else {
+    sl.from_forward = lib.forward().log_det[sl.kf] <= lib.backward().log_det[sl.kb];
+    const PackedSets& src = sl.from_forward ? lib.forward() : lib.backward();
+    sl.src_k = sl.from_forward ? sl.kf : sl.kb;
+    sl.src_skip = src.smallest[sl.src_k];
+    sl.sq = src.centerOf(sl.src_k, s.P);
+    sl.sL = src.cholOf(sl.src_k, s.n, s.P);
+    lf = src.chol_fro[sl.src_k];
+    q_abs = src.center_abs_max[sl.src_k];
+  }
+  sl.dx = lf * kEpsZ + kRound * (1.0 + q_abs + lf);
   const double rf = std::sqrt(lib.forward().outer2[sl.kf]) + sl.dx;
   const double rb = std::sqrt(lib.backward().outer2[sl.kb]) + sl.dx;
   sl.rF2 = rf * rf;
   sl.rB2 = rb * rb;
   sl.hint_other = sl.hint_src = -1;
-  out.t()[j] = sl.t;
+  if (fused) return kDraw;  // the doomed-pair test knows member proposals only
   // The bounded cache of detail.hpp (DoomedCache); the slot is a multiplicative hash of the key.
   const std::uint64_t key =
       std::uint64_t(sl.kf) * std::uint64_t(last + 1) + std::uint64_t(sl.kb) + 1;
   std::atomic<std::uint64_t>& entry =
-      s.doomed.entries[(key * 0x9E3779B97F4A7C15ULL >> 40) & s.doomed.mask];
+      s.params.doomed.entries[(key * 0x9E3779B97F4A7C15ULL >> 40) & s.params.doomed.mask];
   const std::uint64_t known = entry.load(std::memory_order_relaxed);
   std::uint64_t state = known >> 2 == key ? known & 3u : 0;
   if (state == 0) {
     state = provablyDoomed(s, sl.kf, sl.kb) ? 1 : 2;
     entry.store(key << 2 | state, std::memory_order_relaxed);
   }
-  return state == 1 && s.n_s > 0;
+  return state == 1 && s.n_s > 0 ? kDoomed : kDraw;
 }
 
 }  // namespace tie::kernels::detail::inline TIE_KERNELS_ISA_NS
