@@ -49,6 +49,16 @@ target_link_libraries(test_kernels_determinism PRIVATE tie_bench_support)
 tie_add_test(test_study)
 add_dependencies(test_study tie)
 target_link_libraries(test_study PRIVATE nlohmann_json::nlohmann_json)
+# Study folders that cannot lie: records checked against the study's header, --rebuild,
+# --verify, names and numbers refused before anything is written.
+tie_add_test(test_study_folder)
+add_dependencies(test_study_folder tie)
+target_link_libraries(test_study_folder PRIVATE nlohmann_json::nlohmann_json)
+# The Slurm executor (skipped, with the reason, when no Slurm is reachable; CI brings up a
+# single-node cluster with tools/ci/slurm_up.sh first).
+tie_add_test(test_study_slurm)
+add_dependencies(test_study_slurm tie)
+target_link_libraries(test_study_slurm PRIVATE nlohmann_json::nlohmann_json)
 
 # The batched kernels make no heap allocation per call (docs/api.md): malloc calls counted.
 tie_add_test(test_kernels_allocation)
@@ -59,6 +69,8 @@ target_link_libraries(test_kernels_allocation PRIVATE tie::kernels tie_bench_sup
 add_test(NAME install_consumer
          COMMAND bash ${PROJECT_SOURCE_DIR}/tools/test_consumer.sh ${PROJECT_BINARY_DIR})
 set_tests_properties(install_consumer PROPERTIES TIMEOUT 900)
+# The layers of docs/architecture.md: no include crosses one the wrong way.
+add_test(NAME layers COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/tools/check_layers.py)
 # docs/api.md quotes compiled sources only: every code block equals its doc:begin/doc:end region.
 add_test(NAME docs_api_snippets
          COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/tools/check_api_doc.py
@@ -67,3 +79,17 @@ add_test(NAME docs_api_snippets
 # OMPL adapters (adapters/ompl/): TimeInformedSST on a user's own OMPL control problem.
 tie_add_test(test_ompl_adapters)
 target_link_libraries(test_ompl_adapters PRIVATE tie::ompl)
+
+# The Python package (tests/python, pytest): against the CLI bit for bit, the error messages, the
+# GIL and Ctrl-C. One CTest test per file; the timing one runs alone.
+if(TIE_BUILD_PYTHON)
+  foreach(_tie_py problem library plan concurrency)
+    add_test(NAME python_${_tie_py}
+             COMMAND ${Python_EXECUTABLE} -m pytest -q -p no:cacheprovider
+                     ${CMAKE_CURRENT_SOURCE_DIR}/python/test_${_tie_py}.py)
+    set_tests_properties(python_${_tie_py} PROPERTIES
+      ENVIRONMENT "PYTHONPATH=${PROJECT_BINARY_DIR}/python;TIE_CLI=$<TARGET_FILE:tie>;PYTHONDONTWRITEBYTECODE=1"
+      TIMEOUT 600)
+  endforeach()
+  set_tests_properties(python_concurrency PROPERTIES RUN_SERIAL ON)
+endif()
