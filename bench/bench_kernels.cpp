@@ -3,7 +3,10 @@
 //   BM_Sample/{scalar,batched,parallel}/<p>     samples returned per second (Alg. 1, the paper's
 //                                               member proposal), fallback_ratio, acceptance
 //   BM_Sample/{paper-member,paper-fused,uniform}[/scalar|/parallel]/<p>   the same per sampler
-//   (issue 13; quadrotor-T6: quadrotor at T = 6); BM_SampleTable/<variant>/<p>: a new T's table
+//   (issue 13; quadrotor-T6: quadrotor at T = 6, eightd-T12: eightd at T = 12);
+//   BM_SampleTable/<variant>/<p>: a new T's table
+//   BM_SampleDim/<variant>/{fixed,dynamic}/<p>  the kernel with the compile-time dimension, and
+//   with the dynamic-dimension path (eightd-T12; chain8/10/12: double integrators of n = 8, 10, 12)
 //   BM_Membership/<p>                           point-ellipsoid tests per second, flops
 //   BM_PeakFma                                  attainable FP64 FMA rate, flops
 // scalar = the engine (VertexInclusion / TimeInformedSampler), batched = the SIMD kernel on the
@@ -15,6 +18,8 @@
 #include <span>
 #include <string>
 
+#include "../kernels/src/detail.hpp"  // detail::useFixedDimensions, for BM_SampleDim
+#include "tie/bench/chain_problem.hpp"
 #include "tie/bench/peak.hpp"
 #include "tie/bench/workload.hpp"
 #include "tie/engine/problem_file.hpp"
@@ -66,10 +71,14 @@ const Setup& setup(const std::string& name) {
   auto& slot = cache[name];
   if (!slot) {
     auto s = std::make_unique<Setup>();
-    s->problem = tie::loadProblem(std::string(TIE_SOURCE_DIR) + "/problems/" + name + ".yaml");
+    // chainN: N / 2 double integrators built in code, typical cost twice the lower bound.
+    const bool chain = name.starts_with("chain");
+    s->problem =
+        chain ? tie::bench::chainOfIntegrators(std::stoi(name.substr(5)))
+              : tie::loadProblem(std::string(TIE_SOURCE_DIR) + "/problems/" + name + ".yaml");
     s->library = tie::ReachLibrary::build(s->problem);
     s->packed = std::make_unique<tie::kernels::PackedLibrary>(s->library);
-    s->T = 1.2 * typicalBestCost(name);
+    s->T = 1.2 * (chain ? 2.0 * s->library.lowerBound(s->problem.start) : typicalBestCost(name));
     s->vertices =
         tie::bench::makeVertexWorkload(s->library, s->problem.state_bounds, s->T, kVertices, 1);
     std::vector<std::uint8_t> keep(kVertices);
@@ -174,8 +183,9 @@ void sampleScalar(benchmark::State& state, std::string name, std::string variant
 }
 
 void sampleBatched(benchmark::State& state, std::string name, std::string variant, double T,
-                   bool parallel) {
+                   bool parallel, bool fixed_dimensions) {
   const Setup& s = setup(name);
+  tie::kernels::detail::useFixedDimensions(fixed_dimensions);
   if (T == 0.0) T = s.T;
   const tie::kernels::BatchedSampler sampler(*s.packed, s.problem.state_bounds,
                                              samplerOptions(variant, s));
@@ -196,6 +206,7 @@ void sampleBatched(benchmark::State& state, std::string name, std::string varian
     benchmark::DoNotOptimize(x.data());
   }
   sampleCounters(state, index, fallbacks, candidates, T);
+  tie::kernels::detail::useFixedDimensions(true);
 }
 
 // What a new T costs the table-based samplers: a fresh sampler (its ProposalCache empty) draws
@@ -255,33 +266,53 @@ const bool registered = [] {
                                  0.0)
         ->UseRealTime();
     benchmark::RegisterBenchmark(("BM_Sample/batched/" + p).c_str(), sampleBatched, p,
-                                 "paper-member", 0.0, false)
+                                 "paper-member", 0.0, false, true)
         ->UseRealTime();
     benchmark::RegisterBenchmark(("BM_Sample/parallel/" + p).c_str(), sampleBatched, p,
-                                 "paper-member", 0.0, true)
+                                 "paper-member", 0.0, true, true)
         ->UseRealTime();
     benchmark::RegisterBenchmark(("BM_Membership/" + p).c_str(), membership, p)->UseRealTime();
   }
   // Every sampler (issue 13): BM_Sample/<variant>/<p> is the kernel on the calling thread,
   // .../scalar/<p> the engine's reference, .../parallel/<p> the kernel on 2 threads; <p> at the
-  // problems' typical T, and quadrotor-T6 at T = 6.
+  // problems' typical T, quadrotor-T6 at T = 6 and eightd-T12 at T = 12.
+  const std::map<std::string, std::pair<std::string, double>> at_T = {
+      {"quadrotor-T6", {"quadrotor", 6.0}}, {"eightd-T12", {"eightd", 12.0}}};
+  const auto problemAndT = [&](const std::string& p) {
+    const auto it = at_T.find(p);
+    return it == at_T.end() ? std::pair{p, 0.0} : it->second;
+  };
   for (const std::string v : {"paper-member", "paper-fused", "uniform"}) {
-    for (const std::string p : {"toy2d", "eightd", "moonlander", "quadrotor", "quadrotor-T6"}) {
-      const std::string problem = p == "quadrotor-T6" ? "quadrotor" : p;
-      const double T = p == "quadrotor-T6" ? 6.0 : 0.0;
+    for (const std::string p :
+         {"toy2d", "eightd", "moonlander", "quadrotor", "quadrotor-T6", "eightd-T12"}) {
+      const auto [problem, T] = problemAndT(p);
       const std::string base = "BM_Sample/" + v + "/";
-      benchmark::RegisterBenchmark((base + p).c_str(), sampleBatched, problem, v, T, false)
+      benchmark::RegisterBenchmark((base + p).c_str(), sampleBatched, problem, v, T, false, true)
           ->UseRealTime();
-      if (v == "paper-member") continue;  // BM_Sample/{scalar,parallel}/<p> above
-      benchmark::RegisterBenchmark(("BM_SampleTable/" + v + "/" + p).c_str(), sampleTable, problem,
-                                   v, T)
-          ->UseRealTime()
-          ->Unit(benchmark::kMillisecond);
+      // paper-member at the typical T: BM_Sample/{scalar,parallel}/<p> above.
+      if (v == "paper-member" && T == 0.0) continue;
+      if (v != "paper-member") {
+        benchmark::RegisterBenchmark(("BM_SampleTable/" + v + "/" + p).c_str(), sampleTable,
+                                     problem, v, T)
+            ->UseRealTime()
+            ->Unit(benchmark::kMillisecond);
+      }
       benchmark::RegisterBenchmark((base + "scalar/" + p).c_str(), sampleScalar, problem, v, T)
           ->UseRealTime();
       benchmark::RegisterBenchmark((base + "parallel/" + p).c_str(), sampleBatched, problem, v, T,
-                                   true)
+                                   true, true)
           ->UseRealTime();
+    }
+  }
+  // What the compile-time dimensions buy over the dynamic path (calling thread).
+  for (const std::string v : {"paper-member", "paper-fused"}) {
+    for (const std::string p : {"eightd-T12", "chain8", "chain10", "chain12"}) {
+      const auto [problem, T] = problemAndT(p);
+      for (const bool fixed : {true, false}) {
+        const std::string name = "BM_SampleDim/" + v + "/" + (fixed ? "fixed/" : "dynamic/") + p;
+        benchmark::RegisterBenchmark(name.c_str(), sampleBatched, problem, v, T, false, fixed)
+            ->UseRealTime();
+      }
     }
   }
   benchmark::RegisterBenchmark("BM_PeakFma", peakFma)->UseRealTime();

@@ -50,7 +50,7 @@ set(_tie_simd_sources
   src/simd_membership.cpp
   src/simd_inclusion.cpp
   src/simd_sampler.cpp          # Alg. 1: dispatch by dimension
-  src/simd_sampler_lanes.cpp    # Alg. 1: group driver for n = 2, 4, 6, 8
+  src/simd_sampler_lanes.cpp    # Alg. 1: group driver for n = 2, 4, ..., 12
   src/simd_sampler_dynamic.cpp  # Alg. 1: group driver for any n <= 64
   src/simd_sampler_slot.cpp     # Alg. 1: per-sample set-up
   src/simd_sampler_sequential.cpp  # Alg. 1 with fused proposals, the uniform sampler

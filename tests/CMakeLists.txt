@@ -44,6 +44,7 @@ endforeach()
 # Those on the realistic vertex workloads of bench/support.
 target_link_libraries(test_kernels_inclusion PRIVATE tie_bench_support)
 target_link_libraries(test_kernels_determinism PRIVATE tie_bench_support)
+target_link_libraries(test_kernels_sampler_options PRIVATE tie_bench_support)
 
 # tie study end to end (child processes, OMPL logs through ompl_benchmark_statistics, resume).
 tie_add_test(test_study)

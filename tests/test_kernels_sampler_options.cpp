@@ -5,7 +5,7 @@
 // and candidate count, for every shipped problem at several T (most samples succeed / a tight T /
 // below the library's bound, where S(T) may be empty), in odd dimensions (random problems: the
 // dynamic path, Box-Muller's spare carried across candidates), with 1 and 2 threads and for
-// split batches.
+// split batches; double integrators of n = 6 .. 12 on the compile-time and the dynamic path.
 #include <gtest/gtest.h>
 
 #include <cstdio>
@@ -14,7 +14,9 @@
 #include <memory>
 #include <string>
 
+#include "../kernels/src/detail.hpp"
 #include "test_support.hpp"
+#include "tie/bench/chain_problem.hpp"
 #include "tie/engine/sampler_options.hpp"
 #include "tie/engine/time_informed_sampler.hpp"
 #include "tie/engine/uniform_time_informed_sampler.hpp"
@@ -90,10 +92,25 @@ void expectIdentical(const ReachLibrary& lib, const Box& bounds, const SamplerOp
   Batch serial(count, n);
   EXPECT_EQ(batched.sample(T, seed, first, serial.view(n)), fallbacks) << what;
   EXPECT_TRUE(serial == b) << what << ": 1 thread differs from 2";
+  // A batch split in two gives the same bits (sample i depends on (T, seed, i) only).
+  Batch split(count, n);
+  const std::size_t half = count / 2;
+  const auto part = [&](std::size_t begin, std::size_t size) {
+    return kernels::SampleOutputView{std::span(split.x).subspan(begin * n, size * n),
+                                     n,
+                                     std::span(split.t).subspan(begin, size),
+                                     std::span(split.fb).subspan(begin, size),
+                                     std::span(split.att).subspan(begin, size),
+                                     std::span(split.cand).subspan(begin, size)};
+  };
+  batched.sampleParallel(T, seed, first + half, part(half, count - half), &two);
+  batched.sample(T, seed, first, part(0, half));
+  EXPECT_TRUE(split == b) << what << ": a split batch differs";
   std::cout << "[ sampler ] " << what << " " << label(options) << " T = " << T << ": " << count
             << " samples, fallback ratio " << double(fallbacks) / double(count) << "\n";
 }
 
+const SamplerOptions kPaperMember{SamplerKind::paper, ProposalKind::member, 10, 100000};
 const SamplerOptions kPaperFused{SamplerKind::paper, ProposalKind::fused, 10, 100000};
 const SamplerOptions kUniformFused{SamplerKind::uniform, ProposalKind::fused, 10, 100000};
 const SamplerOptions kUniformMember{SamplerKind::uniform, ProposalKind::member, 10, 100000};
@@ -148,6 +165,29 @@ TEST(KernelSamplerOptions, IdenticalInOddAndOtherDimensions) {
     ++tested;
   }
   EXPECT_GE(tested, 3);
+}
+
+// The compile-time sizes (n = 6, 8, 10, 12) and the dynamic path, which serves them too when the
+// fixed sizes are switched off (detail::useFixedDimensions, as tie_bench does to measure them):
+// every sampler gives the reference's bits on both, on double integrators of these dimensions.
+TEST(KernelSamplerOptions, IdenticalInCompileTimeAndDynamicPaths) {
+  struct FixedDimensionsRestored {
+    ~FixedDimensionsRestored() { kernels::detail::useFixedDimensions(true); }
+  } restore;
+  for (const int n : {6, 8, 10, 12}) {
+    const Problem p = bench::chainOfIntegrators(n);
+    const ReachLibrary lib = ReachLibrary::build(p);
+    const double lower = lib.lowerBound(p.start);
+    ASSERT_GT(lower, 0.0) << p.name;
+    for (const bool fixed : {true, false}) {
+      kernels::detail::useFixedDimensions(fixed);
+      const std::string what = p.name + (fixed ? " (compile-time n)" : " (dynamic n)");
+      expectIdentical(lib, p.state_bounds, kPaperMember, 1.5 * lower, 3000, 11, what);
+      expectIdentical(lib, p.state_bounds, kPaperFused, 1.5 * lower, 2000, 12, what);
+      expectIdentical(lib, p.state_bounds, kUniformFused, 1.5 * lower, 600, 13, what);
+      expectIdentical(lib, p.state_bounds, kUniformMember, 1.5 * lower, 300, 14, what);
+    }
+  }
 }
 
 TEST(KernelSamplerOptions, RefusesNegativeBudgets) {

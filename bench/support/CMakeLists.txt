@@ -1,9 +1,10 @@
 # tie_bench_support: inputs and reference kernels shared by the benchmarks (tie_bench) and the
 # kernels' tests; not installed, not part of any tie:: library. workload.hpp builds realistic
-# Alg. 2 vertex batches; peak.hpp is the FMA peak the membership kernel is measured against,
-# compiled with the kernels' hot-loop flags (tie_simd_sources, kernels/CMakeLists.txt) and their
-# SIMD layer, so that both use the same vector ISA.
-add_library(tie_bench_support STATIC src/workload.cpp src/simd_peak.cpp)
+# Alg. 2 vertex batches; chain_problem.hpp problems of any even dimension; peak.hpp is the FMA
+# peak the membership kernel is measured against, compiled with the kernels' hot-loop flags
+# (tie_simd_sources, kernels/CMakeLists.txt) and their SIMD layer, so that both use the same
+# vector ISA.
+add_library(tie_bench_support STATIC src/workload.cpp src/simd_peak.cpp src/chain_problem.cpp)
 target_include_directories(tie_bench_support
   PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include
   PRIVATE ${PROJECT_SOURCE_DIR}/kernels/src)  # simd.hpp, for simd_peak.cpp

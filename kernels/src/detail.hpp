@@ -39,6 +39,14 @@ double scaleToBall(double w, double inv_n, double norm2);  // pow(w, 1/n) / sqrt
 // x = q + L z exactly as Ellipsoid::fromUnitBall (L column-major, columns P apart; any n).
 void exactAffine(const double* q, const double* L, int n, int P, const double* z, double* x);
 
+// ---- batch.cpp: which compiled dimension a kernel runs ----
+// The hot loops are compiled for n = 2, 4, 6, 8, 10, 12 and for any n <= 64 (N = 0, rows padded
+// to a multiple of 8). useFixedDimensions(false) sends every n whose rows are padded to a multiple
+// of 8 (n >= 5) to the dynamic path: for tests of that path and for tie_bench to measure what the
+// fixed sizes buy. Default true.
+void useFixedDimensions(bool on);
+int dispatchedDimension(const PackedLibrary& lib);  // lib.dimension(), or 0 for the dynamic path
+
 // ---- simd_*.cpp ----
 // Points [begin, end) of `points` against every ellipsoid of ids: out[e * points.count() + i].
 void membershipRange(const PackedLibrary& lib, const StatesView& points, std::size_t begin,

@@ -18,7 +18,8 @@
 
 #include "simd.hpp"
 
-namespace tie::kernels::detail::inline TIE_KERNELS_ISA_NS {
+namespace tie::kernels::detail {
+inline namespace TIE_KERNELS_ISA_NS {
 
 inline std::uint64_t pairPos(std::uint64_t q, int n) {
   return 1 + 2 * q + (2 * q) / n;
@@ -118,4 +119,5 @@ inline void philoxBlock(std::uint64_t seed, std::uint64_t stream, std::uint64_t 
   out[0] = c0, out[1] = c1, out[2] = c2, out[3] = c3;
 }
 
-}  // namespace tie::kernels::detail::inline TIE_KERNELS_ISA_NS
+}  // namespace TIE_KERNELS_ISA_NS
+}  // namespace tie::kernels::detail

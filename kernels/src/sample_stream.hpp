@@ -10,7 +10,8 @@
 #include "detail.hpp"
 #include "philox_streams.hpp"
 
-namespace tie::kernels::detail::inline TIE_KERNELS_ISA_NS {
+namespace tie::kernels::detail {
+inline namespace TIE_KERNELS_ISA_NS {
 
 struct SampleStream {
   SampleStream(std::uint64_t seed, std::uint64_t stream) : seed_(seed), stream_(stream) {}
@@ -47,4 +48,5 @@ struct SampleStream {
   double spare_ = 0.0;
 };
 
-}  // namespace tie::kernels::detail::inline TIE_KERNELS_ISA_NS
+}  // namespace TIE_KERNELS_ISA_NS
+}  // namespace tie::kernels::detail

@@ -3,7 +3,7 @@
 // approximate point against the member ellipsoids (classify), the exact attempt in the engine's
 // arithmetic (exactAttempt), and the decision that combines them (decideAttempt). A file of its
 // own because both drivers run exactly this per surviving sample; only how pass 1 is laid out
-// differs between them. N is the compile-time dimension (2, 4, 6, 8) or 0 for the dynamic
+// differs between them. N is the compile-time dimension (2, 4, 6, 8, 10, 12) or 0 for the dynamic
 // driver. Eigen-free, included only by hot-loop sources.
 #include <algorithm>
 #include <cmath>
@@ -11,7 +11,8 @@
 #include "sampler_slot.hpp"
 #include "simd_ellipsoid.hpp"
 
-namespace tie::kernels::detail::inline TIE_KERNELS_ISA_NS {
+namespace tie::kernels::detail {
+inline namespace TIE_KERNELS_ISA_NS {
 
 // x_approx = q + L z for the dynamic path (rows padded to P, a multiple of W); any column order,
 // the result only feeds margins. (The lane path does this across samples, in groupRunLanes.)
@@ -193,4 +194,5 @@ inline bool decideAttempt(const Sampler& s, Slot& sl, int a, int lane, bool appr
   return false;
 }
 
-}  // namespace tie::kernels::detail::inline TIE_KERNELS_ISA_NS
+}  // namespace TIE_KERNELS_ISA_NS
+}  // namespace tie::kernels::detail

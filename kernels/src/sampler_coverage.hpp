@@ -14,7 +14,8 @@
 #include "sampler_proposals.hpp"
 #include "simd_ellipsoid.hpp"
 
-namespace tie::kernels::detail::inline TIE_KERNELS_ISA_NS {
+namespace tie::kernels::detail {
+inline namespace TIE_KERNELS_ISA_NS {
 
 template <int N>
 bool coveredBefore(const PackedLibrary& lib, const ProposalTable& tab, const double* x, int p,
@@ -76,4 +77,5 @@ bool coveredBefore(const PackedLibrary& lib, const ProposalTable& tab, const dou
   return false;
 }
 
-}  // namespace tie::kernels::detail::inline TIE_KERNELS_ISA_NS
+}  // namespace TIE_KERNELS_ISA_NS
+}  // namespace tie::kernels::detail

@@ -13,7 +13,8 @@
 #include "philox_streams.hpp"
 #include "sampler_slot.hpp"
 
-namespace tie::kernels::detail::inline TIE_KERNELS_ISA_NS {
+namespace tie::kernels::detail {
+inline namespace TIE_KERNELS_ISA_NS {
 
 // Philox blocks one attempt touches at most: its pairs, its radius and, for odd n, the previous
 // attempt's radius after the pair that straddles both, 2 npairs + 2 consecutive positions. The
@@ -129,4 +130,5 @@ std::size_t drawFallbacks(const Sampler& s, std::uint64_t seed, std::uint64_t fi
   return std::size_t(__builtin_popcountll(lanes));
 }
 
-}  // namespace tie::kernels::detail::inline TIE_KERNELS_ISA_NS
+}  // namespace TIE_KERNELS_ISA_NS
+}  // namespace tie::kernels::detail

@@ -7,9 +7,10 @@
 
 #include "sampler_slot.hpp"
 
-namespace tie::kernels::detail::inline TIE_KERNELS_ISA_NS {
+namespace tie::kernels::detail {
+inline namespace TIE_KERNELS_ISA_NS {
 
-// n = N in {2, 4, 6, 8}: one lane per sample for the whole group (simd_sampler_lanes.cpp).
+// n = N in {2, 4, 6, 8, 10, 12}: one lane per sample for the whole group (simd_sampler_lanes.cpp).
 template <int N>
 std::size_t groupRunLanes(const Sampler& s, double T, std::uint64_t seed, std::uint64_t first,
                           std::size_t begin, std::size_t end, const SampleOutputView& out);
@@ -19,4 +20,5 @@ std::size_t groupRunLanes(const Sampler& s, double T, std::uint64_t seed, std::u
 std::size_t groupRunDynamic(const Sampler& s, double T, std::uint64_t seed, std::uint64_t first,
                             std::size_t begin, std::size_t end, const SampleOutputView& out);
 
-}  // namespace tie::kernels::detail::inline TIE_KERNELS_ISA_NS
+}  // namespace TIE_KERNELS_ISA_NS
+}  // namespace tie::kernels::detail

@@ -12,7 +12,8 @@
 #include "sampler_proposals.hpp"
 #include "simd.hpp"
 
-namespace tie::kernels::detail::inline TIE_KERNELS_ISA_NS {
+namespace tie::kernels::detail {
+inline namespace TIE_KERNELS_ISA_NS {
 
 inline constexpr int kGroup = 64;        // samples evaluated together, attempt by attempt
 inline constexpr double kEpsZ = 1e-10;   // bound on ||z_approx - z|| in the unit ball
@@ -69,4 +70,5 @@ inline const PackedProposal& paperProposal(const SamplerParams& p, int kf, int k
 // True if no attempt of a sample with grid pair (kf, kb) can succeed (see the definition).
 bool provablyDoomed(const Sampler& s, int kf, int kb);
 
-}  // namespace tie::kernels::detail::inline TIE_KERNELS_ISA_NS
+}  // namespace TIE_KERNELS_ISA_NS
+}  // namespace tie::kernels::detail

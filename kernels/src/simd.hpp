@@ -30,7 +30,8 @@
 #define TIE_KERNELS_ISA_NS scalar
 #endif
 
-namespace tie::kernels::simd::inline TIE_KERNELS_ISA_NS {
+namespace tie::kernels::simd {
+inline namespace TIE_KERNELS_ISA_NS {
 
 #if TIE_KERNELS_SIMD && defined(__AVX512F__)
 inline constexpr int W = 8;
@@ -145,4 +146,5 @@ inline typename Vec<L>::d select(typename Vec<L>::i m, typename Vec<L>::d a, typ
   return m ? a : b;
 }
 
-}  // namespace tie::kernels::simd::inline TIE_KERNELS_ISA_NS
+}  // namespace TIE_KERNELS_ISA_NS
+}  // namespace tie::kernels::simd

@@ -1,12 +1,13 @@
 #pragma once
-// Ellipsoid tests shared by the Eigen-free kernels. N is the compile-time dimension (2, 4, 6, 8) or
-// 0 for the dynamic fallback (any n <= 64, rows padded to a multiple of 8).
+// Ellipsoid tests shared by the Eigen-free kernels. N is the compile-time dimension (2, 4, 6, 8,
+// 10, 12) or 0 for the dynamic fallback (any n <= 64, rows padded to a multiple of 8).
 #include <algorithm>
 
 #include "detail.hpp"
 #include "simd.hpp"
 
-namespace tie::kernels::detail::inline TIE_KERNELS_ISA_NS {
+namespace tie::kernels::detail {
+inline namespace TIE_KERNELS_ISA_NS {
 
 template <int N>
 struct Dims {
@@ -113,4 +114,5 @@ inline bool setContains(const PackedLibrary& lib, bool forward, int k, const dou
   return true;
 }
 
-}  // namespace tie::kernels::detail::inline TIE_KERNELS_ISA_NS
+}  // namespace TIE_KERNELS_ISA_NS
+}  // namespace tie::kernels::detail

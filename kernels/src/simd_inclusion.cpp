@@ -78,7 +78,7 @@ void inclusionImpl(const PackedLibrary& lib, const StatesView& states, std::span
 
 void inclusionRange(const PackedLibrary& lib, const StatesView& states, std::span<const double> t,
                     double T, std::size_t begin, std::size_t end, std::span<std::uint8_t> keep) {
-  switch (lib.dimension()) {
+  switch (dispatchedDimension(lib)) {
     case 2:
       return inclusionImpl<2>(lib, states, t, T, begin, end, keep);
     case 4:
@@ -87,6 +87,10 @@ void inclusionRange(const PackedLibrary& lib, const StatesView& states, std::spa
       return inclusionImpl<6>(lib, states, t, T, begin, end, keep);
     case 8:
       return inclusionImpl<8>(lib, states, t, T, begin, end, keep);
+    case 10:
+      return inclusionImpl<10>(lib, states, t, T, begin, end, keep);
+    case 12:
+      return inclusionImpl<12>(lib, states, t, T, begin, end, keep);
     default:
       return inclusionImpl<0>(lib, states, t, T, begin, end, keep);
   }

@@ -14,7 +14,8 @@
 
 #include "simd.hpp"
 
-namespace tie::kernels::simd::inline TIE_KERNELS_ISA_NS {
+namespace tie::kernels::simd {
+inline namespace TIE_KERNELS_ISA_NS {
 
 inline vd vsqrt(vd x) {
 #if TIE_KERNELS_SIMD && defined(__AVX512F__)
@@ -131,4 +132,5 @@ inline void rootArrays(const double* w, double inv_n, double* r, std::size_t cou
   }
 }
 
-}  // namespace tie::kernels::simd::inline TIE_KERNELS_ISA_NS
+}  // namespace TIE_KERNELS_ISA_NS
+}  // namespace tie::kernels::simd

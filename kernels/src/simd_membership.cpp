@@ -92,7 +92,7 @@ void membershipImpl(const PackedLibrary& lib, const StatesView& pts, std::size_t
 void membershipRange(const PackedLibrary& lib, const StatesView& points, std::size_t begin,
                      std::size_t end, std::span<const EllipsoidRef> ids,
                      std::span<std::uint8_t> out) {
-  switch (lib.dimension()) {
+  switch (dispatchedDimension(lib)) {
     case 2:
       return membershipImpl<2>(lib, points, begin, end, ids, out);
     case 4:
@@ -101,6 +101,10 @@ void membershipRange(const PackedLibrary& lib, const StatesView& points, std::si
       return membershipImpl<6>(lib, points, begin, end, ids, out);
     case 8:
       return membershipImpl<8>(lib, points, begin, end, ids, out);
+    case 10:
+      return membershipImpl<10>(lib, points, begin, end, ids, out);
+    case 12:
+      return membershipImpl<12>(lib, points, begin, end, ids, out);
     default:
       return membershipImpl<0>(lib, points, begin, end, ids, out);
   }

@@ -45,7 +45,7 @@ std::size_t samplerRange(const SamplerParams& p, double T, std::uint64_t seed, s
                   std::sqrt(thr + win),
                   std::sqrt(thr - win),
                   p};
-  switch (lib.dimension()) {
+  switch (dispatchedDimension(lib)) {
     case 2:
       return samplerImpl<2>(s, T, seed, first, begin, end, out);
     case 4:
@@ -54,6 +54,10 @@ std::size_t samplerRange(const SamplerParams& p, double T, std::uint64_t seed, s
       return samplerImpl<6>(s, T, seed, first, begin, end, out);
     case 8:
       return samplerImpl<8>(s, T, seed, first, begin, end, out);
+    case 10:
+      return samplerImpl<10>(s, T, seed, first, begin, end, out);
+    case 12:
+      return samplerImpl<12>(s, T, seed, first, begin, end, out);
     default:
       return samplerImpl<0>(s, T, seed, first, begin, end, out);
   }

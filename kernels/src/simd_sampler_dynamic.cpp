@@ -1,7 +1,7 @@
 // Batched Alg. 1, the group driver for any dimension n <= 64 whose rows are padded to a multiple
-// of 8 (all but 2 and 4; the lane driver, simd_sampler_lanes.cpp, serves n = 2, 4, 6, 8): the
-// drawing samples are packed into the lowest lanes after every attempt, the draws and the vector
-// approximations run over those lanes, and pass 1 (q + L z, the state bounds) runs sample by
+// of 8 (all but 2 and 4; the lane driver, simd_sampler_lanes.cpp, serves n = 2, 4, 6, 8, 10, 12):
+// the drawing samples are packed into the lowest lanes after every attempt, the draws and the
+// vector approximations run over those lanes, and pass 1 (q + L z, the state bounds) runs sample by
 // sample. A file of its own: the general path, with run-time n and its own pass 1. Eigen-free; may
 // be compiled for AVX-512.
 #include "sampler_attempt.hpp"
@@ -9,7 +9,8 @@
 #include "sampler_groups.hpp"
 #include "simd_math.hpp"
 
-namespace tie::kernels::detail::inline TIE_KERNELS_ISA_NS {
+namespace tie::kernels::detail {
+inline namespace TIE_KERNELS_ISA_NS {
 
 namespace {
 std::uint64_t lowLanes(int count) {
@@ -105,4 +106,5 @@ std::size_t groupRunDynamic(const Sampler& s, double T, std::uint64_t seed, std:
   return fallbacks + drawFallbacks<0>(s, seed, first, lowLanes(nactive), streams, out);
 }
 
-}  // namespace tie::kernels::detail::inline TIE_KERNELS_ISA_NS
+}  // namespace TIE_KERNELS_ISA_NS
+}  // namespace tie::kernels::detail

@@ -1,18 +1,19 @@
-// Batched Alg. 1, the group driver for the compile-time (even) dimensions 2, 4, 6, 8: the samples
-// of a group keep their lane for every attempt, lane i = sample i, W lanes per vector; a lane
-// block is skipped once none of its samples is drawing. Per sample, the sampled member's centre
-// and factor (lower triangle) and the other set's centre are laid out by lane once per group, so
-// every stage of an attempt (Philox, the uniforms, Box-Muller, the radius, q + L z, the state
-// bounds, both bounding balls) is whole-vector work; only the survivors go on, one by one, to the
-// member tests and the exact attempt (sampler_attempt.hpp). A file of its own: the fast path, with
-// its own data layout; the dynamic driver (simd_sampler_dynamic.cpp) serves every other n.
+// Batched Alg. 1, the group driver for the compile-time (even) dimensions 2, 4, 6, 8, 10, 12: the
+// samples of a group keep their lane for every attempt, lane i = sample i, W lanes per vector; a
+// lane block is skipped once none of its samples is drawing. Per sample, the sampled member's
+// centre and factor (lower triangle) and the other set's centre are laid out by lane once per
+// group, so every stage of an attempt (Philox, the uniforms, Box-Muller, the radius, q + L z, the
+// state bounds, both bounding balls) is whole-vector work; only the survivors go on, one by one, to
+// the member tests and the exact attempt (sampler_attempt.hpp). A file of its own: the fast path,
+// with its own data layout; the dynamic driver (simd_sampler_dynamic.cpp) serves every other n.
 // Eigen-free; may be compiled for AVX-512.
 #include "sampler_attempt.hpp"
 #include "sampler_draws.hpp"
 #include "sampler_groups.hpp"
 #include "simd_math.hpp"
 
-namespace tie::kernels::detail::inline TIE_KERNELS_ISA_NS {
+namespace tie::kernels::detail {
+inline namespace TIE_KERNELS_ISA_NS {
 
 namespace {
 
@@ -167,5 +168,10 @@ template std::size_t groupRunLanes<6>(const Sampler&, double, std::uint64_t, std
                                       std::size_t, std::size_t, const SampleOutputView&);
 template std::size_t groupRunLanes<8>(const Sampler&, double, std::uint64_t, std::uint64_t,
                                       std::size_t, std::size_t, const SampleOutputView&);
+template std::size_t groupRunLanes<10>(const Sampler&, double, std::uint64_t, std::uint64_t,
+                                       std::size_t, std::size_t, const SampleOutputView&);
+template std::size_t groupRunLanes<12>(const Sampler&, double, std::uint64_t, std::uint64_t,
+                                       std::size_t, std::size_t, const SampleOutputView&);
 
-}  // namespace tie::kernels::detail::inline TIE_KERNELS_ISA_NS
+}  // namespace TIE_KERNELS_ISA_NS
+}  // namespace tie::kernels::detail

@@ -186,7 +186,7 @@ std::size_t sequentialRange(const SamplerParams& p, double T, std::uint64_t seed
   const PackedLibrary& lib = *p.lib;
   const Context c{p, lib, lib.dimension(), lib.paddedDimension(),
                   1.0 / static_cast<double>(lib.dimension())};
-  switch (lib.dimension()) {
+  switch (dispatchedDimension(lib)) {
     case 2:
       return sequentialImpl<2>(c, T, seed, first, begin, end, out);
     case 4:
@@ -195,6 +195,10 @@ std::size_t sequentialRange(const SamplerParams& p, double T, std::uint64_t seed
       return sequentialImpl<6>(c, T, seed, first, begin, end, out);
     case 8:
       return sequentialImpl<8>(c, T, seed, first, begin, end, out);
+    case 10:
+      return sequentialImpl<10>(c, T, seed, first, begin, end, out);
+    case 12:
+      return sequentialImpl<12>(c, T, seed, first, begin, end, out);
     default:
       return sequentialImpl<0>(c, T, seed, first, begin, end, out);
   }

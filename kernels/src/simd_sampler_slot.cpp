@@ -7,7 +7,8 @@
 #include "philox_streams.hpp"
 #include "sampler_slot.hpp"
 
-namespace tie::kernels::detail::inline TIE_KERNELS_ISA_NS {
+namespace tie::kernels::detail {
+inline namespace TIE_KERNELS_ISA_NS {
 
 namespace {
 
@@ -155,4 +156,5 @@ SlotStart initSlot(const Sampler& s, double T, std::size_t j, std::uint64_t word
   return state == 1 && s.n_s > 0 ? kDoomed : kDraw;
 }
 
-}  // namespace tie::kernels::detail::inline TIE_KERNELS_ISA_NS
+}  // namespace TIE_KERNELS_ISA_NS
+}  // namespace tie::kernels::detail

@@ -5,7 +5,6 @@
 #include <optional>
 #include <vector>
 
-#include "tie/engine/uniform_time_informed_sampler.hpp"
 #include "tie/kernels/batched_inclusion.hpp"
 #include "tie/kernels/batched_sampler.hpp"
 #include "tie/kernels/packed_library.hpp"
@@ -17,9 +16,6 @@ struct TimeInformedExploration::Kernels {
   kernels::BatchedSampler sampler;
   kernels::BatchedInclusion inclusion;
   std::optional<VertexInclusion> paper_grid;  // set for TauGrid::paper only
-  // Samplers other than the paper's with the member proposal: the engine's scalar reference
-  // (serial), until the batched kernels draw them too.
-  std::unique_ptr<InformedSampler> reference;
 
   // Per-batch outputs of the sampler, grown once to the batch size.
   std::vector<double> t;
@@ -39,29 +35,21 @@ struct TimeInformedExploration::Kernels {
   std::uint64_t ahead_seed = 0, ahead_first = 0;
 
   Kernels(const Problem& problem, const ReachLibrary& library, const Options& options)
-      : packed(library), sampler(packed, problem.state_bounds, problem.tie.n_s), inclusion(packed) {
+      : packed(library),
+        // Every sampler and proposal: the kernels reproduce the engine's scalar references
+        // (TimeInformedSampler, UniformTimeInformedSampler) bit for bit, on any thread count.
+        sampler(
+            packed, problem.state_bounds,
+            SamplerOptions{
+                .sampler = options.sampler, .proposal = options.proposal, .n_s = problem.tie.n_s}),
+        inclusion(packed) {
     if (options.grid == TauGrid::paper) paper_grid.emplace(library, TauGrid::paper);
-    if (options.sampler != SamplerKind::paper || options.proposal != ProposalKind::member) {
-      reference = makeInformedSampler(
-          library, problem.state_bounds,
-          {.sampler = options.sampler, .proposal = options.proposal, .n_s = problem.tie.n_s});
-    }
   }
 
   // Samples first .. first + out.count() - 1 of (T, seed) into out; returns the fallbacks.
   std::size_t draw(double T, std::uint64_t seed, std::uint64_t first,
                    const kernels::SampleOutputView& out) {
-    if (!reference) return sampler.sampleParallel(T, seed, first, out);
-    std::size_t fallbacks = 0;
-    for (std::size_t j = 0; j < out.count(); ++j) {
-      const InformedSample s = reference->sample(T, seed, first + j);
-      std::copy(s.x.data(), s.x.data() + s.x.size(), out.x().state(j));
-      out.t()[j] = s.t;
-      out.fallback()[j] = s.fallback;
-      out.attempts()[j] = s.attempts;
-      fallbacks += s.fallback;
-    }
-    return fallbacks;
+    return sampler.sampleParallel(T, seed, first, out);
   }
 
   // Whether samples [first, first + count) of (T, seed) are in the draw-ahead cache. ahead_T

@@ -1,15 +1,19 @@
 #!/usr/bin/env bash
-# tools/ci/portable_check.sh BUILD_DIR: the portable build (-DTIE_NATIVE=OFF) runs correctly on
-# CPUs without AVX-512 and without AVX (issue 12, item 7).
+# tools/ci/portable_check.sh [PORTABLE_BUILD_DIR [NATIVE_BUILD_DIR]]: the portable build
+# (-DTIE_NATIVE=OFF: baseline x86-64, no -march=native) runs correctly on CPUs without AVX-512
+# and without AVX, and gives the native build's bits (issue 12, item 7).
 #
-# Builds `tie` and the kernels' oracle tests for baseline x86-64 in BUILD_DIR, checks that no
-# AVX instruction made it into them (a VEX / EVEX encoded instruction in the disassembly), then
-# runs, on the host and under qemu-user emulating a Haswell (AVX2, no AVX-512) and a Nehalem (no
-# AVX at all; such an instruction is a SIGILL there): a TIE plan with --iterations, a sample with
-# --count for each sampler, and the kernels' oracle tests on a subset small enough for emulation.
-# The emulated plans and samples must equal the host's run of the same binary, byte for byte
-# (apart from the plan's wall-clock progress times). A few minutes on 2 cores (most of it the
-# build; ccache helps). Exit status 0 iff every check passed.
+# Builds `tie` and the kernels' oracle tests (test_kernels_sampler, _membership, _inclusion) for
+# baseline x86-64 in PORTABLE_BUILD_DIR (default build-portable), and `tie` in NATIVE_BUILD_DIR
+# (default build, configured with TIE_NATIVE=ON). Checks that no AVX instruction made it into the
+# portable binaries (a VEX / EVEX encoded instruction in the disassembly), then runs the portable
+# binaries on the host and under qemu-user emulating a Haswell (AVX2, no AVX-512) and a Nehalem
+# (no AVX at all: such an instruction is a SIGILL there): the oracle tests on a subset small
+# enough for emulation, `tie plan problems/quadrotor.yaml --strategy tie --iterations 3000` and
+# `tie sample problems/quadrotor.yaml --cost 6 --count 2000` for every sampler and proposal.
+# Every plan and sample must equal the native build's output byte for byte (apart from the plan's
+# wall-clock progress times). About 6 minutes on 2 cores from an empty build directory with a warm
+# ccache (the emulated runs take about 3). Exit status 0 iff every check passed.
 #
 # Why no runtime dispatch to AVX2 / AVX-512 kernels in the portable build: a safe dispatch needs
 # every inline function and template the vector sources instantiate (std::, Eigen, our headers)
@@ -19,22 +23,35 @@
 # correctness anywhere (CI, redistribution); speed is measured on native builds.
 set -euo pipefail
 
-if [[ $# -ne 1 ]]; then
-  echo "usage: $0 BUILD_DIR" >&2
+if [[ $# -gt 2 ]]; then
+  echo "usage: $0 [PORTABLE_BUILD_DIR [NATIVE_BUILD_DIR]]" >&2
   exit 2
 fi
-build=$1
 src=$(cd "$(dirname "${BASH_SOURCE[0]}")/../.." && pwd)
+build=${1:-$src/build-portable}
+native=${2:-$src/build}
 export CMAKE_CXX_COMPILER_LAUNCHER=${CMAKE_CXX_COMPILER_LAUNCHER:-ccache}
+start=$SECONDS
 
 cmake -S "$src" -B "$build" -DCMAKE_BUILD_TYPE=Release -DTIE_NATIVE=OFF -DTIE_WERROR=ON \
-  -DTIE_BUILD_BENCH=OFF -DTIE_BUILD_EXAMPLES=OFF >"$build.cmake.log" 2>&1 ||
+  -DTIE_BUILD_BENCH=OFF -DTIE_BUILD_EXAMPLES=OFF -DTIE_BUILD_PYTHON=OFF >"$build.cmake.log" 2>&1 ||
   { cat "$build.cmake.log" >&2; exit 1; }
-cmake --build "$build" -j2 --target tie test_kernels_sampler test_kernels_sampler_options \
-  >"$build.build.log" 2>&1 || { tail -40 "$build.build.log" >&2; exit 1; }
+cmake --build "$build" -j2 --target tie test_kernels_sampler test_kernels_membership \
+  test_kernels_inclusion >"$build.build.log" 2>&1 || { tail -40 "$build.build.log" >&2; exit 1; }
+if ! grep -q '^TIE_NATIVE:BOOL=ON' "$native/CMakeCache.txt" 2>/dev/null; then
+  echo "portable_check: $native is not a native build (configure it with -DTIE_NATIVE=ON)" >&2
+  exit 1
+fi
+cmake --build "$native" -j2 --target tie >"$build.native.log" 2>&1 ||
+  { tail -40 "$build.native.log" >&2; exit 1; }
+echo "portable_check: built in $((SECONDS - start)) s"
 
 tie="$build/tools/tie/tie"
-tests=("$build/tests/test_kernels_sampler" "$build/tests/test_kernels_sampler_options")
+tests=(test_kernels_sampler test_kernels_membership test_kernels_inclusion)
+# The oracle tests under emulation: toy2d and quadrotor (n = 2 and 6: the lane path and the
+# compile-time sizes), the odd dimensions (the dynamic path).
+filters=('*KernelSampler.*/0:*KernelSampler.*/3:KernelSampler.IdenticalInOddAndOtherDimensions'
+  '*/0:*/3' '*/0:*/3')
 failed=0
 fail() {
   echo "portable_check: FAIL: $*" >&2
@@ -42,8 +59,8 @@ fail() {
 }
 
 # 1. No VEX (c4/c5) or EVEX (62) encoded instruction: objdump names them with a leading 'v'
-# (vaddpd, vmovsd, ...) and the AVX-512 mask registers %k0-%k7.
-for bin in "$tie" "${tests[@]}"; do
+# (vaddpd, vmovsd, ...), and the AVX registers %ymm / %zmm and mask registers %k0-%k7.
+for bin in "$tie" "${tests[@]/#/$build/tests/}"; do
   count=$(objdump -d --no-show-raw-insn "$bin" | grep -cE $'\tv[a-z]|%[yz]mm|%k[0-7]' || true)
   if [[ "$count" != 0 ]]; then
     fail "$(basename "$bin") has $count AVX instructions"
@@ -62,40 +79,37 @@ d["progress"] = [row[1] for row in d.get("progress", [])]
 print(json.dumps(d, sort_keys=True))'
 }
 
-run_checks() {  # $1: label, then the command prefix (empty: the host)
-  local label=$1
-  shift
-  "$@" "$tie" plan "$src/problems/toy2d.yaml" --strategy tie --iterations 4000 --seed 3 \
-    --batch 16 --threads 2 2>/dev/null | strip_times >"$work/plan.$label" ||
-    fail "$label: tie plan"
-  local samplers=("")
-  if "$tie" sample --help 2>/dev/null | grep -q -- --sampler; then
-    samplers=("--sampler paper --proposal member" "--sampler paper --proposal fused"
-      "--sampler uniform --proposal fused")
-  fi
+samplers=("paper member" "paper fused" "uniform member" "uniform fused")
+
+outputs() {  # $1: the tie binary, $2: label, then the command prefix (empty: the host)
+  local bin=$1 label=$2
+  shift 2
+  "$@" "$bin" plan "$src/problems/quadrotor.yaml" --strategy tie --iterations 3000 \
+    2>"$work/plan.$label.err" | strip_times >"$work/plan.$label" || fail "$label: tie plan"
   for sampler in "${samplers[@]}"; do
-    local name=${sampler// /_}
-    # shellcheck disable=SC2086
-    "$@" "$tie" sample "$src/problems/quadrotor.yaml" --cost 4 --count 1500 --seed 5 $sampler \
-      >"$work/sample$name.$label" 2>/dev/null || fail "$label: tie sample $sampler"
+    read -r s p <<<"$sampler"
+    "$@" "$bin" sample "$src/problems/quadrotor.yaml" --cost 6 --count 2000 --sampler "$s" \
+      --proposal "$p" >"$work/sample_${s}_$p.$label" 2>&1 || fail "$label: tie sample $sampler"
   done
-  # The oracle tests: the odd dimensions (the dynamic path), toy2d and quadrotor (n = 2 and 6,
-  # the lane path), every sampler option.
-  "$@" "${tests[0]}" --gtest_filter='KernelSampler.IdenticalInOddAndOtherDimensions:*KernelSampler.IdenticalToTimeInformedSampler/0' \
-    >"$work/oracle.$label" 2>&1 || { tail -20 "$work/oracle.$label" >&2; fail "$label: oracle tests (paper)"; }
-  "$@" "${tests[1]}" --gtest_filter='*KernelSamplerOptions.*/0:KernelSamplerOptions.IdenticalInOddAndOtherDimensions' \
-    >"$work/options.$label" 2>&1 || { tail -20 "$work/options.$label" >&2; fail "$label: oracle tests (options)"; }
-  echo "portable_check: $label done"
 }
 
-run_checks host
-for cpu in Haswell Nehalem; do
-  run_checks "$cpu" qemu-x86_64 -cpu "$cpu"
-  for f in "$work"/plan.host "$work"/sample*.host; do
-    other=${f%.host}.$cpu
-    cmp -s "$f" "$other" || fail "$cpu: $(basename "${f%.host}") differs from the host's"
+outputs "$native/tools/tie/tie" native
+for label in host Haswell Nehalem; do
+  t0=$SECONDS
+  prefix=()
+  [[ $label != host ]] && prefix=(qemu-x86_64 -cpu "$label")
+  outputs "$tie" "$label" "${prefix[@]}"
+  for f in "$work"/plan.native "$work"/sample_*.native; do
+    cmp -s "$f" "${f%.native}.$label" || fail "$label: $(basename "${f%.native}") differs from the native build's"
   done
+  for i in "${!tests[@]}"; do
+    "${prefix[@]}" "$build/tests/${tests[$i]}" --gtest_filter="${filters[$i]}" \
+      >"$work/${tests[$i]}.$label" 2>&1 ||
+      { tail -20 "$work/${tests[$i]}.$label" >&2; fail "$label: ${tests[$i]}"; }
+  done
+  echo "portable_check: $label done in $((SECONDS - t0)) s"
 done
 
+echo "portable_check: $((SECONDS - start)) s in all"
 if ((failed)); then exit 1; fi
-echo "portable_check: passed (host, qemu Haswell, qemu Nehalem)"
+echo "portable_check: passed (host, qemu Haswell, qemu Nehalem; outputs equal the native build's)"

@@ -35,7 +35,7 @@ add_executable(tie
   study/batch_scripts.cpp
   study/slurm_executor.cpp
 )
-target_link_libraries(tie PRIVATE tie_frontend tie::engine tie::planners tie::ompl CLI11::CLI11
+target_link_libraries(tie PRIVATE tie_frontend tie::engine tie::kernels tie::planners tie::ompl CLI11::CLI11
                                   nlohmann_json::nlohmann_json)
 # Where `tie plan --plot` finds its plotting script (TIE_TOOLS_DIR in the environment overrides).
 target_compile_definitions(tie PRIVATE TIE_TOOLS_DIR="${PROJECT_SOURCE_DIR}/tools")

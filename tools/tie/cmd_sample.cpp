@@ -1,7 +1,7 @@
 // tie sample PROBLEM --cost T --count N [--seed S] [--n-s K] [--sampler paper|uniform]
 // [--proposal member|fused]: N samples of a time-informed sampler for best cost T. Sample i is
-// TimeInformedSampler / UniformTimeInformedSampler::sample(T, S, i) (the batched kernels give the
-// same bits), so any i can be reproduced alone.
+// TimeInformedSampler / UniformTimeInformedSampler::sample(T, S, i), drawn by the batched kernels
+// (which give the same bits, on any number of threads), so any i can be reproduced alone.
 //
 //   {"problem", "cost", "sampler", "proposal",
 //    "samples": [{"x": [...], "t": t, "fallback": bool}, ...],
@@ -10,20 +10,25 @@
 // Every option is checked and the library is built before the first byte is written; the samples
 // are then drawn in chunks and streamed, so memory does not grow with --count.
 #include <CLI/CLI.hpp>
+#include <algorithm>
 #include <charconv>
 #include <cmath>
 #include <cstdint>
 #include <cstdio>
 #include <memory>
 #include <nlohmann/json.hpp>
+#include <span>
 #include <string>
 #include <system_error>
+#include <vector>
 
 #include "cli_common.hpp"
 #include "strategy_flags.hpp"
 #include "tie/engine/input_error.hpp"
 #include "tie/engine/reach_library.hpp"
-#include "tie/engine/uniform_time_informed_sampler.hpp"
+#include "tie/engine/sampler_options.hpp"
+#include "tie/kernels/batched_sampler.hpp"
+#include "tie/kernels/packed_library.hpp"
 #include "tie/planners/strategy_registry.hpp"
 
 namespace tie::cli {
@@ -31,6 +36,8 @@ namespace {
 
 // Upper bound on --count (the output is streamed; this bounds the run time).
 constexpr std::int64_t kMaxCount = 10'000'000;
+// Samples drawn (in parallel) per chunk before they are written.
+constexpr std::int64_t kChunk = 4096;
 
 struct SampleArgs {
   std::string problem;
@@ -116,7 +123,8 @@ void runSample(const SampleArgs& args, bool n_s_given) {
   const ReachLibrary library = ReachLibrary::build(problem, ReachOptions::fromProblem(problem));
   const SamplerOptions options{
       .sampler = choice.tie.sampler, .proposal = choice.tie.proposal, .n_s = n_s};
-  const auto sampler = makeInformedSampler(library, problem.state_bounds, options);
+  const kernels::PackedLibrary packed(library);
+  const kernels::BatchedSampler sampler(packed, problem.state_bounds, options);
 
   StreamedObject doc;
   doc.field("problem", problem.name);
@@ -124,16 +132,32 @@ void runSample(const SampleArgs& args, bool n_s_given) {
   doc.field("sampler", toString(options.sampler));
   doc.field("proposal", toString(options.proposal));
   doc.beginArray("samples");
-  std::uint64_t candidates = 0;
-  for (std::int64_t i = 0; i < count; ++i) {
-    const InformedSample s = sampler->sample(cost, seed, static_cast<std::uint64_t>(i));
-    candidates += std::uint64_t(s.candidates);
-    doc.item({{"x", toJson(s.x)}, {"t", s.t}, {"fallback", s.fallback}});
+  const int n = library.dimension();
+  const auto chunk = static_cast<std::size_t>(std::min(count, kChunk));
+  std::vector<double> x(chunk * std::size_t(n)), t(chunk);
+  std::vector<std::uint8_t> fallback(chunk);
+  std::vector<std::int32_t> attempts(chunk), candidates(chunk);
+  std::uint64_t fallbacks = 0, candidates_total = 0;
+  Eigen::VectorXd state(n);
+  for (std::int64_t first = 0; first < count; first += kChunk) {
+    const auto size = static_cast<std::size_t>(std::min(kChunk, count - first));
+    const kernels::SampleOutputView out{std::span(x).first(size * std::size_t(n)),
+                                        n,
+                                        std::span(t).first(size),
+                                        std::span(fallback).first(size),
+                                        std::span(attempts).first(size),
+                                        std::span(candidates).first(size)};
+    fallbacks += sampler.sampleParallel(cost, seed, static_cast<std::uint64_t>(first), out);
+    for (std::size_t j = 0; j < size; ++j) {
+      candidates_total += std::uint64_t(candidates[j]);
+      state = Eigen::Map<const Eigen::VectorXd>(out.x().state(j), n);
+      doc.item({{"x", toJson(state)}, {"t", t[j]}, {"fallback", fallback[j] != 0}});
+    }
   }
   doc.endArray();
-  doc.field("calls", sampler->calls());
-  doc.field("fallbacks", sampler->fallbacks());
-  if (options.sampler == SamplerKind::uniform) doc.field("candidates", candidates);
+  doc.field("calls", std::uint64_t(count));
+  doc.field("fallbacks", fallbacks);
+  if (options.sampler == SamplerKind::uniform) doc.field("candidates", candidates_total);
   doc.close();
 }
 
