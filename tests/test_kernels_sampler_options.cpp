@@ -143,6 +143,21 @@ TEST_P(KernelSamplerOptions, UniformIdenticalToUniformTimeInformedSampler) {
   expectIdentical(lib, p.state_bounds, guard, 0.5 * lower, 500, 9, p.name + " (below the bound)");
 }
 
+// Known open problem (kernels-sampler report): at a loose T (3.3 times the lower bound) a few
+// fused-proposal samples of moonlander and the quadrotors differ from the reference in the last
+// bit of one coordinate; which ones depends on the thread and on what was computed before
+// (not on the seed alone), so the engine's fused proposals are suspected. Run with
+// --gtest_also_run_disabled_tests.
+TEST_P(KernelSamplerOptions, DISABLED_FusedIdenticalAtLooseT) {
+  const Problem p = test::shippedProblem(GetParam());
+  const ReachLibrary lib = ReachLibrary::build(p);
+  const double lower = lib.lowerBound(p.start);
+  SamplerOptions o = kPaperFused;
+  o.n_s = p.tie.n_s;
+  expectIdentical(lib, p.state_bounds, o, 3.3 * lower, 3000, 3, p.name + " (loose T)");
+  expectIdentical(lib, p.state_bounds, kUniformFused, 3.3 * lower, 1000, 3, p.name + " (loose T)");
+}
+
 INSTANTIATE_TEST_SUITE_P(Problems, KernelSamplerOptions, ::testing::ValuesIn(kProblems));
 
 TEST(KernelSamplerOptions, IdenticalInOddAndOtherDimensions) {

@@ -45,7 +45,7 @@ struct BatchedSampler::Impl {
     if (p.mode == detail::SamplerMode::paper_member) {
       p.doomed = {doomed.get(), kDoomedEntries - 1};
     } else {
-      tab = tableOf(T, arena);
+      tab = tableOf(T);
       p.table = tab.get();
       p.source = &source;
     }
@@ -63,13 +63,13 @@ struct BatchedSampler::Impl {
     return fallbacks.load();
   }
 
-  // The table of cost T, built (in `arena`) if T is not the last one's. One lock per call, none
-  // per sample: the parallel phase reads the table it is given.
-  std::shared_ptr<const detail::ProposalTable> tableOf(double T, tbb::task_arena* arena) const {
+  // The table of cost T, built on the calling thread if T is not the last one's. One lock per
+  // call, none per sample: the parallel phase reads the table it is given.
+  std::shared_ptr<const detail::ProposalTable> tableOf(double T) const {
     const std::lock_guard lock(mutex);
     if (!table || table->T != T) {
-      table = mode() == detail::SamplerMode::uniform ? detail::buildUniformTable(source, T, arena)
-                                                     : detail::buildPaperTable(source, T, arena);
+      table = mode() == detail::SamplerMode::uniform ? detail::buildUniformTable(source, T)
+                                                     : detail::buildPaperTable(source, T);
     }
     return table;
   }

@@ -89,15 +89,16 @@ class Packer {
   std::vector<std::pair<PackedProposal*, Offsets>> pending_;
 };
 
-// cache.get for every pair, in parallel: fills the cache, so that the sequential reads that
-// follow are hits.
-std::vector<Proposal> proposalsOf(const ProposalCache& cache, const std::vector<GridPair>& pairs,
-                                  tbb::task_arena* arena) {
+// cache.get for every pair, on the calling thread. Not in parallel: the engine's fusion rounds
+// differently on another thread (its Eigen temporaries are only 16-byte aligned,
+// EIGEN_MAX_ALIGN_BYTES=16, and a worker thread's malloc arena puts them at other addresses
+// modulo the vector width, which changes Eigen's peeling and so the summation order), so a
+// proposal fused on a worker can differ in the last bit from the scalar reference's, which
+// fuses on the caller's thread. Fills the cache, so that the sequential reads that follow are
+// hits.
+std::vector<Proposal> proposalsOf(const ProposalCache& cache, const std::vector<GridPair>& pairs) {
   std::vector<Proposal> out(pairs.size());
-  inArena(arena, [&] {
-    parallelJobs(pairs.size(), 1,
-                 [&](std::size_t p) { out[p] = cache.get(pairs[p].i, pairs[p].j); });
-  });
+  for (std::size_t p = 0; p < pairs.size(); ++p) out[p] = cache.get(pairs[p].i, pairs[p].j);
   return out;
 }
 
@@ -143,8 +144,7 @@ void packCoverage(const PackedLibrary& lib, ProposalTable& tab) {
 
 }  // namespace
 
-std::shared_ptr<const ProposalTable> buildPaperTable(const ProposalSource& source, double T,
-                                                     tbb::task_arena* arena) {
+std::shared_ptr<const ProposalTable> buildPaperTable(const ProposalSource& source, double T) {
   const PackedLibrary& lib = *source.lib;
   const ReachLibrary& engine = lib.library();
   const int last = lib.lastIndex();
@@ -167,7 +167,7 @@ std::shared_ptr<const ProposalTable> buildPaperTable(const ProposalSource& sourc
     }
   }
   tab->first_of_kf[std::size_t(last) + 1] = int(pairs.size());
-  const std::vector<Proposal> props = proposalsOf(*source.cache, pairs, arena);
+  const std::vector<Proposal> props = proposalsOf(*source.cache, pairs);
   tab->pairs.resize(pairs.size());
   Packer packer(lib);
   for (std::size_t p = 0; p < pairs.size(); ++p) {
@@ -177,10 +177,8 @@ std::shared_ptr<const ProposalTable> buildPaperTable(const ProposalSource& sourc
   return tab;
 }
 
-std::shared_ptr<const ProposalTable> buildUniformTable(const ProposalSource& source, double T,
-                                                       tbb::task_arena* arena) {
+std::shared_ptr<const ProposalTable> buildUniformTable(const ProposalSource& source, double T) {
   const PackedLibrary& lib = *source.lib;
-  proposalsOf(*source.cache, gridPairs(lib.library(), T), arena);  // warm the cache in parallel
   const UniformPairTable engine(*source.cache, T);
   auto tab = std::make_shared<ProposalTable>();
   tab->T = T;

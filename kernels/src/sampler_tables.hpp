@@ -16,10 +16,9 @@ struct ProposalSource {
 };
 
 // Alg. 1 with the cache's proposals: every pair (near(t), near(T - t)), t in [0, T], by kf.
-std::shared_ptr<const ProposalTable> buildPaperTable(const ProposalSource& source, double T,
-                                                     tbb::task_arena* arena);
+// Built on the calling thread (sampler_tables.cpp, proposalsOf: why not in parallel).
+std::shared_ptr<const ProposalTable> buildPaperTable(const ProposalSource& source, double T);
 // The uniform sampler: UniformPairTable(cache, T) with the coverage arrays.
-std::shared_ptr<const ProposalTable> buildUniformTable(const ProposalSource& source, double T,
-                                                       tbb::task_arena* arena);
+std::shared_ptr<const ProposalTable> buildUniformTable(const ProposalSource& source, double T);
 
 }  // namespace tie::kernels::detail

@@ -17,12 +17,12 @@
 //
 // paper + fused and uniform draw from the pairs' proposals of the engine's ProposalCache (the
 // same regions as the references), packed into a table per T that is built before the parallel
-// phase (in parallel over pairs; the last T's table is kept), sample by sample: each candidate
-// exactly as the engine draws it, tested on the packed library (bounding balls, then members,
-// the engine deciding near a boundary). The uniform sampler's first-pair rule tests a candidate
-// against the earlier pairs of S(T) W at a time, structure of arrays over the pairs
-// (kernels/src/sampler_coverage.hpp). Samples use their own counter-based streams, so results do
-// not depend on the group, block or thread.
+// phase (on the calling thread, see sampler_tables.cpp; the last T's table is kept), sample by
+// sample: each candidate exactly as the engine draws it, tested on the packed library (bounding
+// balls, then members, the engine deciding near a boundary). The uniform sampler's first-pair rule
+// tests a candidate against the earlier pairs of S(T) W at a time, structure of arrays over the
+// pairs (kernels/src/sampler_coverage.hpp). Samples use their own counter-based streams, so results
+// do not depend on the group, block or thread.
 #include <cstddef>
 #include <cstdint>
 #include <memory>
