@@ -32,18 +32,20 @@ build=${1:-$src/build-portable}
 native=${2:-$src/build}
 export CMAKE_CXX_COMPILER_LAUNCHER=${CMAKE_CXX_COMPILER_LAUNCHER:-ccache}
 start=$SECONDS
+mkdir -p "$build"
+log=$build/portable_check
 
 cmake -S "$src" -B "$build" -DCMAKE_BUILD_TYPE=Release -DTIE_NATIVE=OFF -DTIE_WERROR=ON \
-  -DTIE_BUILD_BENCH=OFF -DTIE_BUILD_EXAMPLES=OFF -DTIE_BUILD_PYTHON=OFF >"$build.cmake.log" 2>&1 ||
-  { cat "$build.cmake.log" >&2; exit 1; }
+  -DTIE_BUILD_BENCH=OFF -DTIE_BUILD_EXAMPLES=OFF -DTIE_BUILD_PYTHON=OFF >"$log.cmake.log" 2>&1 ||
+  { cat "$log.cmake.log" >&2; exit 1; }
 cmake --build "$build" -j2 --target tie test_kernels_sampler test_kernels_membership \
-  test_kernels_inclusion >"$build.build.log" 2>&1 || { tail -40 "$build.build.log" >&2; exit 1; }
+  test_kernels_inclusion >"$log.build.log" 2>&1 || { tail -40 "$log.build.log" >&2; exit 1; }
 if ! grep -q '^TIE_NATIVE:BOOL=ON' "$native/CMakeCache.txt" 2>/dev/null; then
   echo "portable_check: $native is not a native build (configure it with -DTIE_NATIVE=ON)" >&2
   exit 1
 fi
-cmake --build "$native" -j2 --target tie >"$build.native.log" 2>&1 ||
-  { tail -40 "$build.native.log" >&2; exit 1; }
+cmake --build "$native" -j2 --target tie >"$log.native.log" 2>&1 ||
+  { tail -40 "$log.native.log" >&2; exit 1; }
 echo "portable_check: built in $((SECONDS - start)) s"
 
 tie="$build/tools/tie/tie"
