@@ -143,11 +143,13 @@ TEST_P(KernelSamplerOptions, UniformIdenticalToUniformTimeInformedSampler) {
   expectIdentical(lib, p.state_bounds, guard, 0.5 * lower, 500, 9, p.name + " (below the bound)");
 }
 
-// Known open problem (kernels-sampler report): at a loose T (3.3 times the lower bound) a few
-// fused-proposal samples of moonlander and the quadrotors differ from the reference in the last
-// bit of one coordinate; which ones depends on the thread and on what was computed before
-// (not on the seed alone), so the engine's fused proposals are suspected. Run with
-// --gtest_also_run_disabled_tests.
+// Known open problem: at a loose T (3.3 times the lower bound) a few fused-proposal samples of
+// moonlander and the quadrotors differ from the reference in the last bit of one coordinate. The
+// engine's fused proposals depend on heap addresses: with 16-byte aligned heap blocks, Eigen's
+// small coefficient-based products (n <= 6) vectorise (with FMA) only the part of the
+// destination aligned to 32 / 64 bytes, so the reference and the kernels' table, fusing at
+// different addresses, can round differently (EIGEN_UNALIGNED_VECTORIZE=0 for the engine removes
+// that dependence). Run with --gtest_also_run_disabled_tests.
 TEST_P(KernelSamplerOptions, DISABLED_FusedIdenticalAtLooseT) {
   const Problem p = test::shippedProblem(GetParam());
   const ReachLibrary lib = ReachLibrary::build(p);

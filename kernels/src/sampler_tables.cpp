@@ -90,12 +90,13 @@ class Packer {
 };
 
 // cache.get for every pair, on the calling thread. Not in parallel: the engine's fusion rounds
-// differently on another thread (its Eigen temporaries are only 16-byte aligned,
-// EIGEN_MAX_ALIGN_BYTES=16, and a worker thread's malloc arena puts them at other addresses
-// modulo the vector width, which changes Eigen's peeling and so the summation order), so a
-// proposal fused on a worker can differ in the last bit from the scalar reference's, which
-// fuses on the caller's thread. Fills the cache, so that the sequential reads that follow are
-// hits.
+// differently at other heap addresses. Its Eigen temporaries are only 16-byte aligned
+// (EIGEN_MAX_ALIGN_BYTES=16), and Eigen's small coefficient-based products vectorise the part of
+// the destination that is aligned to the vector width (with FMA) and do the rest in scalar code
+// (without): where that split falls depends on the address modulo 32 / 64, which a worker
+// thread's malloc arena changes. Fused on a worker, a proposal could differ in the last bit from
+// the scalar reference's (fused on the caller's thread). Fills the cache, so that the sequential
+// reads that follow are hits.
 std::vector<Proposal> proposalsOf(const ProposalCache& cache, const std::vector<GridPair>& pairs) {
   std::vector<Proposal> out(pairs.size());
   for (std::size_t p = 0; p < pairs.size(); ++p) out[p] = cache.get(pairs[p].i, pairs[p].j);

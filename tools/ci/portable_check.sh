@@ -12,8 +12,8 @@
 # enough for emulation, `tie plan problems/quadrotor.yaml --strategy tie --iterations 3000` and
 # `tie sample problems/quadrotor.yaml --cost 6 --count 2000` for every sampler and proposal.
 # Every plan and sample must equal the native build's output byte for byte (apart from the plan's
-# wall-clock progress times). About 6 minutes on 2 cores from an empty build directory with a warm
-# ccache (the emulated runs take about 3). Exit status 0 iff every check passed.
+# wall-clock progress times). Exit status 0 iff every check passed. Run time: not yet measured
+# on a quiet machine (most of it is the portable build of tie, which ccache shortens).
 #
 # Why no runtime dispatch to AVX2 / AVX-512 kernels in the portable build: a safe dispatch needs
 # every inline function and template the vector sources instantiate (std::, Eigen, our headers)
