@@ -27,6 +27,13 @@ tie_add_library(engine
   src/uniform_time_informed_sampler.cpp
 )
 target_link_libraries(tie_engine PUBLIC Eigen3::Eigen PRIVATE TBB::tbb yaml-cpp)
+# No implicit FMA contraction, here and in everything that includes our headers (PUBLIC): the
+# batched kernels reproduce the engine's samples bit for bit, which needs a * b + c to round the
+# same way in both, whatever the optimisation level or instrumentation (GCC contracts by default
+# in C++, and where it does depends on -O and -fsanitize). Inline functions of these headers are
+# compiled into every consumer, and the linker keeps one copy of each: all copies must round
+# alike. The kernels write the FMAs they want explicitly (kernels/src/simd.hpp, madd).
+target_compile_options(tie_engine PUBLIC -ffp-contract=off)
 # Eigen's object layout and heap alignment depend on the vector ISA it is compiled for. Debian's
 # OMPL and FCL are built for baseline x86-64 (16-byte alignment) and take Eigen types across their
 # APIs, so everything that links with us must agree on 16 bytes, whatever -march says (else:
@@ -42,3 +49,10 @@ target_compile_definitions(tie_engine PUBLIC EIGEN_MAX_ALIGN_BYTES=16 EIGEN_MAX_
 if(CMAKE_SIZEOF_VOID_P EQUAL 8 AND CMAKE_SYSTEM_NAME STREQUAL "Linux")
   target_compile_definitions(tie_engine PUBLIC EIGEN_MALLOC_ALREADY_ALIGNED=1)
 endif()
+# With 16-byte alignment, Eigen vectorises small coefficient-based products only on the part of
+# the destination that happens to be 32/64-byte aligned (unaligned head and tail scalar, the
+# middle with FMA): the same product rounds differently depending on where the heap put it, so a
+# fused proposal computed in another thread or run differed in the last bit (seen: batched vs
+# scalar samplers at loose T). Without unaligned vectorisation the result depends on the values
+# only.
+target_compile_definitions(tie_engine PUBLIC EIGEN_UNALIGNED_VECTORIZE=0)

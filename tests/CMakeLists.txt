@@ -53,13 +53,14 @@ set_tests_properties(mutation_check PROPERTIES LABELS mutation_check TIMEOUT 900
 # Batched kernels (kernels/): same answers as the engine's scalar reference, deterministic; the
 # batch views' checks.
 foreach(_tie_kernel_test test_kernels_inclusion test_kernels_sampler test_kernels_membership
-        test_kernels_determinism test_kernels_batch)
+        test_kernels_determinism test_kernels_batch test_kernels_sampler_options)
   tie_add_test(${_tie_kernel_test})
   target_link_libraries(${_tie_kernel_test} PRIVATE tie::kernels)
 endforeach()
 # Those on the realistic vertex workloads of bench/support.
 target_link_libraries(test_kernels_inclusion PRIVATE tie_bench_support)
 target_link_libraries(test_kernels_determinism PRIVATE tie_bench_support)
+target_link_libraries(test_kernels_sampler_options PRIVATE tie_bench_support)
 
 # tie study end to end (child processes, OMPL logs through ompl_benchmark_statistics, resume).
 tie_add_test(test_study)

@@ -2,6 +2,7 @@
 // views they are given fit their library and each other (detail.hpp).
 #include "tie/kernels/batch.hpp"
 
+#include <atomic>
 #include <stdexcept>
 #include <string>
 
@@ -35,14 +36,35 @@ template class BasicStatesView<double>;
 
 SampleOutputView::SampleOutputView(std::span<double> x, int dimension, std::span<double> t,
                                    std::span<std::uint8_t> fallback,
-                                   std::span<std::int32_t> attempts)
-    : x_(x, dimension, t.size()), t_(t), fallback_(fallback), attempts_(attempts) {
+                                   std::span<std::int32_t> attempts,
+                                   std::span<std::int32_t> candidates)
+    : x_(x, dimension, t.size()),
+      t_(t),
+      fallback_(fallback),
+      attempts_(attempts),
+      candidates_(candidates) {
   const char* per = "one per entry of t";
   detail::checkEntries("sample output view", "fallback", fallback.size(), t.size(), per);
   detail::checkEntries("sample output view", "attempts", attempts.size(), t.size(), per);
+  if (!candidates.empty()) {
+    detail::checkEntries("sample output view", "candidates", candidates.size(), t.size(), per);
+  }
 }
 
 namespace detail {
+
+namespace {
+std::atomic<bool> fixed_dimensions{true};
+}  // namespace
+
+void useFixedDimensions(bool on) {
+  fixed_dimensions.store(on, std::memory_order_relaxed);
+}
+
+int dispatchedDimension(const PackedLibrary& lib) {
+  const bool dynamic_ok = lib.paddedDimension() % 8 == 0;
+  return fixed_dimensions.load(std::memory_order_relaxed) || !dynamic_ok ? lib.dimension() : 0;
+}
 
 void checkDimension(const char* kernel, const StatesView& states, const PackedLibrary& lib) {
   if (states.dimension() != lib.dimension()) {

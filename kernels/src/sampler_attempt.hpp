@@ -3,7 +3,7 @@
 // approximate point against the member ellipsoids (classify), the exact attempt in the engine's
 // arithmetic (exactAttempt), and the decision that combines them (decideAttempt). A file of its
 // own because both drivers run exactly this per surviving sample; only how pass 1 is laid out
-// differs between them. N is the compile-time dimension (2, 4, 6, 8) or 0 for the dynamic
+// differs between them. N is the compile-time dimension (2, 4, 6, 8, 10, 12) or 0 for the dynamic
 // driver. Eigen-free, included only by hot-loop sources.
 #include <algorithm>
 #include <cmath>
@@ -12,6 +12,7 @@
 #include "simd_ellipsoid.hpp"
 
 namespace tie::kernels::detail {
+inline namespace TIE_KERNELS_ISA_NS {
 
 // x_approx = q + L z for the dynamic path (rows padded to P, a multiple of W); any column order,
 // the result only feeds margins. (The lane path does this across samples, in groupRunLanes.)
@@ -20,7 +21,7 @@ inline void affineApprox(const double* q, const double* L, const double* z, int 
   using namespace simd;
   for (int r0 = 0; r0 < P; r0 += W) {
     vd acc = load<W>(q + r0);
-    for (int j = 0; j < n; ++j) acc += load<W>(L + std::size_t(j) * P + r0) * splat<W>(z[j]);
+    for (int j = 0; j < n; ++j) acc = madd(load<W>(L + std::size_t(j) * P + r0), z[j], acc);
     store<W>(x + r0, acc);
   }
 }
@@ -47,7 +48,7 @@ inline Verdict classify(const Sampler& s, bool forward, int k, int skip, const d
     for (int c = 0; c < C; ++c) {
       const V dv = load<RW>(xa + c * RW) - load<RW>(q + c * RW);
       store<RW>(d + c * RW, dv);
-      acc += dv * dv;
+      acc = madd<RW>(dv, dv, acc);
     }
     dist2 = hsum<RW>(acc);
   } else {
@@ -123,12 +124,7 @@ inline int exactAttempt(const Sampler& s, Slot& slot, int a, int ai, const doubl
   if (norm2 == 0.0) return -1;
   const double scale = scaleToBall(w, s.inv_n, norm2);
   for (int i = 0; i < n; ++i) g[i] *= scale;
-  const PackedSets& src = slot.from_forward ? s.lib.forward() : s.lib.backward();
-  if (n % 2 == 0) {
-    exactAffineEven(src.centerOf(slot.src_k, P), src.cholOf(slot.src_k, n, P), n, P, g, x);
-  } else {  // Eigen's scalar remainder row has its own order: let Eigen do it
-    engineAffine(s.lib.library(), slot.from_forward, slot.src_k, g, x);
-  }
+  exactAffine(slot.sq, slot.sL, n, P, g, x);
   for (int i = 0; i < n; ++i) {
     if (!(x[i] >= s.lo[i] && x[i] <= s.hi[i])) return 0;  // Box::contains
   }
@@ -183,15 +179,20 @@ inline bool decideAttempt(const Sampler& s, Slot& sl, int a, int lane, bool appr
   if (r == 1) {
     out.fallback()[sl.j] = 0;
     out.attempts()[sl.j] = a + 1;
+    out.setCandidates(sl.j, a + 1);
     return true;
   }
   if (r < 0) {  // a zero normal vector: RandomStream redraws; the oracle replays the sample
-    oracleSample(lib.library(), s.lo, s.hi, s.n_s, T, seed, first + sl.j, xo, &out.t()[sl.j],
-                 &out.fallback()[sl.j], &out.attempts()[sl.j]);
+    oracleSample(lib.library(), s.lo, s.hi, s.n_s, s.params.mode == SamplerMode::paper_fused, T,
+                 seed, first + sl.j, xo, &out.t()[sl.j], &out.fallback()[sl.j],
+                 &out.attempts()[sl.j]);
+    // One candidate per attempt (an ellipsoid proposal: the fused one is not empty here).
+    out.setCandidates(sl.j, out.attempts()[sl.j]);
     fallbacks += out.fallback()[sl.j];
     return true;
   }
   return false;
 }
 
+}  // namespace TIE_KERNELS_ISA_NS
 }  // namespace tie::kernels::detail

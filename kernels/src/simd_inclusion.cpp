@@ -37,7 +37,7 @@ bool includeOne(const PackedLibrary& lib, const double* x, double t, double T, d
     for (int j = 0; j < n; ++j) {
       const vd diff = splat<W>(x[j]) - load<W>(cs + j * Kp + k0);
       dv[j] = diff;
-      dist2 += diff * diff;
+      dist2 = madd(diff, diff, dist2);
       const vd adiff = (vd)((vi)diff & 0x7fffffffffffffffLL);
       inbox &= adiff <= load<W>(hw + j * Kp + k0);
     }
@@ -51,8 +51,8 @@ bool includeOne(const PackedLibrary& lib, const double* x, double t, double T, d
     vd s0{};
     for (int i = 0, t = 0; i < n; ++i) {
       vd y{};
-      for (int j = 0; j <= i; ++j, ++t) y += load<W>(fs + t * Kp + k0) * dv[j];
-      s0 += y * y;
+      for (int j = 0; j <= i; ++j, ++t) y = madd(load<W>(fs + t * Kp + k0), dv[j], y);
+      s0 = madd(y, y, s0);
     }
     cand &= ~bits<W>(s0 > thr_hi);
     const unsigned near0 = bits<W>(s0 >= thr_lo);  // member 0 undecided: the full test redoes it
@@ -79,7 +79,7 @@ void inclusionImpl(const PackedLibrary& lib, const StatesView& states, std::span
 
 void inclusionRange(const PackedLibrary& lib, const StatesView& states, std::span<const double> t,
                     double T, std::size_t begin, std::size_t end, std::span<std::uint8_t> keep) {
-  switch (lib.dimension()) {
+  switch (dispatchedDimension(lib)) {
     case 2:
       return inclusionImpl<2>(lib, states, t, T, begin, end, keep);
     case 4:
@@ -88,6 +88,10 @@ void inclusionRange(const PackedLibrary& lib, const StatesView& states, std::spa
       return inclusionImpl<6>(lib, states, t, T, begin, end, keep);
     case 8:
       return inclusionImpl<8>(lib, states, t, T, begin, end, keep);
+    case 10:
+      return inclusionImpl<10>(lib, states, t, T, begin, end, keep);
+    case 12:
+      return inclusionImpl<12>(lib, states, t, T, begin, end, keep);
     default:
       return inclusionImpl<0>(lib, states, t, T, begin, end, keep);
   }

@@ -1,0 +1,117 @@
+#!/usr/bin/env bash
+# tools/ci/portable_check.sh [PORTABLE_BUILD_DIR [NATIVE_BUILD_DIR]]: the portable build
+# (-DTIE_NATIVE=OFF: baseline x86-64, no -march=native) runs correctly on CPUs without AVX-512
+# and without AVX, and gives the native build's bits (issue 12, item 7).
+#
+# Builds `tie` and the kernels' oracle tests (test_kernels_sampler, _membership, _inclusion) for
+# baseline x86-64 in PORTABLE_BUILD_DIR (default build-portable), and `tie` in NATIVE_BUILD_DIR
+# (default build, configured with TIE_NATIVE=ON). Checks that no AVX instruction made it into the
+# portable binaries (a VEX / EVEX encoded instruction in the disassembly), then runs the portable
+# binaries on the host and under qemu-user emulating a Haswell (AVX2, no AVX-512) and a Nehalem
+# (no AVX at all: such an instruction is a SIGILL there): the oracle tests on a subset small
+# enough for emulation, `tie plan problems/quadrotor.yaml --strategy tie --iterations 3000` and
+# `tie sample problems/quadrotor.yaml --cost 6 --count 2000` for every sampler and proposal.
+# Every plan and sample must equal the native build's output byte for byte (apart from the plan's
+# wall-clock progress times). Exit status 0 iff every check passed. Run time: not yet measured
+# on a quiet machine (most of it is the portable build of tie, which ccache shortens).
+#
+# Why no runtime dispatch to AVX2 / AVX-512 kernels in the portable build: a safe dispatch needs
+# every inline function and template the vector sources instantiate (std::, Eigen, our headers)
+# kept out of the baseline path; the kernels' own code is isolated per ISA (inline namespaces,
+# kernels/src/simd.hpp), but std:: and Eigen instantiations cannot be renamed, so a second ISA in
+# one binary would rest on the linker's choice of COMDAT copies again. The portable build is for
+# correctness anywhere (CI, redistribution); speed is measured on native builds.
+set -euo pipefail
+
+if [[ $# -gt 2 ]]; then
+  echo "usage: $0 [PORTABLE_BUILD_DIR [NATIVE_BUILD_DIR]]" >&2
+  exit 2
+fi
+src=$(cd "$(dirname "${BASH_SOURCE[0]}")/../.." && pwd)
+build=${1:-$src/build-portable}
+native=${2:-$src/build}
+export CMAKE_CXX_COMPILER_LAUNCHER=${CMAKE_CXX_COMPILER_LAUNCHER:-ccache}
+start=$SECONDS
+mkdir -p "$build"
+log=$build/portable_check
+
+cmake -S "$src" -B "$build" -DCMAKE_BUILD_TYPE=Release -DTIE_NATIVE=OFF -DTIE_WERROR=ON \
+  -DTIE_BUILD_BENCH=OFF -DTIE_BUILD_EXAMPLES=OFF -DTIE_BUILD_PYTHON=OFF >"$log.cmake.log" 2>&1 ||
+  { cat "$log.cmake.log" >&2; exit 1; }
+cmake --build "$build" -j2 --target tie test_kernels_sampler test_kernels_membership \
+  test_kernels_inclusion >"$log.build.log" 2>&1 || { tail -40 "$log.build.log" >&2; exit 1; }
+if ! grep -q '^TIE_NATIVE:BOOL=ON' "$native/CMakeCache.txt" 2>/dev/null; then
+  echo "portable_check: $native is not a native build (configure it with -DTIE_NATIVE=ON)" >&2
+  exit 1
+fi
+cmake --build "$native" -j2 --target tie >"$log.native.log" 2>&1 ||
+  { tail -40 "$log.native.log" >&2; exit 1; }
+echo "portable_check: built in $((SECONDS - start)) s"
+
+tie="$build/tools/tie/tie"
+tests=(test_kernels_sampler test_kernels_membership test_kernels_inclusion)
+# The oracle tests under emulation: toy2d and quadrotor (n = 2 and 6: the lane path and the
+# compile-time sizes), the odd dimensions (the dynamic path).
+filters=('*KernelSampler.*/0:*KernelSampler.*/3:KernelSampler.IdenticalInOddAndOtherDimensions'
+  '*/0:*/3' '*/0:*/3')
+failed=0
+fail() {
+  echo "portable_check: FAIL: $*" >&2
+  failed=1
+}
+
+# 1. No VEX (c4/c5) or EVEX (62) encoded instruction: objdump names them with a leading 'v'
+# (vaddpd, vmovsd, ...), and the AVX registers %ymm / %zmm and mask registers %k0-%k7.
+for bin in "$tie" "${tests[@]/#/$build/tests/}"; do
+  count=$(objdump -d --no-show-raw-insn "$bin" | grep -cE $'\tv[a-z]|%[yz]mm|%k[0-7]' || true)
+  if [[ "$count" != 0 ]]; then
+    fail "$(basename "$bin") has $count AVX instructions"
+  fi
+done
+
+work=$(mktemp -d)
+trap 'rm -rf "$work"' EXIT
+
+# The plan without its wall-clock times (progress rows keep the costs).
+strip_times() {
+  /usr/bin/python3 -c '
+import json, sys
+d = json.load(sys.stdin)
+d["progress"] = [row[1] for row in d.get("progress", [])]
+print(json.dumps(d, sort_keys=True))'
+}
+
+samplers=("paper member" "paper fused" "uniform member" "uniform fused")
+
+outputs() {  # $1: the tie binary, $2: label, then the command prefix (empty: the host)
+  local bin=$1 label=$2
+  shift 2
+  "$@" "$bin" plan "$src/problems/quadrotor.yaml" --strategy tie --iterations 3000 \
+    2>"$work/plan.$label.err" | strip_times >"$work/plan.$label" || fail "$label: tie plan"
+  for sampler in "${samplers[@]}"; do
+    read -r s p <<<"$sampler"
+    "$@" "$bin" sample "$src/problems/quadrotor.yaml" --cost 6 --count 2000 --sampler "$s" \
+      --proposal "$p" >"$work/sample_${s}_$p.$label" 2>&1 || fail "$label: tie sample $sampler"
+  done
+}
+
+outputs "$native/tools/tie/tie" native
+for label in host Haswell Nehalem; do
+  t0=$SECONDS
+  prefix=()
+  [[ $label != host ]] && prefix=(qemu-x86_64 -cpu "$label")
+  outputs "$tie" "$label" "${prefix[@]}"
+  for f in "$work"/plan.native "$work"/sample_*.native; do
+    cmp -s "$f" "${f%.native}.$label" || fail "$label: $(basename "${f%.native}") differs from the native build's"
+  done
+  for i in "${!tests[@]}"; do
+    "${prefix[@]}" "$build/tests/${tests[$i]}" --gtest_filter="${filters[$i]}" \
+      >"$work/${tests[$i]}.$label" 2>&1 ||
+      { tail -20 "$work/${tests[$i]}.$label" >&2; fail "$label: ${tests[$i]}"; }
+  done
+  echo "portable_check: $label done in $((SECONDS - t0)) s"
+done
+
+echo "portable_check: $((SECONDS - start)) s in all"
+if ((failed)); then exit 1; fi
+echo "portable_check: passed (host, qemu Haswell, qemu Nehalem; outputs equal the native build's)"
