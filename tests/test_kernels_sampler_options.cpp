@@ -143,13 +143,10 @@ TEST_P(KernelSamplerOptions, UniformIdenticalToUniformTimeInformedSampler) {
   expectIdentical(lib, p.state_bounds, guard, 0.5 * lower, 500, 9, p.name + " (below the bound)");
 }
 
-// Known open problem: at a loose T (3.3 times the lower bound) a few fused-proposal samples of
-// moonlander and the quadrotors differ from the reference in the last bit of one coordinate. The
-// engine's fused proposals depend on heap addresses: with 16-byte aligned heap blocks, Eigen's
-// small coefficient-based products (n <= 6) vectorise (with FMA) only the part of the
-// destination aligned to 32 / 64 bytes, so the reference and the kernels' table, fusing at
-// different addresses, can round differently (EIGEN_UNALIGNED_VECTORIZE=0 for the engine removes
-// that dependence). Run with --gtest_also_run_disabled_tests.
+// At a loose T (3.3 times the lower bound) fused proposals used to differ in the last bit between
+// the reference and the kernels' table, fused at different heap addresses: with 16-byte aligned
+// blocks Eigen vectorised (with FMA) only the 32/64-byte aligned part of small products. The
+// engine is now compiled with EIGEN_UNALIGNED_VECTORIZE=0 (engine/CMakeLists.txt); this pins it.
 TEST_P(KernelSamplerOptions, FusedIdenticalAtLooseT) {
   const Problem p = test::shippedProblem(GetParam());
   const ReachLibrary lib = ReachLibrary::build(p);
