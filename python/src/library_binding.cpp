@@ -16,14 +16,18 @@
 #include <mutex>
 #include <optional>
 #include <span>
+#include <tuple>
 
 #include "arguments.hpp"
 #include "bindings.hpp"
 #include "tie/engine/input_reporter.hpp"
+#include "tie/engine/limits.hpp"
 #include "tie/engine/reach_library.hpp"
+#include "tie/engine/sampler_options.hpp"
 #include "tie/kernels/batched_inclusion.hpp"
 #include "tie/kernels/batched_sampler.hpp"
 #include "tie/kernels/packed_library.hpp"
+#include "tie/planners/strategy_registry.hpp"
 
 namespace tie::python {
 namespace {
@@ -46,13 +50,12 @@ class Library {
   const ReachLibrary& library() const { return library_; }
   const kernels::BatchedInclusion& inclusion() const { return inclusion_; }
 
-  // The batched sampler for n_s attempts, made on first use. Samplers are safe to share between
-  // threads (their cache of provably empty grid pairs is atomic).
-  const kernels::BatchedSampler& sampler(int n_s) const {
+  // The batched sampler for these options, made on first use. Samplers are safe to share
+  // between threads (their caches are atomic or locked).
+  const kernels::BatchedSampler& sampler(const SamplerOptions& o) const {
     const std::lock_guard lock(mutex_);
-    auto& slot = samplers_[n_s];
-    if (!slot)
-      slot = std::make_unique<kernels::BatchedSampler>(packed_, problem_.state_bounds, n_s);
+    auto& slot = samplers_[{int(o.sampler), int(o.proposal), o.n_s}];
+    if (!slot) slot = std::make_unique<kernels::BatchedSampler>(packed_, problem_.state_bounds, o);
     return *slot;
   }
 
@@ -62,7 +65,7 @@ class Library {
   kernels::PackedLibrary packed_;
   kernels::BatchedInclusion inclusion_;
   mutable std::mutex mutex_;
-  mutable std::map<int, std::unique_ptr<kernels::BatchedSampler>> samplers_;
+  mutable std::map<std::tuple<int, int, int>, std::unique_ptr<kernels::BatchedSampler>> samplers_;
 };
 
 using LibraryPtr = std::shared_ptr<Library>;
@@ -140,9 +143,19 @@ struct SampleRequest {
   double cost = 0.0;
   std::size_t count = 0;
   std::uint64_t seed = 1;
-  int n_s = 0;
+  SamplerOptions options;  // sampler, proposal, n_s
   int threads = 1;
 };
+
+// sampler= / proposal=: the registry's option of that key (its values and messages, as
+// `tie sample --sampler` / `--proposal`).
+int samplerChoice(const char* key, const py::handle& value) {
+  const StrategyOption& option = findStrategyOption(key);
+  if (!PyUnicode_Check(value.ptr())) {
+    throw py::type_error(std::string(key) + ": expected a string (" + option.valueList() + ")");
+  }
+  return option.parse(value.cast<std::string>());  // "sampler: unknown value ..." if not one
+}
 
 py::dict sample(const Library& lib, const SampleRequest& r) {
   const auto count = static_cast<py::ssize_t>(r.count);
@@ -151,13 +164,17 @@ py::dict sample(const Library& lib, const SampleRequest& r) {
   py::array_t<double> t(count);
   py::array_t<bool> fallback(count);
   py::array_t<std::int32_t> attempts(count);
+  const bool uniform = r.options.sampler == SamplerKind::uniform;
+  py::array_t<std::int32_t> candidates(uniform ? count : 0);
   static_assert(sizeof(bool) == sizeof(std::uint8_t));  // numpy's bool is one byte, 0 or 1
   const kernels::SampleOutputView view(
       std::span<double>(x.mutable_data(), r.count * std::size_t(n)), n,
       std::span<double>(t.mutable_data(), r.count),
       std::span<std::uint8_t>(reinterpret_cast<std::uint8_t*>(fallback.mutable_data()), r.count),
-      std::span<std::int32_t>(attempts.mutable_data(), r.count));
-  const kernels::BatchedSampler& sampler = lib.sampler(r.n_s);
+      std::span<std::int32_t>(attempts.mutable_data(), r.count),
+      uniform ? std::span<std::int32_t>(candidates.mutable_data(), r.count)
+              : std::span<std::int32_t>());
+  const kernels::BatchedSampler& sampler = lib.sampler(r.options);
   runKernel(
       r.threads, [&] { sampler.sample(r.cost, r.seed, 0, view); },
       [&](tbb::task_arena* arena) { sampler.sampleParallel(r.cost, r.seed, 0, view, arena); });
@@ -166,6 +183,7 @@ py::dict sample(const Library& lib, const SampleRequest& r) {
   out["t"] = t;
   out["fallback"] = fallback;
   out["attempts"] = attempts;
+  if (uniform) out["candidates"] = candidates;
   return out;
 }
 
@@ -277,26 +295,51 @@ on memory alignment; here they are summed in a fixed order, exactly symmetric).
       .def(
           "sample",
           [](const Library& l, double cost, py::handle count, py::handle seed,
-             const std::optional<py::object>& n_s, py::handle threads) {
+             const std::optional<py::object>& n_s, py::handle threads, py::handle sampler,
+             py::handle proposal) {
             SampleRequest r;
             r.cost = costArgument(cost, "cost");
             r.count = std::size_t(intArgument(count, "count", 0, kNoMaximum));
             r.seed = seedArgument(seed);
-            r.n_s = n_s ? int(intArgument(*n_s, "n_s", 1, std::numeric_limits<int>::max()))
-                        : l.problem().tie.n_s;
+            r.options.n_s = n_s ? int(intArgument(*n_s, "n_s", 1, kMaxAttempts))
+                                : l.problem().tie.n_s;
+            r.options.sampler = SamplerKind(samplerChoice("sampler", sampler));
+            r.options.proposal = ProposalKind(samplerChoice("proposal", proposal));
             r.threads = int(intArgument(threads, "threads", 1, kMaxThreads));
             return sample(l, r);
           },
           py::arg("cost"), py::arg("count"), py::kw_only(), py::arg("seed") = 1,
-          py::arg("n_s") = py::none(), py::arg("threads") = 1, R"doc(
-`count` samples of Algorithm 1 for best cost `cost` (> 0): sample i uses the random stream
-(seed, i), so the result is bit-identical to `tie sample PROBLEM --cost cost --count count --seed
-seed --n-s n_s` for every `threads`. n_s (attempts before the uniform fallback) defaults to the
-problem's tie.n_s. Returns a dict of numpy arrays:
+          py::arg("n_s") = py::none(), py::arg("threads") = 1, py::arg("sampler") = "paper",
+          py::arg("proposal") = "member", R"doc(
+`count` samples of the time-informed set for best cost `cost` (> 0): sample i uses the random
+stream (seed, i), so the result is bit-identical to `tie sample PROBLEM --cost cost --count count
+--seed seed --n-s n_s --sampler sampler --proposal proposal` for every `threads`.
+sampler: "paper" (Algorithm 1) or "uniform" (exactly uniform over Alg. 1's support);
+proposal: "member" (the paper's least-volume member) or "fused" (a region fused from all members
+and the bounds). n_s (attempts before the uniform fallback) defaults to the problem's tie.n_s.
+Returns a dict of numpy arrays:
   "x" (count, n) float64 the samples; "t" (count,) float64 the sampled times;
-  "fallback" (count,) bool, True for a uniform sample of the state bounds after n_s failed
-  attempts; "attempts" (count,) int32, the successful attempt (1-based), n_s for a fallback.
+  "fallback" (count,) bool, True for a uniform sample of the state bounds (after n_s failed
+  attempts; for the uniform sampler after its guard of 100 000 points);
+  "attempts" (count,) int32, the successful attempt (1-based), n_s for a fallback;
+  "candidates" (count,) int32, uniform sampler only: the points drawn from proposals.
 The kernels write into these arrays directly, without the GIL.
+)doc")
+      .def(
+          "lower_bound",
+          [](const Library& l, const std::optional<DoubleArray>& start) {
+            if (!start) return l.library().lowerBound(l.problem().start);
+            if (start->ndim() != 1 || start->shape(0) != l.library().dimension()) {
+              fail("start: expected a state of shape (" + std::to_string(l.library().dimension()) +
+                   ",), got shape " + shapeText(*start));
+            }
+            return l.library().lowerBound(
+                Eigen::Map<const Eigen::VectorXd>(start->data(), start->shape(0)));
+          },
+          py::arg("start") = py::none(), R"doc(
+The library's lower bound on the cost from `start` (default: the problem's start) to the goal:
+delta * min{k : start in backward(k)}, the smallest best cost for which Algorithm 2 keeps the
+start itself; -1 if no backward set contains it. ReachLibrary::lowerBound.
 )doc")
       .def(
           "inside",

@@ -92,6 +92,40 @@ def test_sample_equals_tie_sample(name, cost, count, seed, n_s, cli):
         assert np.all((hits >= 1) & (hits <= limit))
 
 
+@pytest.mark.parametrize(
+    "name, cost, count, sampler, proposal",
+    [("quadrotor", 6, 1500, "paper", "fused"), ("quadrotor", 6, 300, "uniform", "fused"),
+     ("toy2d", 20, 1000, "uniform", "member"), ("eightd", 12, 500, "paper", "fused")],
+)
+def test_every_sampler_equals_tie_sample(name, cost, count, sampler, proposal, cli):
+    doc = run_cli("sample", problem_path(name), "--cost", cost, "--count", count, "--seed", 5,
+                  "--sampler", sampler, "--proposal", proposal)
+    assert (doc["sampler"], doc["proposal"]) == (sampler, proposal)
+    library = tie.ReachLibrary.build(tie.load_problem(problem_path(name)))
+    for threads in (1, 2):
+        s = library.sample(cost, count, seed=5, threads=threads, sampler=sampler,
+                           proposal=proposal)
+        assert np.array_equal(s["x"], [r["x"] for r in doc["samples"]])
+        assert np.array_equal(s["t"], [r["t"] for r in doc["samples"]])
+        assert np.array_equal(s["fallback"], [r["fallback"] for r in doc["samples"]])
+        assert doc["fallbacks"] == int(s["fallback"].sum())
+        if sampler == "uniform":
+            assert s["candidates"].dtype == np.int32 and np.all(s["candidates"] >= 1)
+            assert doc["candidates"] == int(s["candidates"].sum())
+        else:
+            assert "candidates" not in s and "candidates" not in doc
+
+
+def test_lower_bound_is_the_first_backward_set_holding_the_start(toy2d):
+    lower = toy2d.lower_bound()
+    assert lower > 0
+    # Alg. 2 keeps the start (cost-to-come 0) from that cost on, and not just below it
+    start = np.array([toy2d.problem.to_dict()["start"]], dtype=np.float64)
+    assert toy2d.inside(lower, np.zeros(1), start)[0]
+    assert not toy2d.inside(lower - 1.5 * toy2d.delta, np.zeros(1), start)[0]
+    assert toy2d.lower_bound(start[0]) == lower
+
+
 def test_sample_of_nothing_is_empty(toy2d):
     s = toy2d.sample(20, 0)
     assert s["x"].shape == (0, 2) and s["t"].shape == (0,) and s["fallback"].shape == (0,)
@@ -140,6 +174,10 @@ def test_bad_arguments_raise_value_error_with_a_message(toy2d):
     assert message(lambda: toy2d.sample(5, 1, seed=-1)) == (
         "seed: must be a non-negative 64-bit integer, got -1")
     assert message(lambda: toy2d.sample(5, 1, n_s=0)) == "n_s: must be an integer >= 1, got 0"
+    assert message(lambda: toy2d.sample(5, 1, sampler="exact")) == (
+        "sampler: unknown value 'exact' (expected paper or uniform)")
+    assert message(lambda: toy2d.sample(5, 1, proposal="best")) == (
+        "proposal: unknown value 'best' (expected member or fused)")
     assert message(lambda: toy2d.sample(5, 1, threads=0)) == (
         "threads: must be an integer in [1, 256], got 0")
     assert message(lambda: toy2d.inside(5, [0.0], [[0.0, 0.0, 1.0]])) == (
