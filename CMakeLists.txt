@@ -23,6 +23,8 @@ option(TIE_NATIVE "Compile for the host's vector ISA (-march=native)" ON)
 option(TIE_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(TIE_BUILD_BENCH "Build the Google Benchmark binaries" ON)
 option(TIE_BUILD_EXAMPLES "Build the examples (examples/; the docs/api.md snippets)" ON)
+# libFuzzer targets for the input readers (fuzz/; clang only; tools/ci/fuzz.sh).
+option(TIE_BUILD_FUZZERS "Build the libFuzzer targets (needs clang)" OFF)
 
 # The Python package (python/, docs/python.md), on by default whenever pybind11 is found. The
 # interpreter defaults to Debian's /usr/bin/python3 (the one with numpy and matplotlib), not
@@ -102,6 +104,10 @@ if(TIE_BUILD_TESTS)
   enable_testing()
   find_package(GTest REQUIRED)
   add_subdirectory(tests)
+endif()
+
+if(TIE_BUILD_FUZZERS)
+  add_subdirectory(fuzz)
 endif()
 
 # After the tests block: the examples register CTest tests (they run the docs/api.md snippets).

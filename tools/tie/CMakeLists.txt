@@ -11,6 +11,7 @@ add_executable(tie
   cmd_reach.cpp
   cmd_sample.cpp
   cmd_inside.cpp
+  points_file.cpp
   cmd_tightness.cpp
   cmd_plan.cpp
   strategy_flags.cpp

@@ -1,0 +1,20 @@
+#pragma once
+// The rows of a `tie inside` points file: "t,x1,...,xn" per line, the cost-to-come t >= 0 and
+// then the state, all finite numbers. Blank lines and lines starting with '#' are skipped; any
+// other bad row is an InputError naming the file and line ("<name>:<line>: ...").
+#include <Eigen/Core>
+#include <string>
+#include <vector>
+
+namespace tie::cli {
+
+struct Point {
+  double t = 0.0;
+  Eigen::VectorXd x;
+};
+
+// Parses the rows of a points file for an n-dimensional problem; `name` is how messages refer
+// to the file.
+std::vector<Point> parsePoints(const std::string& text, const std::string& name, int n);
+
+}  // namespace tie::cli
