@@ -42,9 +42,7 @@ bool UniformPairTable::coveredBefore(const Eigen::VectorXd& x, int p) const {
 UniformTimeInformedSampler::UniformTimeInformedSampler(const ReachLibrary& library,
                                                        Box state_bounds, ProposalKind proposal,
                                                        int max_candidates)
-    : library_(&library),
-      proposals_(library, std::move(state_bounds), proposal),
-      max_candidates_(max_candidates) {}
+    : proposals_(library, std::move(state_bounds), proposal), max_candidates_(max_candidates) {}
 
 const UniformPairTable& UniformTimeInformedSampler::table(double T) {
   if (!table_ || table_->cost() != T) table_ = std::make_unique<UniformPairTable>(proposals_, T);

@@ -71,7 +71,6 @@ class UniformTimeInformedSampler : public InformedSampler {
   const ProposalCache& proposals() const { return proposals_; }
 
  private:
-  const ReachLibrary* library_;
   ProposalCache proposals_;
   int max_candidates_;
   std::unique_ptr<UniformPairTable> table_;
