@@ -1,10 +1,13 @@
 // libFuzzer target: the readers of a study folder's own files on arbitrary bytes, each input
 // through all of them: a trial record (trials/.../trial-<k>.json), the study header
 // (study.json), a task of the Slurm task list and a planner configuration. A malformed document
-// must end in the JSON parser's parse_error or in the readers' std::runtime_error naming the
+// must end in the JSON parser's exception or in the readers' std::runtime_error naming the
 // field (tie study turns both into exit 2); any other exception, a crash or a sanitizer report is
 // a finding. What a reader accepts must also survive writing and reading back unchanged (the
 // study writes these files with toJson and reads them with the same readers).
+//
+// The parser reports a number beyond double's range ("1e400") as json::out_of_range (406), not
+// as a parse_error; the study's callers catch both (std::exception) and name the file.
 #include <cstddef>
 #include <cstdint>
 #include <cstdlib>
@@ -42,7 +45,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   json j;
   try {
     j = json::parse(data, data + size);
-  } catch (const json::parse_error&) {
+  } catch (const json::exception&) {
     return 0;
   }
   roundTrip(j, [](const json& d) { return study::recordFromJson(d); });
