@@ -11,6 +11,7 @@
 #include <random>
 #include <sstream>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "problem_file_cases.hpp"
@@ -519,6 +520,27 @@ TEST(ProblemFileErrors, ParseProblemNamesTheSource) {
     FAIL() << "no error";
   } catch (const InputError& e) {
     EXPECT_EQ(std::string(e.what()), "in-memory:9: goal.radius: must be positive, got 0");
+  }
+}
+
+// Inputs found while fuzzing the reader (fuzz/problem_file_fuzzer.cpp), kept under
+// tests/data/fuzz/problem_file/: YAML nested deeper than yaml-cpp's recursion guard allows (2000
+// parser levels) is refused by that name, not as yaml-cpp's "bad file".
+TEST(ProblemFileErrors, NestingTooDeep) {
+  const std::string dir = std::string(TIE_SOURCE_DIR) + "/tests/data/fuzz/problem_file/";
+  const std::pair<const char*, const char*> cases[] = {
+      {"nested_flow_maps.yaml",
+       "nested_flow_maps.yaml:1: not valid YAML: nested too deeply (column 1998)"},
+      {"nested_flow_lists.yaml",
+       "nested_flow_lists.yaml:3: not valid YAML: nested too deeply (column 2406)"},
+  };
+  for (const auto& [file, message] : cases) {
+    try {
+      tie::parseProblem(readText(dir + file), file);
+      ADD_FAILURE() << file << ": no error";
+    } catch (const InputError& e) {
+      EXPECT_EQ(std::string(e.what()), message);
+    }
   }
 }
 

@@ -1,5 +1,6 @@
 // The document side of yaml_reader.hpp: reading the file, checking its bytes, and taking the one
 // YAML document out of it.
+#include <yaml-cpp/depthguard.h>
 #include <yaml-cpp/eventhandler.h>
 
 #include <algorithm>
@@ -71,7 +72,9 @@ bool hasDocumentMarker(const std::string& text) {
 
 [[noreturn]] void failYaml(const Reporter& r, const YAML::Exception& e) {
   const int line = e.mark.line >= 0 ? e.mark.line + 1 : 0;
-  std::string what = "not valid YAML: " + e.msg;
+  // yaml-cpp stops a parse that recurses too deep (its DepthGuard) with the message "bad file".
+  const bool too_deep = dynamic_cast<const YAML::DeepRecursion*>(&e) != nullptr;
+  std::string what = "not valid YAML: " + (too_deep ? std::string("nested too deeply") : e.msg);
   if (e.mark.column >= 0) what += " (column " + std::to_string(e.mark.column + 1) + ")";
   r.failAt(line, "", what);
 }
