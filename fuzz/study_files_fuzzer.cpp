@@ -6,8 +6,10 @@
 // a finding. What a reader accepts must also survive writing and reading back unchanged (the
 // study writes these files with toJson and reads them with the same readers).
 //
-// The parser reports a number beyond double's range ("1e400") as json::out_of_range (406), not
-// as a parse_error; the study's callers catch both (std::exception) and name the file.
+// The text is read as the study reads its files (parseDocument: nlohmann's parser with the
+// study's depth limit). The parser reports a number beyond double's range ("1e400") as
+// json::out_of_range (406), not as a parse_error; the study's callers catch both
+// (std::exception) and name the file.
 #include <cstddef>
 #include <cstdint>
 #include <cstdlib>
@@ -15,6 +17,7 @@
 #include <stdexcept>
 #include <string>
 
+#include "study/json_fields.hpp"
 #include "study/study_config.hpp"
 #include "study/study_header.hpp"
 #include "study/trial_record.hpp"
@@ -44,8 +47,10 @@ void roundTrip(const json& j, const Read& read) {
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   json j;
   try {
-    j = json::parse(data, data + size);
+    j = study::parseDocument(std::string(reinterpret_cast<const char*>(data), size));
   } catch (const json::exception&) {
+    return 0;
+  } catch (const std::runtime_error&) {  // nested deeper than kMaxJsonDepth
     return 0;
   }
   roundTrip(j, [](const json& d) { return study::recordFromJson(d); });

@@ -54,6 +54,11 @@ target_link_libraries(test_study PRIVATE nlohmann_json::nlohmann_json)
 tie_add_test(test_study_folder)
 add_dependencies(test_study_folder tie)
 target_link_libraries(test_study_folder PRIVATE nlohmann_json::nlohmann_json)
+# The readers of the study's own JSON files on inputs found by fuzz/study_files_fuzzer.cpp.
+tie_add_test(test_study_files ${PROJECT_SOURCE_DIR}/tools/tie/study/json_fields.cpp
+             ${PROJECT_SOURCE_DIR}/tools/tie/study/trial_record.cpp)
+target_include_directories(test_study_files PRIVATE ${PROJECT_SOURCE_DIR}/tools/tie)
+target_link_libraries(test_study_files PRIVATE nlohmann_json::nlohmann_json)
 # The Slurm executor (skipped, with the reason, when no Slurm is reachable; CI brings up a
 # single-node cluster with tools/ci/slurm_up.sh first).
 tie_add_test(test_study_slurm)

@@ -1,6 +1,7 @@
 #include "json_fields.hpp"
 
 #include <stdexcept>
+#include <string>
 
 namespace tie::cli::study {
 namespace {
@@ -10,6 +11,19 @@ namespace {
 }
 
 }  // namespace
+
+nlohmann::json parseDocument(const std::string& text) {
+  using nlohmann::json;
+  // `depth` counts the arrays and objects around the event: a container that starts at depth
+  // kMaxJsonDepth would be level kMaxJsonDepth + 1.
+  return json::parse(text, [](int depth, json::parse_event_t event, json&) {
+    const bool opens =
+        event == json::parse_event_t::array_start || event == json::parse_event_t::object_start;
+    if (opens && depth >= kMaxJsonDepth)
+      throw std::runtime_error("nested deeper than " + std::to_string(kMaxJsonDepth) + " levels");
+    return true;
+  });
+}
 
 const nlohmann::json& field(const nlohmann::json& j, const char* name) {
   if (!j.is_object()) throw std::runtime_error("not a JSON object");

@@ -8,6 +8,15 @@
 
 namespace tie::cli::study {
 
+// Study files nest a few levels (a task list: tasks, chunk, task, planner, options); a deeper
+// document (more than this many arrays and objects inside each other) is refused.
+inline constexpr int kMaxJsonDepth = 32;
+// The JSON text of one of the study's files. nlohmann's parser is iterative, but copying,
+// comparing and printing a document recurse once per level, so a document nested deeper than
+// kMaxJsonDepth levels is a std::runtime_error ("nested deeper than 32 levels") here instead of a
+// stack overflow later; malformed text is nlohmann's exception.
+nlohmann::json parseDocument(const std::string& text);
+
 // j[name]; "missing field 'name'" if j is not an object or has no such member.
 const nlohmann::json& field(const nlohmann::json& j, const char* name);
 // "field 'name'", as the readers below name a value.

@@ -3,6 +3,7 @@
 #include <charconv>
 
 #include "../cli_common.hpp"
+#include "json_fields.hpp"
 #include "study_config.hpp"
 
 namespace tie::cli::study {
@@ -51,7 +52,7 @@ std::variant<TrialRecord, Defect> checkRecordFile(const fs::path& dir, const fs:
 
   TrialRecord r;
   try {
-    r = recordFromJson(nlohmann::json::parse(readTextFile(file.string())));
+    r = recordFromJson(parseDocument(readTextFile(file.string())));
   } catch (const std::exception& e) {
     return defect("", std::string("not a trial record (") + e.what() + ")");
   }

@@ -28,7 +28,7 @@ std::optional<Submission> readSubmission(const fs::path& dir) {
   const fs::path file = submissionFile(dir);
   if (!fs::exists(file)) return std::nullopt;
   try {
-    const json j = json::parse(readTextFile(file.string()));
+    const json j = parseDocument(readTextFile(file.string()));
     return Submission{unsignedValue(field(j, "array"), fieldName("array")),
                       unsignedValue(field(j, "collect"), fieldName("collect")),
                       boolValue(field(j, "collected"), fieldName("collected"))};
@@ -65,7 +65,7 @@ std::size_t writeTasks(const fs::path& dir, const std::vector<TrialSpec>& pendin
 std::vector<std::vector<TrialSpec>> readTasks(const fs::path& dir) {
   const fs::path file = tasksFile(dir);
   try {
-    const json j = json::parse(readTextFile(file.string()));
+    const json j = parseDocument(readTextFile(file.string()));
     std::vector<std::vector<TrialSpec>> tasks;
     for (const json& chunk : arrayValue(field(j, "tasks"), fieldName("tasks"))) {
       tasks.emplace_back();

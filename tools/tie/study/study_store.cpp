@@ -5,6 +5,7 @@
 
 #include "../atomic_file.hpp"
 #include "../cli_common.hpp"
+#include "json_fields.hpp"
 #include "sha256.hpp"
 #include "study_outputs.hpp"
 #include "tie/engine/input_error.hpp"
@@ -19,7 +20,7 @@ const char* kHeaderFile = "study.json";
 
 StudyHeader readHeader(const fs::path& file) {
   try {
-    return headerFromJson(json::parse(readTextFile(file.string())));
+    return headerFromJson(parseDocument(readTextFile(file.string())));
   } catch (const InputError&) {
     throw;
   } catch (const std::exception& e) {
