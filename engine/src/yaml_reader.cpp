@@ -297,6 +297,9 @@ Eigen::MatrixXd readMatrix(Reporter& r, const Field& f) {
   }
   const Eigen::Index cols = values.empty() ? 0 : values[0].size();
   Eigen::MatrixXd m(static_cast<Eigen::Index>(values.size()), cols);
+  // Rows of no entries ("[[], []]", refused by the caller) have nothing to copy, and a row view
+  // of a matrix without storage would offset its null data pointer (UBSan: pointer-overflow).
+  if (cols == 0) return m;
   for (std::size_t i = 0; i < values.size(); ++i) {
     m.row(static_cast<Eigen::Index>(i)) = values[i].transpose();
   }
