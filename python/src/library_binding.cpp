@@ -301,8 +301,8 @@ on memory alignment; here they are summed in a fixed order, exactly symmetric).
             r.cost = costArgument(cost, "cost");
             r.count = std::size_t(intArgument(count, "count", 0, kNoMaximum));
             r.seed = seedArgument(seed);
-            r.options.n_s = n_s ? int(intArgument(*n_s, "n_s", 1, kMaxAttempts))
-                                : l.problem().tie.n_s;
+            r.options.n_s =
+                n_s ? int(intArgument(*n_s, "n_s", 1, kMaxAttempts)) : l.problem().tie.n_s;
             r.options.sampler = SamplerKind(samplerChoice("sampler", sampler));
             r.options.proposal = ProposalKind(samplerChoice("proposal", proposal));
             r.threads = int(intArgument(threads, "threads", 1, kMaxThreads));
