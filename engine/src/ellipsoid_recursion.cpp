@@ -43,8 +43,9 @@ std::vector<FactoredShape> run(const RecursionSystem& sys, const Eigen::VectorXd
   }
   const double rho2 = sys.rho * sys.rho;
 
-  Vec l;
-  Mat PhiInvT;
+  // Zero until used (only with a direction); initialised so GCC sees it is never read unset.
+  Vec l = Vec::Zero(n);
+  Mat PhiInvT = Mat::Zero(n, n);
   if (direction) {
     l = *direction;
     l.normalize();
