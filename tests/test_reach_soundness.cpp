@@ -129,9 +129,10 @@ TEST(ReachLibrary, InflatedGoalContainsEveryShortMotionFromTheGoal) {
 namespace tie {
 namespace {
 
-TEST(ReachLibrary, AFailedBuildNamesTheSetTheTimeAndTheMember) {
-  // x' = 40 x overflows double within a few seconds: the build must stop with a message naming
-  // where, not return sets with infinities in them.
+TEST(ReachLibrary, AnOverflowingSystemIsRefusedBeforeTheBuild) {
+  // x' = 40 x overflows double within a few seconds. The library once found out half-way (a
+  // member that was no longer positive definite); the growth bound of engine/limits.hpp refuses
+  // it before anything is allocated, with the bound that failed.
   Problem p;
   p.system.A = Eigen::MatrixXd::Identity(1, 1) * 40.0;
   p.system.B = Eigen::MatrixXd::Ones(1, 1);
@@ -145,16 +146,11 @@ TEST(ReachLibrary, AFailedBuildNamesTheSetTheTimeAndTheMember) {
   opt.directions = 0;
   try {
     (void)ReachLibrary::build(p, opt);
-    FAIL() << "the build should have failed";
-  } catch (const EngineError& e) {
-    const std::string what = e.what();
-    EXPECT_TRUE(what.rfind("forward set at t = ", 0) == 0 ||
-                what.rfind("backward set at h = ", 0) == 0)
-        << what;
-    EXPECT_NE(
-        what.find("ellipsoid 0 (trace weights): shape is not positive definite or not finite"),
-        std::string::npos)
-        << what;
+    FAIL() << "the build should have been refused";
+  } catch (const InputError& e) {
+    EXPECT_STREQ(e.what(),
+                 "reach: the reachable sets over the horizon 30 may reach a radius of inf "
+                 "(Gronwall bound, ||A|| = 40), above the maximum of 1e+130");
   }
 }
 

@@ -173,7 +173,8 @@ def test_bad_arguments_raise_value_error_with_a_message(toy2d):
     assert message(lambda: toy2d.sample(5, -1)) == "count: must be an integer >= 0, got -1"
     assert message(lambda: toy2d.sample(5, 1, seed=-1)) == (
         "seed: must be a non-negative 64-bit integer, got -1")
-    assert message(lambda: toy2d.sample(5, 1, n_s=0)) == "n_s: must be an integer >= 1, got 0"
+    assert message(lambda: toy2d.sample(5, 1, n_s=0)) == (
+        "n_s: must be an integer in [1, 100000], got 0")
     assert message(lambda: toy2d.sample(5, 1, sampler="exact")) == (
         "sampler: unknown value 'exact' (expected paper or uniform)")
     assert message(lambda: toy2d.sample(5, 1, proposal="best")) == (
