@@ -6,7 +6,8 @@ with the fused proposal (paper-fused) and the exactly uniform sampler (uniform, 
     PYTHONPATH=build/python /usr/bin/python3 tools/sampler_dimension.py OUT [--count N]
 
 For every problem and every cost T = r * T_lb (T_lb = the library's lower bound on the cost of the
-problem's start, r in --ratios) it draws --count samples with each sampler through the Python
+problem's start, r in --ratios; where that bound is 0 — the start inside the inflated goal ball,
+as on quadrotor3d — the best cost tie found instead, REFERENCE_COST below) it draws --count samples with each sampler through the Python
 module (the batched kernels, bit-identical to `tie sample`) and records:
 
   fallback ratio  samples that fell back to a uniform sample of the state bounds / samples
@@ -33,6 +34,9 @@ SAMPLERS = [("paper-member", "paper", "member"), ("paper-fused", "paper", "fused
             ("uniform", "uniform", "fused")]
 DEFAULT_PROBLEMS = ["toy2d", "moonlander", "chain4", "quadrotor_free", "chain6", "eightd",
                     "chain8", "chain10", "chain12", "quadrotor3d"]
+# Costs to scale by where the library's lower bound is 0: the best cost `tie plan --strategy tie
+# --time 5` found (seeds 1-3, docs/problems.md).
+REFERENCE_COST = {"quadrotor3d": 2.35}
 MAX_COUNT = 10**6  # per cell: the arrays of one call stay well under 100 MB at n = 12
 
 
@@ -107,16 +111,22 @@ def main():
                 file = os.path.join(a.out, "cells", f"{problem.name}_r{r:g}_{label}.json")
                 if os.path.exists(file):
                     with open(file) as f:
-                        rows.append(json.load(f))
+                        row = json.load(f)
+                    row.setdefault("reference", row["cost"] / row["ratio"])
+                    rows.append(row)
                 else:
                     if library is None:
                         library = tie.ReachLibrary.build(problem)
                         lower = library.lower_bound()
-                        if lower < 0:
-                            sys.exit(f"{path}: the library's backward sets never contain the start")
+                        if lower <= 0:
+                            lower = REFERENCE_COST.get(problem.name, -1.0)
+                        if lower <= 0:
+                            sys.exit(f"{path}: no lower bound (the start is in no backward set "
+                                     "or in the goal's) and no reference cost")
                     row = cell(library, problem, r * lower, sampler, proposal, a.count, a.seed,
                                a.n_s)
                     row["ratio"] = r
+                    row["reference"] = lower
                     write_atomic(file, json.dumps(row) + "\n")
                     rows.append(row)
                 done += 1
@@ -126,7 +136,7 @@ def main():
                       f"ETA {eta:.0f} s   ", end="", file=sys.stderr, flush=True)
     print(file=sys.stderr)
 
-    fields = ["problem", "dimension", "ratio", "cost", "sampler", "count", "n_s", "fallbacks",
+    fields = ["problem", "dimension", "ratio", "reference", "cost", "sampler", "count", "n_s", "fallbacks",
               "fallback_ratio", "drawn", "acceptance"]
     rows.sort(key=lambda r: (r["dimension"], r["problem"], r["ratio"], r["sampler"]))
     csv_path = os.path.join(a.out, "sampler_dimension.csv")
