@@ -21,7 +21,9 @@ INF = math.inf
 
 def med_iqr(values):
     v = np.array([INF if math.isnan(x) else x for x in values])
-    med, q1, q3 = np.median(v), np.percentile(v, 25), np.percentile(v, 75)
+    # percentiles interpolate, and inf - inf is nan: a quantile reaching an unsolved trial is ∞
+    med, q1, q3 = (INF if math.isnan(q) else q
+                   for q in (np.median(v), np.percentile(v, 25), np.percentile(v, 75)))
     fmt = lambda x: "∞" if math.isinf(x) else f"{x:.2f}"  # noqa: E731
     return med, f"{fmt(med)} [{fmt(q1)}, {fmt(q3)}]"
 
