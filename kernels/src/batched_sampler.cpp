@@ -45,7 +45,7 @@ struct BatchedSampler::Impl {
     if (p.mode == detail::SamplerMode::paper_member) {
       p.doomed = {doomed.get(), kDoomedEntries - 1};
     } else {
-      tab = tableOf(T);
+      tab = tableOf(T, parallel ? arena : nullptr, parallel);
       p.table = tab.get();
       p.source = &source;
     }
@@ -63,13 +63,18 @@ struct BatchedSampler::Impl {
     return fallbacks.load();
   }
 
-  // The table of cost T, built on the calling thread if T is not the last one's. One lock per
-  // call, none per sample: the parallel phase reads the table it is given.
-  std::shared_ptr<const detail::ProposalTable> tableOf(double T) const {
+  // The table of cost T, built if T is not the last one's (its fused proposals in `arena` for a
+  // parallel call). One lock per call, none per sample: the sampling phase reads the table it is
+  // given.
+  std::shared_ptr<const detail::ProposalTable> tableOf(double T, tbb::task_arena* arena,
+                                                       bool parallel) const {
     const std::lock_guard lock(mutex);
     if (!table || table->T != T) {
-      table = mode() == detail::SamplerMode::uniform ? detail::buildUniformTable(source, T)
-                                                     : detail::buildPaperTable(source, T);
+      if (mode() == detail::SamplerMode::uniform) {
+        table = detail::buildUniformTable(source, T);
+      } else {
+        inArena(arena, [&] { table = detail::buildPaperTable(source, T, parallel); });
+      }
     }
     return table;
   }

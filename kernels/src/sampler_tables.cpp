@@ -1,8 +1,8 @@
 // The per-T tables of the batched samplers (sampler_proposals.hpp), from the engine's own objects:
 // ProposalCache for every pair's proposal (so that the kernels draw from exactly the regions the
 // scalar references draw from), UniformPairTable for the uniform sampler's pairs and weights.
-// Built before the parallel phase; the fused proposals of a table are computed in parallel
-// (ProposalCache is thread-safe, and a proposal is a pure function of its pair).
+// Built before the sampling phase; the fused proposals of a table are computed in parallel for a
+// parallel call (ProposalCache is thread-safe, and a proposal is a pure function of its pair).
 #include "sampler_tables.hpp"
 
 #include <algorithm>
@@ -11,6 +11,7 @@
 
 #include "tie/engine/reach_library.hpp"
 #include "tie/engine/uniform_time_informed_sampler.hpp"
+#include "tie/kernels/parallel.hpp"
 
 namespace tie::kernels::detail {
 
@@ -89,17 +90,20 @@ class Packer {
   std::vector<std::pair<PackedProposal*, Offsets>> pending_;
 };
 
-// cache.get for every pair, on the calling thread. Not in parallel: the engine's fusion rounds
-// differently at other heap addresses. Its Eigen temporaries are only 16-byte aligned
-// (EIGEN_MAX_ALIGN_BYTES=16), and Eigen's small coefficient-based products vectorise the part of
-// the destination that is aligned to the vector width (with FMA) and do the rest in scalar code
-// (without): where that split falls depends on the address modulo 32 / 64, which a worker
-// thread's malloc arena changes. Fused on a worker, a proposal could differ in the last bit from
-// the scalar reference's (fused on the caller's thread). Fills the cache, so that the sequential
-// reads that follow are hits.
-std::vector<Proposal> proposalsOf(const ProposalCache& cache, const std::vector<GridPair>& pairs) {
+// cache.get for every pair, in order or in parallel within the current arena. The same either way:
+// ProposalCache is thread-safe and a fused proposal is a pure function of its pair, bit for bit
+// wherever it is computed (the engine is built with EIGEN_UNALIGNED_VECTORIZE=0, so Eigen's
+// products do not round differently at other heap addresses; engine/CMakeLists.txt). Fills the
+// cache, so that the sequential reads that follow are hits.
+std::vector<Proposal> proposalsOf(const ProposalCache& cache, const std::vector<GridPair>& pairs,
+                                  bool parallel) {
   std::vector<Proposal> out(pairs.size());
-  for (std::size_t p = 0; p < pairs.size(); ++p) out[p] = cache.get(pairs[p].i, pairs[p].j);
+  const auto get = [&](std::size_t p) { out[p] = cache.get(pairs[p].i, pairs[p].j); };
+  if (parallel) {
+    parallelJobs(pairs.size(), 4, get);
+  } else {
+    for (std::size_t p = 0; p < pairs.size(); ++p) get(p);
+  }
   return out;
 }
 
@@ -145,7 +149,8 @@ void packCoverage(const PackedLibrary& lib, ProposalTable& tab) {
 
 }  // namespace
 
-std::shared_ptr<const ProposalTable> buildPaperTable(const ProposalSource& source, double T) {
+std::shared_ptr<const ProposalTable> buildPaperTable(const ProposalSource& source, double T,
+                                                     bool parallel) {
   const PackedLibrary& lib = *source.lib;
   const ReachLibrary& engine = lib.library();
   const int last = lib.lastIndex();
@@ -168,7 +173,7 @@ std::shared_ptr<const ProposalTable> buildPaperTable(const ProposalSource& sourc
     }
   }
   tab->first_of_kf[std::size_t(last) + 1] = int(pairs.size());
-  const std::vector<Proposal> props = proposalsOf(*source.cache, pairs);
+  const std::vector<Proposal> props = proposalsOf(*source.cache, pairs, parallel);
   tab->pairs.resize(pairs.size());
   Packer packer(lib);
   for (std::size_t p = 0; p < pairs.size(); ++p) {

@@ -16,8 +16,10 @@ struct ProposalSource {
 };
 
 // Alg. 1 with the cache's proposals: every pair (near(t), near(T - t)), t in [0, T], by kf.
-// Built on the calling thread (sampler_tables.cpp, proposalsOf: why not in parallel).
-std::shared_ptr<const ProposalTable> buildPaperTable(const ProposalSource& source, double T);
+// The fused proposals are computed in parallel within the current arena when `parallel` (the
+// table is the same either way: sampler_tables.cpp, proposalsOf).
+std::shared_ptr<const ProposalTable> buildPaperTable(const ProposalSource& source, double T,
+                                                     bool parallel);
 // The uniform sampler: UniformPairTable(cache, T) with the coverage arrays.
 std::shared_ptr<const ProposalTable> buildUniformTable(const ProposalSource& source, double T);
 

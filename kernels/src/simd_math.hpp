@@ -8,6 +8,7 @@
 //
 // Prefilter only: these values never reach a returned sample. Relative errors are ~1e-15; the
 // sampler's margins assume 1e-10 on the unit-ball point, and the accuracy test checks 1e-13.
+#include <array>
 #include <cmath>
 #include <cstddef>
 #include <numbers>
@@ -30,6 +31,15 @@ inline vd vsqrt(vd x) {
 #endif
 }
 
+// c[0] x^(N-1) + c[1] x^(N-2) + ... + c[N-1] by Horner's rule: one FMA per coefficient, highest
+// first.
+template <std::size_t N>
+inline vd horner(vd x, const std::array<double, N>& c) {
+  vd p = splat<W>(c[0]);
+  for (std::size_t i = 1; i < N; ++i) p = madd(p, x, c[i]);
+  return p;
+}
+
 // log(x) for normal x > 0 (and x = 0 gives about -709.1).
 inline vd vlog(vd x) {
   const vi bits = (vi)x;
@@ -42,18 +52,8 @@ inline vd vlog(vd x) {
   const vd s = f / (m + 1.0);
   const vd s2 = s * s;
   // log(m) = 2 atanh(s) = 2 s (1 + s^2/3 + s^4/5 + ...), |s| <= 0.1716
-  vd p = splat<W>(1.0 / 23);
-  p = madd(p, s2, 1.0 / 21);
-  p = madd(p, s2, 1.0 / 19);
-  p = madd(p, s2, 1.0 / 17);
-  p = madd(p, s2, 1.0 / 15);
-  p = madd(p, s2, 1.0 / 13);
-  p = madd(p, s2, 1.0 / 11);
-  p = madd(p, s2, 1.0 / 9);
-  p = madd(p, s2, 1.0 / 7);
-  p = madd(p, s2, 1.0 / 5);
-  p = madd(p, s2, 1.0 / 3);
-  p = madd(p, s2, 1.0);
+  const vd p = horner(s2, std::array{1.0 / 23, 1.0 / 21, 1.0 / 19, 1.0 / 17, 1.0 / 15, 1.0 / 13,
+                                     1.0 / 11, 1.0 / 9, 1.0 / 7, 1.0 / 5, 1.0 / 3, 1.0});
   const vd ed = __builtin_convertvector(e, vd);
   return madd(ed, std::numbers::ln2, (s + s) * p);
 }
@@ -63,20 +63,11 @@ inline vd vexp(vd y) {
   y = y < -700.0 ? splat<W>(-700.0) : y;
   const vd kd = (y * std::numbers::log2e + 0x1.8p52) - 0x1.8p52;
   const vd r = (y - kd * 0x1.62e42fefa3800p-1) - kd * 0x1.ef35793c76730p-45;
-  vd p = splat<W>(1.0 / 6227020800.0);  // 1/13!
-  p = madd(p, r, 1.0 / 479001600.0);    // 1/12!
-  p = madd(p, r, 1.0 / 39916800.0);
-  p = madd(p, r, 1.0 / 3628800.0);
-  p = madd(p, r, 1.0 / 362880.0);
-  p = madd(p, r, 1.0 / 40320.0);
-  p = madd(p, r, 1.0 / 5040.0);
-  p = madd(p, r, 1.0 / 720.0);
-  p = madd(p, r, 1.0 / 120.0);
-  p = madd(p, r, 1.0 / 24.0);
-  p = madd(p, r, 1.0 / 6.0);
-  p = madd(p, r, 0.5);
-  p = madd(p, r, 1.0);
-  p = madd(p, r, 1.0);
+  // e^r = sum r^k / k!, k = 0 .. 13 (1/13! first)
+  const vd p =
+      horner(r, std::array{1.0 / 6227020800.0, 1.0 / 479001600.0, 1.0 / 39916800.0, 1.0 / 3628800.0,
+                           1.0 / 362880.0, 1.0 / 40320.0, 1.0 / 5040.0, 1.0 / 720.0, 1.0 / 120.0,
+                           1.0 / 24.0, 1.0 / 6.0, 0.5, 1.0, 1.0});
   const vi ki = __builtin_convertvector(kd, vi);
   return p * (vd)((ki + 1023) << 52);
 }
@@ -88,22 +79,14 @@ inline void vsincos2pi(vd u, vd& c, vd& s) {
   const vd r = (x - qd) * (std::numbers::pi / 2);
   const vi q = __builtin_convertvector(qd, vi) & 3;
   const vd r2 = r * r;
-  vd sp = splat<W>(-1.0 / 1307674368000.0);  // -1/15!
-  sp = madd(sp, r2, 1.0 / 6227020800.0);
-  sp = madd(sp, r2, -1.0 / 39916800.0);
-  sp = madd(sp, r2, 1.0 / 362880.0);
-  sp = madd(sp, r2, -1.0 / 5040.0);
-  sp = madd(sp, r2, 1.0 / 120.0);
-  sp = madd(sp, r2, -1.0 / 6.0);
+  // sin r = r + r^3 (-1/3! + r^2/5! - ...), cos r = 1 + r^2 (-1/2! + r^2/4! - ...): Taylor to
+  // r^15 / r^16 (|r| <= pi / 4)
+  const vd sp = horner(r2, std::array{-1.0 / 1307674368000.0, 1.0 / 6227020800.0, -1.0 / 39916800.0,
+                                      1.0 / 362880.0, -1.0 / 5040.0, 1.0 / 120.0, -1.0 / 6.0});
   const vd sn = madd(r * r2, sp, r);
-  vd cp = splat<W>(1.0 / 20922789888000.0);  // 1/16!
-  cp = madd(cp, r2, -1.0 / 87178291200.0);
-  cp = madd(cp, r2, 1.0 / 479001600.0);
-  cp = madd(cp, r2, -1.0 / 3628800.0);
-  cp = madd(cp, r2, 1.0 / 40320.0);
-  cp = madd(cp, r2, -1.0 / 720.0);
-  cp = madd(cp, r2, 1.0 / 24.0);
-  cp = madd(cp, r2, -0.5);
+  const vd cp =
+      horner(r2, std::array{1.0 / 20922789888000.0, -1.0 / 87178291200.0, 1.0 / 479001600.0,
+                            -1.0 / 3628800.0, 1.0 / 40320.0, -1.0 / 720.0, 1.0 / 24.0, -0.5});
   const vd cs = madd(r2, cp, 1.0);
   // quadrant q: (cos, sin) = (c, s), (-s, c), (-c, -s), (s, -c) of the reduced angle
   const vi odd = (q & 1) != 0;

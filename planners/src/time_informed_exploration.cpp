@@ -46,12 +46,6 @@ struct TimeInformedExploration::Kernels {
     if (options.grid == TauGrid::paper) paper_grid.emplace(library, TauGrid::paper);
   }
 
-  // Samples first .. first + out.count() - 1 of (T, seed) into out; returns the fallbacks.
-  std::size_t draw(double T, std::uint64_t seed, std::uint64_t first,
-                   const kernels::SampleOutputView& out) {
-    return sampler.sampleParallel(T, seed, first, out);
-  }
-
   // Whether samples [first, first + count) of (T, seed) are in the draw-ahead cache. ahead_T
   // starts at kNoSolution, which is never asked for: no hit before the first draw.
   bool cached(double T, std::uint64_t seed, std::uint64_t first, std::size_t count) const {
@@ -68,7 +62,7 @@ struct TimeInformedExploration::Kernels {
     }
     const kernels::SampleOutputView out{std::span(ahead.data(), std::size_t(ahead.size())),
                                         int(ahead.rows()), ahead_t, ahead_fallback, ahead_attempts};
-    draw(T, seed, first, out);
+    sampler.sampleParallel(T, seed, first, out);
     ahead_T = T;
     ahead_seed = seed;
     ahead_first = first;
@@ -111,7 +105,7 @@ void TimeInformedExploration::sampleBatch(double best_cost, std::uint64_t seed,
                                       int(samples.rows()), std::span(k.t).first(count),
                                       std::span(k.fallback).first(count),
                                       std::span(k.attempts).first(count)};
-  fallbacks_ += k.draw(best_cost, seed, first_index, out);
+  fallbacks_ += k.sampler.sampleParallel(best_cost, seed, first_index, out);
   calls_ += count;
 }
 

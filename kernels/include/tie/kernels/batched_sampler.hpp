@@ -17,7 +17,7 @@
 //
 // paper + fused and uniform draw from the pairs' proposals of the engine's ProposalCache (the
 // same regions as the references), packed into a table per T that is built before the parallel
-// phase (on the calling thread, see sampler_tables.cpp; the last T's table is kept), sample by
+// phase (its fused proposals in parallel for sampleParallel; the last T's table is kept), sample by
 // sample: each candidate exactly as the engine draws it, tested on the packed library (bounding
 // balls, then members, the engine deciding near a boundary). The uniform sampler's first-pair rule
 // tests a candidate against the earlier pairs of S(T) W at a time, structure of arrays over the
