@@ -160,24 +160,15 @@ TEST_P(KernelSamplerOptions, FusedIdenticalAtLooseT) {
 INSTANTIATE_TEST_SUITE_P(Problems, KernelSamplerOptions, ::testing::ValuesIn(kProblems));
 
 TEST(KernelSamplerOptions, IdenticalInOddAndOtherDimensions) {
-  int tested = 0;
-  for (std::uint64_t seed = 1; seed < 200 && tested < 4; ++seed) {
-    const Problem p = test::randomProblem(seed);
-    if (p.dimension() % 2 == 0) continue;  // odd n: the dynamic path and the straddling spare
-    ReachOptions opt = ReachOptions::fromProblem(p);
-    opt.horizon = 8.0;
-    opt.directions = 3;
-    const ReachLibrary lib = ReachLibrary::build(p, opt);
-    const double lower = lib.lowerBound(p.start);
-    if (lower <= 0.0 || lower > 5.0) continue;
-    const std::string what = p.name + " n=" + std::to_string(p.dimension());
-    SamplerOptions o = kPaperFused;
-    o.n_s = 6;
-    expectIdentical(lib, p.state_bounds, o, 1.5 * lower, 3000, seed, what);
-    expectIdentical(lib, p.state_bounds, kUniformFused, 1.5 * lower, 600, seed, what);
-    expectIdentical(lib, p.state_bounds, kUniformMember, 1.2 * lower, 300, seed, what);
-    ++tested;
-  }
+  const int tested = test::forOddDimensionLibraries(
+      4, [](const Problem& p, const ReachLibrary& lib, double lower, std::uint64_t seed) {
+        const std::string what = p.name + " n=" + std::to_string(p.dimension());
+        SamplerOptions o = kPaperFused;
+        o.n_s = 6;
+        expectIdentical(lib, p.state_bounds, o, 1.5 * lower, 3000, seed, what);
+        expectIdentical(lib, p.state_bounds, kUniformFused, 1.5 * lower, 600, seed, what);
+        expectIdentical(lib, p.state_bounds, kUniformMember, 1.2 * lower, 300, seed, what);
+      });
   EXPECT_GE(tested, 3);
 }
 

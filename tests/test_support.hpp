@@ -9,6 +9,7 @@
 #include "tie/engine/problem.hpp"
 #include "tie/engine/problem_file.hpp"
 #include "tie/engine/random_stream.hpp"
+#include "tie/engine/reach_library.hpp"
 #include "tie/engine/zero_order_hold.hpp"
 
 namespace tie::test {
@@ -123,6 +124,28 @@ inline Problem randomProblem(std::uint64_t seed) {
   p.goal.radius = rng.uniform(0.2, 1.0);
   p.tie.horizon = 5.0;
   return p;
+}
+
+// The oracle tests' odd dimensions (the kernels' dynamic path and the straddling spare lane):
+// calls test(problem, library, lower bound, seed) for random problems of odd dimension whose
+// library (horizon 8, 3 directions) has a lower bound in (0, 5], until `wanted` were tested or
+// 200 seeds were tried; returns how many were tested.
+template <class Test>
+int forOddDimensionLibraries(int wanted, const Test& test) {
+  int tested = 0;
+  for (std::uint64_t seed = 1; seed < 200 && tested < wanted; ++seed) {
+    const Problem p = randomProblem(seed);
+    if (p.dimension() % 2 == 0) continue;
+    ReachOptions opt = ReachOptions::fromProblem(p);
+    opt.horizon = 8.0;
+    opt.directions = 3;
+    const ReachLibrary lib = ReachLibrary::build(p, opt);
+    const double lower = lib.lowerBound(p.start);
+    if (lower <= 0.0 || lower > 5.0) continue;
+    test(p, lib, lower, seed);
+    ++tested;
+  }
+  return tested;
 }
 
 }  // namespace tie::test

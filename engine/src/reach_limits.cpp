@@ -1,24 +1,16 @@
 #include "tie/engine/reach_limits.hpp"
 
-#include <charconv>
 #include <cmath>
 #include <limits>
 
+#include "tie/engine/input_reporter.hpp"
 #include "tie/engine/limits.hpp"
 #include "tie/engine/reach_library.hpp"
 #include "tie/engine/zero_order_hold.hpp"
 
 namespace tie {
-namespace {
 
-// Shortest round-trip form, as the problem checks print numbers.
-std::string numberText(double v) {
-  char text[32];
-  const auto end = std::to_chars(text, text + sizeof text, v).ptr;
-  return std::string(text, end);
-}
-
-}  // namespace
+using input::numberText;  // shortest round-trip form, as the problem checks print numbers
 
 std::int64_t gridPoints(double delta, double horizon) {
   const double intervals = std::ceil(horizon / delta - 1e-9);

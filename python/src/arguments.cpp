@@ -77,4 +77,12 @@ double costArgument(double value, const char* name) {
   return value;
 }
 
+int optionArgument(const StrategyOption& option, py::handle value) {
+  if (!PyUnicode_Check(value.ptr())) {
+    throw py::type_error(std::string(option.key) + ": expected a string (" + option.valueList() +
+                         ")");
+  }
+  return option.parse(value.cast<std::string>());
+}
+
 }  // namespace tie::python

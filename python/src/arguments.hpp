@@ -10,6 +10,8 @@
 #include <string>
 #include <vector>
 
+#include "tie/planners/strategy_registry.hpp"
+
 namespace tie::python {
 
 namespace py = pybind11;
@@ -30,6 +32,10 @@ std::int64_t intArgument(py::handle value, const char* name, std::int64_t min, s
 std::uint64_t seedArgument(py::handle value);  // "seed": a non-negative 64-bit integer
 // A best cost T: finite and > 0 ("<name>: must be > 0 and finite, got <v>").
 double costArgument(double value, const char* name);
+
+// A registry option's value given as a Python string: its index among option.values
+// (StrategyOption::parse: ValueError "<key>: unknown value ..."), TypeError for a non-string.
+int optionArgument(const StrategyOption& option, py::handle value);
 
 // InputError with this text (a ValueError in Python).
 [[noreturn]] void fail(const std::string& message);

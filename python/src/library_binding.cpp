@@ -150,11 +150,7 @@ struct SampleRequest {
 // sampler= / proposal=: the registry's option of that key (its values and messages, as
 // `tie sample --sampler` / `--proposal`).
 int samplerChoice(const char* key, const py::handle& value) {
-  const StrategyOption& option = findStrategyOption(key);
-  if (!PyUnicode_Check(value.ptr())) {
-    throw py::type_error(std::string(key) + ": expected a string (" + option.valueList() + ")");
-  }
-  return option.parse(value.cast<std::string>());  // "sampler: unknown value ..." if not one
+  return optionArgument(findStrategyOption(key), value);
 }
 
 py::dict sample(const Library& lib, const SampleRequest& r) {

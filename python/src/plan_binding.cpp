@@ -100,10 +100,7 @@ StrategyOptions strategyOptions(const StrategyInfo& strategy, const py::kwargs& 
                            "' (strategy options: " + known + ")");
     }
     if (!strategy.reads(option->key)) fail(strategy.lacksOption(*option));
-    if (!PyUnicode_Check(value.ptr())) {
-      throw py::type_error(name + ": expected a string (" + option->valueList() + ")");
-    }
-    option->set(options, option->parse(value.cast<std::string>()));
+    option->set(options, optionArgument(*option, value));
   }
   return options;
 }

@@ -11,7 +11,6 @@
 // are then drawn in chunks and streamed, so memory does not grow with --count.
 #include <CLI/CLI.hpp>
 #include <algorithm>
-#include <charconv>
 #include <cmath>
 #include <cstdint>
 #include <cstdio>
@@ -19,7 +18,6 @@
 #include <nlohmann/json.hpp>
 #include <span>
 #include <string>
-#include <system_error>
 #include <vector>
 
 #include "cli_common.hpp"

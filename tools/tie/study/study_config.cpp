@@ -1,7 +1,6 @@
 #include "study_config.hpp"
 
 #include <algorithm>
-#include <charconv>
 #include <cmath>
 #include <limits>
 #include <stdexcept>
@@ -43,12 +42,6 @@ std::string fileSafe(const std::string& label) {
     if (!ok) c = '_';
   }
   return s;
-}
-
-std::string numberText(double x) {
-  if (!std::isfinite(x)) return x > 0 ? "inf" : (x < 0 ? "-inf" : "nan");
-  char buf[32];
-  return std::string(buf, std::to_chars(buf, buf + sizeof buf, x).ptr);
 }
 
 const char* clockName(ClockKind clock) {

@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "tie/engine/input_reporter.hpp"
 #include "tie/planners/plan_clock.hpp"
 #include "tie/planners/strategy_registry.hpp"
 
@@ -98,6 +99,6 @@ struct TrialSettings {
 const char* clockName(ClockKind clock);  // "cpu" or "wall"
 
 // The number as the study writes it ("0.5", "20"): the shortest text that reads back the same.
-std::string numberText(double x);
+using input::numberText;
 
 }  // namespace tie::cli::study
