@@ -61,10 +61,8 @@ def cell(library, problem, cost, sampler, proposal, count, seed, n_s):
                        proposal=proposal)
     fallback = s["fallback"]
     fallbacks = int(fallback.sum())
-    if sampler == "uniform":
-        drawn = int(s["candidates"].sum())
-    else:  # attempt a of a success means a - 1 failed draws before it; a fallback drew n_s
-        drawn = int(s["attempts"][~fallback].sum()) + fallbacks * n_s
+    # a success at attempt a drew a points, a fallback n_s (its attempts entry)
+    drawn = int(s["candidates" if sampler == "uniform" else "attempts"].sum())
     delivered = count - fallbacks
     return {"problem": problem.name, "dimension": library.dimension, "cost": cost,
             "sampler": sampler + "-" + proposal if sampler == "paper" else sampler,
@@ -111,9 +109,7 @@ def main():
                 file = os.path.join(a.out, "cells", f"{problem.name}_r{r:g}_{label}.json")
                 if os.path.exists(file):
                     with open(file) as f:
-                        row = json.load(f)
-                    row.setdefault("reference", row["cost"] / row["ratio"])
-                    rows.append(row)
+                        rows.append(json.load(f))
                 else:
                     if library is None:
                         library = tie.ReachLibrary.build(problem)
@@ -126,7 +122,6 @@ def main():
                     row = cell(library, problem, r * lower, sampler, proposal, a.count, a.seed,
                                a.n_s)
                     row["ratio"] = r
-                    row["reference"] = lower
                     write_atomic(file, json.dumps(row) + "\n")
                     rows.append(row)
                 done += 1
@@ -138,6 +133,8 @@ def main():
 
     fields = ["problem", "dimension", "ratio", "reference", "cost", "sampler", "count", "n_s", "fallbacks",
               "fallback_ratio", "drawn", "acceptance"]
+    for row in rows:  # the cost T was scaled from: the lower bound or the reference cost
+        row["reference"] = row["cost"] / row["ratio"]
     rows.sort(key=lambda r: (r["dimension"], r["problem"], r["ratio"], r["sampler"]))
     csv_path = os.path.join(a.out, "sampler_dimension.csv")
     with open(csv_path + ".tmp", "w", newline="") as f:

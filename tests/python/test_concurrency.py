@@ -160,6 +160,7 @@ def test_ctrl_c_interrupts_a_plan_within_half_a_second(batch):
     lines = out.split("\n")
     assert lines[0].startswith("interrupted"), out
     latency = float(lines[0].split()[1]) - sent
+    print(f"batch {batch}: KeyboardInterrupt {1000 * latency:.1f} ms after SIGINT")
     assert latency < 0.5, f"KeyboardInterrupt {latency:.3f} s after SIGINT"
     assert lines[1] == "usable 200"
     assert child.returncode == 0
