@@ -3,6 +3,9 @@
 // embedded interpreter (tie_bench_python; needs TIE_BUILD_PYTHON):
 //   BM_PyVsCpp/sample/T<k>  library.sample(6, 10**6, threads=k)
 //   BM_PyVsCpp/inside/T<k>  library.inside(6, t, x, threads=k) for those 10^6 samples
+//   BM_PyTwoPlans           two tie.plan calls (quadrotor, tie, 30 000 iterations) in two Python
+//                           threads against one: about 1 when the GIL is released while planning,
+//                           2 were it held (counter two_over_one, medians of the wall times)
 // Every iteration makes the C++ call and the Python call back to back (in alternating order), so
 // both see the same machine; the counters are the median wall times of each (cpp_ms,
 // python_ms), their ratio python / cpp, and for one thread the ratio of the medians of the
@@ -164,6 +167,42 @@ void pyVsCpp(benchmark::State& state, bool sampling, int threads) {
   state.counters[sampling ? "fallbacks" : "kept"] = double(cpp_result);
 }
 
+// k plans in k Python threads at once; returns the wall seconds. Every plan is the same plan
+// (fixed seed and iteration budget), which the function checks.
+constexpr const char* kTwoPlans = R"(
+import threading, time
+import tie
+_problem = tie.load_problem(PROBLEM)
+def plans_at_once(k):
+    results = []
+    threads = [threading.Thread(target=lambda: results.append(
+        tie.plan(_problem, "tie", iterations=30000, seed=4))) for _ in range(k)]
+    start = time.monotonic()
+    for t in threads:
+        t.start()
+    for t in threads:
+        t.join()
+    seconds = time.monotonic() - start
+    if any(r["stats"] != results[0]["stats"] for r in results):
+        raise RuntimeError("concurrent plans differ")
+    return seconds
+)";
+
+void pyTwoPlans(benchmark::State& state) {
+  py::dict scope;
+  scope["PROBLEM"] = quadrotorPath();
+  py::exec(kTwoPlans, scope);
+  const py::object plansAtOnce = scope["plans_at_once"];
+  std::vector<double> one, two;
+  for (auto _ : state) {  // alternating, so both see the same machine
+    one.push_back(plansAtOnce(1).cast<double>());
+    two.push_back(plansAtOnce(2).cast<double>());
+  }
+  state.counters["one_ms"] = 1e3 * median(one);
+  state.counters["two_ms"] = 1e3 * median(two);
+  state.counters["two_over_one"] = median(two) / median(one);
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -178,6 +217,8 @@ int main(int argc, char** argv) {
           ->Unit(benchmark::kMillisecond);
     }
   }
+  benchmark::RegisterBenchmark("BM_PyTwoPlans", pyTwoPlans)->Iterations(10)->Unit(
+      benchmark::kMillisecond);
   benchmark::Initialize(&argc, argv);
   if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
   benchmark::RunSpecifiedBenchmarks();

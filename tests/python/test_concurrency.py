@@ -13,7 +13,7 @@ import numpy as np
 import pytest
 
 import tie
-from conftest import CLI, problem_path
+from conftest import problem_path
 
 
 def longest_pause_of_python_while(call):
@@ -77,55 +77,23 @@ def test_two_plans_in_two_threads_run_at_the_same_time():
     assert min(reports[0][-1], reports[1][-1]) > max(reports[0][0], reports[1][0])
 
 
-def wall_time(calls):
-    """Seconds to run the callables at once, each in its own thread."""
-    threads = [threading.Thread(target=c) for c in calls]
-    start = time.monotonic()
+def test_two_plans_in_two_threads_are_the_same_plan():
+    """Concurrent plans share nothing mutable: for a fixed seed and iteration budget both equal the
+    plan made alone. (How long two take against one is measured by tie_bench_python's
+    BM_PyTwoPlans, docs/python.md; a unit test does not time.)"""
+    problem = tie.load_problem(problem_path("quadrotor"))
+    alone = tie.plan(problem, "tie", iterations=20000, seed=4)
+    plans = []
+    threads = [threading.Thread(target=lambda: plans.append(
+        tie.plan(problem, "tie", iterations=20000, seed=4))) for _ in range(2)]
     for t in threads:
         t.start()
     for t in threads:
         t.join()
-    return time.monotonic() - start
-
-
-@pytest.mark.skipif(os.cpu_count() < 2, reason="needs 2 cores")
-def test_two_plans_in_two_threads_take_about_the_time_of_one():
-    """Two plans in two threads against one. Serialised by the GIL they would take twice as long.
-    Only rounds in which the machine had two free cores count: two `tie plan` processes, measured
-    just before and just after, took at most 1.3 x one (other load may share the cores); with no
-    such round in five the machine is too busy to tell, and the test is skipped."""
-    problem = tie.load_problem(problem_path("quadrotor"))
-    plans = []
-
-    def one():
-        plans.append(tie.plan(problem, "tie", iterations=30000, seed=4))
-
-    command = [CLI, "plan", problem_path("quadrotor"), "--strategy", "tie", "--iterations",
-               "30000", "--seed", "4"]
-
-    def process():
-        subprocess.run(command, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL, check=True)
-
-    def processes_ratio():
-        return wall_time([process, process]) / wall_time([process])
-
-    rounds = []
-    for _ in range(5):
-        before = processes_ratio()
-        threads = wall_time([one, one]) / wall_time([one])
-        processes = max(before, processes_ratio())  # the machine before and after
-        rounds.append((threads, processes))
-        if processes <= 1.3 and threads < 1.5:
-            break
-    for plan in plans:  # concurrent plans are the same plan
-        assert plan["stats"] == plans[0]["stats"]
-        assert np.array_equal(plan["states"], plans[0]["states"])
-    print("two plans / one (threads, processes):",
-          ", ".join(f"({t:.2f}, {p:.2f})" for t, p in rounds))
-    free = [t for t, p in rounds if p <= 1.3]
-    if not free:
-        pytest.skip(f"no two free cores: two processes took {min(p for _, p in rounds):.2f} x one")
-    assert min(free) < 1.5, rounds
+    assert len(plans) == 2
+    for plan in plans:
+        assert plan["stats"] == alone["stats"]
+        assert np.array_equal(plan["states"], alone["states"])
 
 
 CHILD = textwrap.dedent("""
