@@ -180,6 +180,14 @@ void sampleScalar(benchmark::State& state, std::string name, std::string variant
     }
   }
   sampleCounters(state, index, fallbacks, candidates, T);
+  if (o.sampler == tie::SamplerKind::uniform && candidates > 0) {
+    // Where the candidates go: in_pair = share inside their pair's F ∩ B ∩ bounds (1 - in_pair
+    // is the proposals' looseness), first = share of those kept (the rest lie in an earlier
+    // pair's intersection too: the pairs' overlap).
+    const double in_pair = double(index - fallbacks + uniform.covered());
+    state.counters["in_pair"] = in_pair / double(candidates);
+    state.counters["first"] = in_pair > 0 ? double(index - fallbacks) / in_pair : 0.0;
+  }
 }
 
 void sampleBatched(benchmark::State& state, std::string name, std::string variant, double T,

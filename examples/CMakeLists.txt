@@ -42,7 +42,20 @@ tie_checked_example(tis_coverage ${PROJECT_SOURCE_DIR}/problems)
 # (ompl_quadrotor_check.py).
 add_executable(ompl_quadrotor ompl_quadrotor.cpp)
 target_link_libraries(ompl_quadrotor PRIVATE tie::ompl)
-tie_checked_example(ompl_quadrotor ${CMAKE_CURRENT_BINARY_DIR}/ompl_quadrotor_check)
+# Its first plan must reach the goal within --plan-time seconds of wall clock: 3 in a Release
+# build; a sanitizer build runs about 10x slower.
+set(_tie_plan_time 3)
+if(TIE_SANITIZE)
+  set(_tie_plan_time 30)
+endif()
+tie_checked_example(ompl_quadrotor ${CMAKE_CURRENT_BINARY_DIR}/ompl_quadrotor_check
+                    --plan-time ${_tie_plan_time})
+
+# The tests that run OMPL's own control::SST carry the label ompl_sst: CI's ASan job runs them with
+# the slow unwinder, so that its leak suppression (tools/ci/lsan.supp) can see the OMPL frames.
+if(TIE_BUILD_TESTS)
+  set_tests_properties(example_api_ompl_sampler example_ompl_quadrotor PROPERTIES LABELS ompl_sst)
+endif()
 
 # The Python examples (examples/python, docs/python.md), run against the build tree's package.
 if(TIE_BUILD_PYTHON AND TIE_BUILD_TESTS)

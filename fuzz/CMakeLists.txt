@@ -1,12 +1,28 @@
 # libFuzzer targets (TIE_BUILD_FUZZERS, clang only; tools/ci/fuzz.sh builds and runs them). Each
 # reads arbitrary bytes with one of tie's input readers; fuzz/corpus/<target>/ holds its seeds.
-# The whole build is meant to be compiled with -fsanitize=address,undefined,fuzzer-no-link
-# (TIE_SANITIZE), so that the libraries are instrumented for coverage and errors too; the targets
-# add libFuzzer's main.
+# The build is meant to be compiled with -fsanitize=address,undefined (TIE_SANITIZE: CI's ASan
+# build, tools/ci/asan_build.sh, which also runs the whole test suite); the targets add
+# libFuzzer's main.
 if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
   message(FATAL_ERROR "TIE_BUILD_FUZZERS needs clang (libFuzzer); configure with "
                       "-DCMAKE_CXX_COMPILER=clang++-14")
 endif()
+
+# libFuzzer's coverage instrumentation (its guidance: a counter per edge and a callback per
+# comparison) only in the sources the fuzzed bytes go through: the readers and validation below,
+# and the targets' own sources (-fsanitize=fuzzer). Everywhere else it would slow the test suite
+# that shares this build several times over (the planner's and kernels' hot loops) and guide
+# nothing.
+set(_tie_read_sources
+  engine/src/problem_file.cpp engine/src/problem_checks.cpp engine/src/problem_workspace3d.cpp
+  engine/src/problem.cpp engine/src/yaml_document.cpp engine/src/yaml_reader.cpp
+  engine/src/input_reporter.cpp engine/src/text_file.cpp)
+list(TRANSFORM _tie_read_sources PREPEND ${PROJECT_SOURCE_DIR}/)
+set_source_files_properties(${_tie_read_sources} TARGET_DIRECTORY tie_engine
+                            PROPERTIES COMPILE_OPTIONS -fsanitize=fuzzer-no-link)
+set_source_files_properties(${PROJECT_SOURCE_DIR}/planners/src/strategy_registry.cpp
+                            TARGET_DIRECTORY tie_planners
+                            PROPERTIES COMPILE_OPTIONS -fsanitize=fuzzer-no-link)
 
 function(tie_add_fuzzer name)
   add_executable(${name} ${name}.cpp ${ARGN})

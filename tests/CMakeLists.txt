@@ -45,9 +45,15 @@ tie_add_test(test_cli_limits)
 add_dependencies(test_cli_limits tie)
 # Mutated problem and points files through reach/plan/sample/inside: exit 0 or 2 only, no crash,
 # hang or memory blow-up (tools/mutation_check.py; `--count 1500` is the full run of issue 12).
+# (Under AddressSanitizer, whose shadow memory needs terabytes of address space, the memory limit
+# is ASan's resident-memory limit instead of RLIMIT_AS.)
+set(_tie_mutation_asan "")
+if(TIE_SANITIZE MATCHES "address")
+  set(_tie_mutation_asan --asan)
+endif()
 add_test(NAME mutation_check
          COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/tools/mutation_check.py
-                 --tie $<TARGET_FILE:tie> --count 60 --jobs 2)
+                 --tie $<TARGET_FILE:tie> --count 60 --jobs 2 ${_tie_mutation_asan})
 set_tests_properties(mutation_check PROPERTIES LABELS mutation_check TIMEOUT 900)
 
 # Batched kernels (kernels/): same answers as the engine's scalar reference, deterministic; the

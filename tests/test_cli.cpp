@@ -17,7 +17,9 @@
 #include <cstring>
 #include <fstream>
 #include <nlohmann/json.hpp>
+#include <regex>
 #include <set>
+#include <sstream>
 #include <string>
 #include <vector>
 
@@ -43,9 +45,22 @@ std::string writeTemp(const std::string& name, const std::string& text) {
   return path;
 }
 
+// stderr of a successful command: nothing but `tie plan`'s progress lines, which appear once a
+// plan has run for a second (a slow, e.g. sanitizer, build gets there on budgets that are
+// instant otherwise).
+bool onlyProgressLines(const std::string& err) {
+  static const std::regex progress(
+      R"(plan: \d+ s( of \d+)?, \d+ iterations, best (none|[0-9]+\.[0-9]+))");
+  std::istringstream lines(err);
+  for (std::string line; std::getline(lines, line);) {
+    if (!std::regex_match(line, progress)) return false;
+  }
+  return true;
+}
+
 json parseStdout(const Result& r) {
   EXPECT_EQ(r.status, 0) << r.err;
-  EXPECT_TRUE(r.err.empty()) << r.err;
+  EXPECT_TRUE(onlyProgressLines(r.err)) << r.err;
   EXPECT_FALSE(r.out.empty());
   EXPECT_EQ(r.out.back(), '\n');
   return json::parse(r.out);  // throws (test failure) if not valid JSON

@@ -10,6 +10,7 @@
 
 #include <chrono>
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <regex>
@@ -17,6 +18,7 @@
 #include <vector>
 
 #include "cli_runner.hpp"
+#include "sanitizer_build.hpp"
 
 namespace {
 
@@ -178,6 +180,15 @@ TEST(CliLimits, SampleMemoryDoesNotGrowWithCount) {
     const pid_t pid = fork();
     if (pid == 0) {
       if (!std::freopen("/dev/null", "w", stdout)) _exit(126);
+      if (tie_test::kAddressSanitizer) {
+        // ASan's quarantine keeps freed blocks (256 MB by default) out of reuse, so a streaming
+        // loop's peak would grow with the count for the sanitizer's sake; without it the
+        // measurement is the program's again.
+        const char* options = std::getenv("ASAN_OPTIONS");
+        const std::string value = std::string(options ? options : "") +
+                                  ":quarantine_size_mb=0:thread_local_quarantine_size_kb=0";
+        ::setenv("ASAN_OPTIONS", value.c_str(), 1);
+      }
       tie_test::execTie({"sample", problemPath("toy2d"), "--cost", "10", "--count", count});
     }
     int status = 0;

@@ -13,6 +13,7 @@
 #include <string>
 #include <vector>
 
+#include "sanitizer_build.hpp"
 #include "test_support.hpp"
 #include "tie/bench/workload.hpp"
 #include "tie/engine/reach_library.hpp"
@@ -21,9 +22,6 @@
 
 // Under AddressSanitizer or ThreadSanitizer the allocator belongs to the sanitizer: the counting
 // replacements are not compiled and every test here is skipped (tools/ci/sanitizers.sh).
-#if defined(__SANITIZE_ADDRESS__) || defined(__SANITIZE_THREAD__)
-#define TIE_SANITIZED_ALLOCATOR 1
-#endif
 #define SKIP_IF_SANITIZED()                                                            \
   if (kSanitizedAllocator)                                                             \
   GTEST_SKIP() << "replaces malloc, which a sanitizer build's runtime owns (tools/ci/" \

@@ -3,7 +3,9 @@
 
 Every run must end with exit status 0 (and one JSON document on stdout) or 2 (a message on stderr
 and nothing on stdout): no crash, no other status, no run over --timeout seconds, none above
---memory-gib of address space (RLIMIT_AS, set in the child before exec). The mutations start
+--memory-gib of address space (RLIMIT_AS, set in the child before exec; with --asan, for a tie
+built with AddressSanitizer, which reserves terabytes of address space for its shadow memory,
+--memory-gib of resident memory instead: ASan's hard_rss_limit_mb). The mutations start
 from the shipped problems/*.yaml and from a points CSV of toy2d: numbers replaced by huge, tiny,
 NaN, infinite, negative or zero values, lines (keys) deleted, duplicated or renamed, truncation,
 binary garbage, deep nesting, alias bombs, long lines. The same --seed gives the same mutations.
@@ -147,11 +149,16 @@ def limit_memory(gib):
     return apply
 
 
-def run_one(tie, args, timeout, gib):
+def run_one(tie, args, timeout, gib, asan):
     """(exit status, None) if the run passed, else (status, why it failed)."""
+    env, limit = None, limit_memory(gib)
+    if asan:
+        env = dict(os.environ)
+        env["ASAN_OPTIONS"] = env.get("ASAN_OPTIONS", "") + f":hard_rss_limit_mb={int(gib * 1024)}"
+        limit = None
     try:
         r = subprocess.run([tie] + args, stdin=subprocess.DEVNULL, capture_output=True,
-                           timeout=timeout, preexec_fn=limit_memory(gib))
+                           timeout=timeout, preexec_fn=limit, env=env)
     except subprocess.TimeoutExpired:
         return "hang", f"hang: no exit within {timeout} s"
     err = r.stderr.decode(errors="replace").strip()
@@ -179,6 +186,8 @@ def main():
     ap.add_argument("--jobs", type=int, default=2)
     ap.add_argument("--timeout", type=float, default=60.0, help="seconds per run (default 60)")
     ap.add_argument("--memory-gib", type=float, default=4.0, help="RLIMIT_AS (default 4 GiB)")
+    ap.add_argument("--asan", action="store_true",
+                    help="tie is built with AddressSanitizer: limit its resident memory instead")
     ap.add_argument("--keep", help="folder for the inputs of failed runs (default: a temp dir)")
     args = ap.parse_args()
 
@@ -207,7 +216,7 @@ def main():
     failures = 0
     statuses = {}
     with concurrent.futures.ThreadPoolExecutor(args.jobs) as pool:
-        futures = {pool.submit(run_one, args.tie, c, args.timeout, args.memory_gib): (i, p, c)
+        futures = {pool.submit(run_one, args.tie, c, args.timeout, args.memory_gib, args.asan): (i, p, c)
                    for i, p, c in jobs}
         for future in concurrent.futures.as_completed(futures):
             i, path, cmd = futures[future]

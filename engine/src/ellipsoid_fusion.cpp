@@ -23,19 +23,30 @@ struct Candidate {
   QuadraticRegion region;
 };
 
+// What every evaluation of one fusion reuses, so that the 1-D search allocates nothing per lambda
+// (the same operations as with temporaries, so the same bits).
+struct FusionScratch {
+  Eigen::MatrixXd P;
+  Eigen::LLT<Eigen::MatrixXd> llt;
+  Eigen::VectorXd d, pb_d, pa_d, v;
+};
+
 Candidate evaluate(const QuadraticRegion& a, const QuadraticRegion& b, double lambda,
-                   bool keep_region) {
+                   bool keep_region, FusionScratch& w) {
   Candidate c;
   c.lambda = lambda;
   const Eigen::Index n = a.center.size();
-  const Eigen::MatrixXd P = lambda * a.precision + (1.0 - lambda) * b.precision;
-  const Eigen::LLT<Eigen::MatrixXd> llt(P);
-  if (llt.info() != Eigen::Success) return c;
-  const Eigen::MatrixXd L = llt.matrixL();
-  if ((L.diagonal().array() <= 0.0).any()) return c;
-  const Eigen::VectorXd d = a.center - b.center;
-  const Eigen::VectorXd v = llt.solve(b.precision * d);  // P^-1 P_b d
-  const double kappa = lambda * (1.0 - lambda) * (a.precision * d).dot(v);
+  w.P = lambda * a.precision + (1.0 - lambda) * b.precision;
+  w.llt.compute(w.P);
+  if (w.llt.info() != Eigen::Success) return c;
+  const auto L_diagonal = w.llt.matrixLLT().diagonal();
+  if ((L_diagonal.array() <= 0.0).any()) return c;
+  w.d = a.center - b.center;
+  w.pb_d.noalias() = b.precision * w.d;
+  w.v = w.pb_d;
+  w.llt.solveInPlace(w.v);  // P^-1 P_b d
+  w.pa_d.noalias() = a.precision * w.d;
+  const double kappa = lambda * (1.0 - lambda) * w.pa_d.dot(w.v);
   const double scale = lambda * a.rhs + (1.0 - lambda) * b.rhs;
   const double r = scale - kappa;
   if (!(r > 1e-12 * scale)) {
@@ -44,15 +55,15 @@ Candidate evaluate(const QuadraticRegion& a, const QuadraticRegion& b, double la
     c.log_volume = -kInfinity;
     return c;
   }
-  const double log_det_P = 2.0 * L.diagonal().array().log().sum();
+  const double log_det_P = 2.0 * L_diagonal.array().log().sum();
   c.log_volume = 0.5 * (double(n) * std::log(r) - log_det_P);
   if (!std::isfinite(c.log_volume)) {
     c.log_volume = kInfinity;
     return c;
   }
   if (keep_region) {
-    c.region.center = a.center - (1.0 - lambda) * v;
-    c.region.precision = P;
+    c.region.center = a.center - (1.0 - lambda) * w.v;
+    c.region.precision = w.P;
     c.region.rhs = r * (1.0 + kFusionInflation);
   }
   return c;
@@ -76,14 +87,15 @@ QuadraticRegion slabOf(const Box& box, int i) {
 }
 
 std::optional<QuadraticRegion> fuse(const QuadraticRegion& a, const QuadraticRegion& b) {
+  FusionScratch w;
   // A coarse scan of (0, 1), then golden-section refinement around the best point: robust even
   // where the volume has several local minima, and lambda = 1 (a itself) always competes.
   constexpr int kScan = 16;
-  const Candidate keep = evaluate(a, b, 1.0, false);
+  const Candidate keep = evaluate(a, b, 1.0, false, w);
   Candidate best = keep;
   std::vector<Candidate> scan;
   for (int s = 1; s < kScan; ++s) {
-    Candidate c = evaluate(a, b, double(s) / kScan, false);
+    Candidate c = evaluate(a, b, double(s) / kScan, false, w);
     if (c.empty) return std::nullopt;
     if (c.log_volume < best.log_volume) best = c;
   }
@@ -92,7 +104,7 @@ std::optional<QuadraticRegion> fuse(const QuadraticRegion& a, const QuadraticReg
          hi = std::min(1.0, best.lambda + 1.0 / kScan);
   const double g = 0.5 * (std::sqrt(5.0) - 1.0);
   double x1 = hi - g * (hi - lo), x2 = lo + g * (hi - lo);
-  Candidate c1 = evaluate(a, b, x1, false), c2 = evaluate(a, b, x2, false);
+  Candidate c1 = evaluate(a, b, x1, false, w), c2 = evaluate(a, b, x2, false, w);
   for (int it = 0; it < 40 && hi - lo > 1e-7; ++it) {
     if (c1.empty || c2.empty) return std::nullopt;
     if (c1.log_volume < c2.log_volume) {
@@ -100,19 +112,19 @@ std::optional<QuadraticRegion> fuse(const QuadraticRegion& a, const QuadraticReg
       x2 = x1;
       c2 = c1;
       x1 = hi - g * (hi - lo);
-      c1 = evaluate(a, b, x1, false);
+      c1 = evaluate(a, b, x1, false, w);
     } else {
       lo = x1;
       x1 = x2;
       c1 = c2;
       x2 = lo + g * (hi - lo);
-      c2 = evaluate(a, b, x2, false);
+      c2 = evaluate(a, b, x2, false, w);
     }
   }
   for (const Candidate* c : {&c1, &c2})
     if (c->log_volume < best.log_volume) best = *c;
   if (best.empty) return std::nullopt;
-  Candidate out = evaluate(a, b, best.lambda, true);
+  Candidate out = evaluate(a, b, best.lambda, true, w);
   if (out.empty) return std::nullopt;
   if (!(out.log_volume < keep.log_volume)) return a;
   return out.region;

@@ -65,12 +65,15 @@ InformedSample UniformTimeInformedSampler::sample(double T, RandomStream& rng) {
     const GridPair& g = tab.pairs()[std::size_t(p)];
     prop.draw(rng, out.x);
     ++out.candidates;
-    if (proposals_.accepts(g.i, g.j, prop, out.x) && !tab.coveredBefore(out.x, p)) {
-      out.t = 0.5 * (g.t_begin + g.t_end);
-      out.attempts = attempt;
-      candidates_ += std::uint64_t(out.candidates);
-      return out;
+    if (!proposals_.accepts(g.i, g.j, prop, out.x)) continue;
+    if (tab.coveredBefore(out.x, p)) {
+      ++covered_;
+      continue;
     }
+    out.t = 0.5 * (g.t_begin + g.t_end);
+    out.attempts = attempt;
+    candidates_ += std::uint64_t(out.candidates);
+    return out;
   }
   candidates_ += std::uint64_t(out.candidates);
   ++fallbacks_;

@@ -30,7 +30,9 @@ fi
 src=$(cd "$(dirname "${BASH_SOURCE[0]}")/../.." && pwd)
 build=${1:-$src/build-portable}
 native=${2:-$src/build}
-export CMAKE_CXX_COMPILER_LAUNCHER=${CMAKE_CXX_COMPILER_LAUNCHER:-ccache}
+if [[ -z "${CMAKE_CXX_COMPILER_LAUNCHER:-}" ]] && command -v ccache >/dev/null; then
+  export CMAKE_CXX_COMPILER_LAUNCHER=ccache  # where there is one (not on CI's fresh machine)
+fi
 start=$SECONDS
 mkdir -p "$build"
 log=$build/portable_check

@@ -1,8 +1,8 @@
 #!/usr/bin/env bash
 # The sanitizer jobs of CI (.ci/run), each a build of its own next to the Release one:
 #
-#   bash tools/ci/sanitizers.sh asan    AddressSanitizer + UBSan, asserts on (-O1, no NDEBUG),
-#                                       the whole CTest suite
+#   bash tools/ci/sanitizers.sh asan    AddressSanitizer + UBSan, asserts on (-O1, no NDEBUG,
+#                                       clang 14; tools/ci/asan_build.sh), the whole CTest suite
 #   bash tools/ci/sanitizers.sh tsan    ThreadSanitizer: the planner, kernel, adapter and
 #                                       determinism tests and `tie plan --threads 2 --batch 64`
 #
@@ -15,33 +15,35 @@ set -euo pipefail
 cd "$(dirname "${BASH_SOURCE[0]}")/../.."
 
 job="${1:-}"
-jobs="$(nproc)"
+# Not run under ASan, with the reason: install_consumer installs the package and builds a consumer
+# against it (a packaging test, compiler-independent: the Release job runs it); layers and
+# docs_api_snippets read sources only.
+asan_excluded='^(install_consumer|layers|docs_api_snippets)$'
 
-configure() {  # configure DIR SANITIZERS [extra cmake args...]
-  local dir="$1" sanitizers="$2"
-  shift 2
-  cmake -S . -B "$dir" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -g" \
-    -DTIE_WERROR=ON -DTIE_SANITIZE="$sanitizers" -DTIE_BUILD_BENCH=OFF "$@"
-}
+jobs="$(nproc)"
 
 case "$job" in
   asan)
-    # The Python module is left out: an instrumented extension needs libasan preloaded into an
-    # uninstrumented interpreter; the Release job runs the Python tests.
-    configure build-asan address,undefined -DTIE_BUILD_PYTHON=OFF
+    # shellcheck source=tools/ci/asan_build.sh
+    source tools/ci/asan_build.sh
+    asan_configure
     cmake --build build-asan -j"$jobs"
-    export ASAN_OPTIONS="detect_leaks=1:abort_on_error=0:strict_string_checks=1"
-    export LSAN_OPTIONS="suppressions=$PWD/tools/ci/lsan.supp:print_suppressions=0"
-    export UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1"
-    ctest --test-dir build-asan --output-on-failure -j"$jobs"
+    ctest --test-dir build-asan --output-on-failure -j"$jobs" -E "$asan_excluded" -LE ompl_sst
+    # OMPL's SST leaks (tools/ci/lsan.supp); Debian's libompl has no frame pointers, so only the
+    # slow unwinder sees the OMPL frames the suppression names: for these tests alone.
+    ASAN_OPTIONS="$ASAN_OPTIONS:fast_unwind_on_malloc=0" \
+      ctest --test-dir build-asan --output-on-failure -j"$jobs" -E "$asan_excluded" -L ompl_sst
     ;;
   tsan)
-    configure build-tsan thread -DTIE_BUILD_PYTHON=OFF -DTIE_BUILD_EXAMPLES=OFF
+    # GCC 12 (the compiler of the Release build), -O1 with line tables (-g1), asserts on.
+    cmake -S . -B build-tsan -DCMAKE_BUILD_TYPE=RelWithDebInfo \
+      -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -g1" -DTIE_WERROR=ON -DTIE_SANITIZE=thread \
+      -DTIE_BUILD_BENCH=OFF -DTIE_BUILD_PYTHON=OFF -DTIE_BUILD_EXAMPLES=OFF
     cmake --build build-tsan -j"$jobs" --target tie test_planner test_plan_setup test_point_index \
       test_kernels_sampler test_kernels_inclusion test_kernels_membership test_kernels_determinism \
       test_ompl_adapters
     export TSAN_OPTIONS="halt_on_error=1:second_deadlock_stack=1"
-    ctest --test-dir build-tsan --output-on-failure -j1 \
+    ctest --test-dir build-tsan --output-on-failure -j"$jobs" \
       -R '^(BatchSST|All/ShippedPlans|PlanSetup|StrategyRegistry|PointIndex|Kernel|TimeInformedSST|TimeInformedStateSampler|OmplProblem)'
     build-tsan/tools/tie/tie plan problems/quadrotor.yaml --strategy tie --threads 2 --batch 64 \
       --iterations 20000 > /dev/null

@@ -67,6 +67,10 @@ class UniformTimeInformedSampler : public InformedSampler {
   std::uint64_t calls() const override { return calls_; }
   std::uint64_t fallbacks() const override { return fallbacks_; }
   std::uint64_t candidates() const { return candidates_; }
+  // Candidates in their own pair's F ∩ B ∩ bounds but rejected because an earlier pair's
+  // intersection holds them too: what the overlap of the pairs costs (the rest of the rejected
+  // candidates lie outside their pair's intersection: what the proposals' looseness costs).
+  std::uint64_t covered() const { return covered_; }
   int maxCandidates() const { return max_candidates_; }
   const ProposalCache& proposals() const { return proposals_; }
 
@@ -74,7 +78,7 @@ class UniformTimeInformedSampler : public InformedSampler {
   ProposalCache proposals_;
   int max_candidates_;
   std::unique_ptr<UniformPairTable> table_;
-  std::uint64_t calls_ = 0, fallbacks_ = 0, candidates_ = 0;
+  std::uint64_t calls_ = 0, fallbacks_ = 0, candidates_ = 0, covered_ = 0;
 };
 
 // The scalar reference sampler `options` names (paper: TimeInformedSampler with options.n_s and
