@@ -217,8 +217,9 @@ int main(int argc, char** argv) {
           ->Unit(benchmark::kMillisecond);
     }
   }
-  benchmark::RegisterBenchmark("BM_PyTwoPlans", pyTwoPlans)->Iterations(10)->Unit(
-      benchmark::kMillisecond);
+  benchmark::RegisterBenchmark("BM_PyTwoPlans", pyTwoPlans)
+      ->Iterations(10)
+      ->Unit(benchmark::kMillisecond);
   benchmark::Initialize(&argc, argv);
   if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
   benchmark::RunSpecifiedBenchmarks();

@@ -1,5 +1,7 @@
 #include "tie/engine/pair_proposals.hpp"
 
+#include <math.h>  // lgamma_r (POSIX)
+
 #include <algorithm>
 #include <cmath>
 #include <numbers>
@@ -20,7 +22,10 @@ std::string toString(SamplerKind kind) {
 
 double logVolume(const Ellipsoid& e) {
   const double n = e.dimension();
-  return 0.5 * n * std::log(std::numbers::pi) - std::lgamma(0.5 * n + 1.0) + 0.5 * e.logDet();
+  // lgamma_r, not std::lgamma: lgamma writes the global signgam, a data race when the proposals
+  // of a table are fused on several threads (ThreadSanitizer found it); the value is the same.
+  int sign = 0;
+  return 0.5 * n * std::log(std::numbers::pi) - ::lgamma_r(0.5 * n + 1.0, &sign) + 0.5 * e.logDet();
 }
 
 void Proposal::draw(RandomStream& rng, Eigen::VectorXd& x) const {

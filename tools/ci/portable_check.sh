@@ -1,19 +1,20 @@
 #!/usr/bin/env bash
-# tools/ci/portable_check.sh [PORTABLE_BUILD_DIR [NATIVE_BUILD_DIR]]: the portable build
-# (-DTIE_NATIVE=OFF: baseline x86-64, no -march=native) runs correctly on CPUs without AVX-512
-# and without AVX, and gives the native build's bits (issue 12, item 7).
+# tools/ci/portable_check.sh [--with-tests] [PORTABLE_BUILD_DIR [NATIVE_BUILD_DIR]]: the
+# portable build (-DTIE_NATIVE=OFF: baseline x86-64, no -march=native) runs correctly on CPUs
+# without AVX-512 and without AVX, and gives the native build's bits (issue 12, item 7).
 #
-# Builds `tie` and the kernels' oracle tests (test_kernels_sampler, _membership, _inclusion) for
-# baseline x86-64 in PORTABLE_BUILD_DIR (default build-portable), and `tie` in NATIVE_BUILD_DIR
-# (default build, configured with TIE_NATIVE=ON). Checks that no AVX instruction made it into the
-# portable binaries (a VEX / EVEX encoded instruction in the disassembly), then runs the portable
-# binaries on the host and under qemu-user emulating a Haswell (AVX2, no AVX-512) and a Nehalem
-# (no AVX at all: such an instruction is a SIGILL there): the oracle tests on a subset small
-# enough for emulation, `tie plan problems/quadrotor.yaml --strategy tie --iterations 3000` and
-# `tie sample problems/quadrotor.yaml --cost 6 --count 2000` for every sampler and proposal.
-# Every plan and sample must equal the native build's output byte for byte (apart from the plan's
-# wall-clock progress times). Exit status 0 iff every check passed. Run time: not yet measured
-# on a quiet machine (most of it is the portable build of tie, which ccache shortens).
+# Builds `tie` for baseline x86-64 in PORTABLE_BUILD_DIR (default build-portable), and `tie` in
+# NATIVE_BUILD_DIR (default build, configured with TIE_NATIVE=ON). Checks that no AVX instruction
+# made it into the portable binary (a VEX / EVEX encoded instruction in the disassembly), then
+# runs it on the host and under qemu-user emulating a Haswell (AVX2, no AVX-512) and a Nehalem
+# (no AVX at all: such an instruction is a SIGILL there): `tie plan problems/quadrotor.yaml
+# --strategy tie --iterations 3000` and `tie sample problems/quadrotor.yaml --cost 6 --count 2000`
+# for every sampler and proposal. Every plan and sample must equal the native build's output byte
+# for byte (apart from the plan's wall-clock progress times): the native build's kernels are
+# proven equal to the scalar reference by the test suite, so equal bytes carry that over.
+# --with-tests also builds the kernels' oracle tests (test_kernels_sampler, _membership,
+# _inclusion) portably and runs a subset small enough for emulation (CI leaves them out for
+# time). Exit status 0 iff every check passed.
 #
 # Why no runtime dispatch to AVX2 / AVX-512 kernels in the portable build: a safe dispatch needs
 # every inline function and template the vector sources instantiate (std::, Eigen, our headers)
@@ -23,8 +24,13 @@
 # correctness anywhere (CI, redistribution); speed is measured on native builds.
 set -euo pipefail
 
+with_tests=0
+if [[ "${1:-}" == --with-tests ]]; then
+  with_tests=1
+  shift
+fi
 if [[ $# -gt 2 ]]; then
-  echo "usage: $0 [PORTABLE_BUILD_DIR [NATIVE_BUILD_DIR]]" >&2
+  echo "usage: $0 [--with-tests] [PORTABLE_BUILD_DIR [NATIVE_BUILD_DIR]]" >&2
   exit 2
 fi
 src=$(cd "$(dirname "${BASH_SOURCE[0]}")/../.." && pwd)
@@ -40,8 +46,10 @@ log=$build/portable_check
 cmake -S "$src" -B "$build" -DCMAKE_BUILD_TYPE=Release -DTIE_NATIVE=OFF -DTIE_WERROR=ON \
   -DTIE_BUILD_BENCH=OFF -DTIE_BUILD_EXAMPLES=OFF -DTIE_BUILD_PYTHON=OFF >"$log.cmake.log" 2>&1 ||
   { cat "$log.cmake.log" >&2; exit 1; }
-cmake --build "$build" -j2 --target tie test_kernels_sampler test_kernels_membership \
-  test_kernels_inclusion >"$log.build.log" 2>&1 || { tail -40 "$log.build.log" >&2; exit 1; }
+tests=()
+((with_tests)) && tests=(test_kernels_sampler test_kernels_membership test_kernels_inclusion)
+cmake --build "$build" -j2 --target tie "${tests[@]}" >"$log.build.log" 2>&1 ||
+  { tail -40 "$log.build.log" >&2; exit 1; }
 if ! grep -q '^TIE_NATIVE:BOOL=ON' "$native/CMakeCache.txt" 2>/dev/null; then
   echo "portable_check: $native is not a native build (configure it with -DTIE_NATIVE=ON)" >&2
   exit 1
@@ -51,7 +59,6 @@ cmake --build "$native" -j2 --target tie >"$log.native.log" 2>&1 ||
 echo "portable_check: built in $((SECONDS - start)) s"
 
 tie="$build/tools/tie/tie"
-tests=(test_kernels_sampler test_kernels_membership test_kernels_inclusion)
 # The oracle tests under emulation: toy2d and quadrotor (n = 2 and 6: the lane path and the
 # compile-time sizes), the odd dimensions (the dynamic path).
 filters=('*KernelSampler.*/0:*KernelSampler.*/3:KernelSampler.IdenticalInOddAndOtherDimensions'

@@ -39,12 +39,33 @@ case "$job" in
     cmake -S . -B build-tsan -DCMAKE_BUILD_TYPE=RelWithDebInfo \
       -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -g1" -DTIE_WERROR=ON -DTIE_SANITIZE=thread \
       -DTIE_BUILD_BENCH=OFF -DTIE_BUILD_PYTHON=OFF -DTIE_BUILD_EXAMPLES=OFF
-    cmake --build build-tsan -j"$jobs" --target tie test_planner test_plan_setup test_point_index \
-      test_kernels_sampler test_kernels_inclusion test_kernels_membership test_kernels_determinism \
-      test_ompl_adapters
+    binaries=(test_planner test_plan_setup test_point_index test_kernels_sampler
+      test_kernels_sampler_options test_kernels_inclusion test_kernels_membership
+      test_kernels_determinism test_fused_proposals test_ompl_adapters)
+    cmake --build build-tsan -j"$jobs" --target tie "${binaries[@]}"
     export TSAN_OPTIONS="halt_on_error=1:second_deadlock_stack=1"
-    ctest --test-dir build-tsan --output-on-failure -j"$jobs" \
-      -R '^(BatchSST|All/ShippedPlans|PlanSetup|StrategyRegistry|PointIndex|Kernel|TimeInformedSST|TimeInformedStateSampler|OmplProblem)'
+    # Every test of these binaries (each binary in one process, the two longest in two shards, two
+    # processes at a time), except the planner's correctness runs on eightd and the 12-D problems:
+    # they run the same parallel code as the other problems' (the threading does not depend on
+    # the problem) and would double the job's time under TSan's 5-15x slowdown.
+    runs=()
+    for b in "${binaries[@]}"; do
+      case "$b" in
+        test_planner | test_kernels_sampler_options) runs+=("$b 0 2" "$b 1 2") ;;
+        *) runs+=("$b 0 1") ;;
+      esac
+    done
+    mkdir -p build-tsan/logs
+    printf '%s\n' "${runs[@]}" | xargs -P "$jobs" -L 1 bash -c '
+      log="build-tsan/logs/$0.$1.log"
+      if GTEST_SHARD_INDEX=$1 GTEST_TOTAL_SHARDS=$2 "build-tsan/tests/$0" --gtest_brief=1 \
+        --gtest_filter="-*ShippedPlans*eightd*:TwelveD/*" > "$log" 2>&1; then
+        echo "tsan: $0 (shard $1 of $2) clean"
+      else
+        tail -n 80 "$log"
+        echo "tsan: $0 (shard $1 of $2) FAILED; the whole report is in $log" >&2
+        exit 255
+      fi'
     build-tsan/tools/tie/tie plan problems/quadrotor.yaml --strategy tie --threads 2 --batch 64 \
       --iterations 20000 > /dev/null
     build-tsan/tools/tie/tie plan problems/toy2d.yaml --strategy tie --sampler uniform \
