@@ -9,9 +9,9 @@
 # runs it on the host and under qemu-user emulating a Haswell (AVX2, no AVX-512) and a Nehalem
 # (no AVX at all: such an instruction is a SIGILL there): `tie plan problems/quadrotor.yaml
 # --strategy tie --iterations 3000` and `tie sample problems/quadrotor.yaml --cost 6 --count 2000`
-# for every sampler and proposal. Every plan and sample must equal the native build's output byte
-# for byte (apart from the plan's wall-clock progress times): the native build's kernels are
-# proven equal to the scalar reference by the test suite, so equal bytes carry that over.
+# for every sampler and proposal. On every CPU the portable binary must print the same bytes; on
+# the host its plan must be the native build's (apart from the wall-clock progress times) and its
+# samples the native build's up to rounding (close_to_native below).
 # --with-tests also builds the kernels' oracle tests (test_kernels_sampler, _membership,
 # _inclusion) portably and runs a subset small enough for emulation (CI leaves them out for
 # time). Exit status 0 iff every check passed.
@@ -92,6 +92,27 @@ print(json.dumps(d, sort_keys=True))'
 
 samplers=("paper member" "paper fused" "uniform member" "uniform fused")
 
+# The portable build against the native one: the plan byte for byte; the samples with the same
+# t, the same fallbacks and states within 1e-6. (The libraries are not bit-identical across
+# ISAs: Eigen's products and reductions in the library build round differently with AVX-512
+# packets than with SSE2 ones, ~1e-13 in the sets, up to ~3e-7 in the fused proposals, whose 1-D
+# search stops at a tolerance of 1e-7; no accept / reject decision changes. Within one build,
+# kernels and scalar reference stay bit-identical: that is what the oracle tests check.)
+close_to_native() {  # $1 native output, $2 portable output
+  /usr/bin/python3 - "$1" "$2" <<'PY'
+import json, sys
+a, b = (open(f).read() for f in sys.argv[1:3])
+if sys.argv[1].rsplit("/", 1)[-1].startswith("plan."):
+    sys.exit(0 if a == b else 1)
+a, b = json.loads(a), json.loads(b)
+ok = a.keys() == b.keys() and all(a[k] == b[k] for k in a if k != "samples")
+for s, t in zip(a["samples"], b["samples"]):
+    ok = ok and s["t"] == t["t"] and s["fallback"] == t["fallback"] and all(
+        abs(x - y) <= 1e-6 * (1 + abs(x)) for x, y in zip(s["x"], t["x"]))
+sys.exit(0 if ok and len(a["samples"]) == len(b["samples"]) else 1)
+PY
+}
+
 outputs() {  # $1: the tie binary, $2: label, then the command prefix (empty: the host)
   local bin=$1 label=$2
   shift 2
@@ -111,7 +132,13 @@ for label in host Haswell Nehalem; do
   [[ $label != host ]] && prefix=(qemu-x86_64 -cpu "$label")
   outputs "$tie" "$label" "${prefix[@]}"
   for f in "$work"/plan.native "$work"/sample_*.native; do
-    cmp -s "$f" "${f%.native}.$label" || fail "$label: $(basename "${f%.native}") differs from the native build's"
+    name=$(basename "${f%.native}")
+    if [[ $label == host ]]; then
+      close_to_native "$f" "${f%.native}.host" || fail "host: $name: not the native build's"
+    else  # the same binary on another CPU: the same bytes
+      cmp -s "${f%.native}.host" "${f%.native}.$label" ||
+        fail "$label: $name differs from the portable build's output on the host"
+    fi
   done
   for i in "${!tests[@]}"; do
     "${prefix[@]}" "$build/tests/${tests[$i]}" --gtest_filter="${filters[$i]}" \
@@ -123,4 +150,4 @@ done
 
 echo "portable_check: $((SECONDS - start)) s in all"
 if ((failed)); then exit 1; fi
-echo "portable_check: passed (host, qemu Haswell, qemu Nehalem; outputs equal the native build's)"
+echo "portable_check: passed (host, qemu Haswell, qemu Nehalem: the same outputs, the native build's plan, its samples within 1e-6)"
