@@ -10,7 +10,7 @@
 # (no AVX at all: such an instruction is a SIGILL there): `tie plan problems/quadrotor.yaml
 # --strategy tie --iterations 3000` and `tie sample problems/quadrotor.yaml --cost 6 --count 2000`
 # for every sampler and proposal. On the host its plan must be the native build's (apart from the
-# wall-clock progress times) and its samples the native build's up to rounding (close_to_native
+# wall-clock progress times) and its samples the native build's up to rounding (close_outputs
 # below); under qemu, the same against its own output on the host.
 # --with-tests also builds the kernels' oracle tests (test_kernels_sampler, _membership,
 # _inclusion) portably and runs a subset small enough for emulation (CI leaves them out for
@@ -92,16 +92,16 @@ print(json.dumps(d, sort_keys=True))'
 
 samplers=("paper member" "paper fused" "uniform member" "uniform fused")
 
-# The portable build against the native one: the plan byte for byte; the samples with the same t, the same
-# fallbacks and states within 1e-6. (Not bit for bit: the native and the portable library differ
-# in the last bits, since Eigen's products and reductions round differently with AVX-512 packets
-# than with SSE2 ones, ~1e-13 in the sets, up to ~3e-7 in the fused proposals, whose 1-D search
-# stops at a tolerance of 1e-7. And the same portable binary as Nehalem (no FMA) samples
-# differently in the last bits from the host, while as Haswell it prints the same bytes: most
-# likely glibc's libm, which picks FMA or non-FMA versions of exp / log / pow by the CPU (not
-# verified further). No accept / reject decision changes. Within one build on one CPU, kernels and
-# scalar reference stay bit-identical: that is what the oracle tests check.)
-close_to_native() {  # $1 native output, $2 portable output
+# Two outputs that must agree (portable vs native, qemu vs host): the plan byte for byte; the
+# samples with the same t, the same fallbacks and states within 1e-6. Not bit for bit: the native
+# and the portable library differ in the last bits (Eigen's products and reductions round
+# differently with AVX-512 packets than with SSE2 ones: ~1e-13 in the sets, up to ~3e-7 in the
+# fused proposals, whose 1-D search stops at a tolerance of 1e-7), and the same portable binary
+# as Nehalem (no FMA) samples differently in the last bits from the host, while as Haswell it
+# prints the same bytes (most likely glibc's libm, which picks FMA or non-FMA versions of exp /
+# log / pow by the CPU; not verified further). No accept / reject decision changes. Within one
+# build on one CPU, kernels and scalar reference stay bit-identical: the oracle tests check that.
+close_outputs() {  # $1 the reference output (native, or the host run), $2 the one to check
   /usr/bin/python3 - "$1" "$2" <<'PY'
 import json, sys
 a, b = (open(f).read() for f in sys.argv[1:3])
@@ -138,9 +138,9 @@ for label in host Haswell Nehalem; do
   for f in "$work"/plan.native "$work"/sample_*.native; do
     name=$(basename "${f%.native}")
     if [[ $label == host ]]; then
-      close_to_native "$f" "${f%.native}.host" || fail "host: $name: not the native build's"
+      close_outputs "$f" "${f%.native}.host" || fail "host: $name: not the native build's"
     else  # the same binary on another CPU
-      close_to_native "${f%.native}.host" "${f%.native}.$label" ||
+      close_outputs "${f%.native}.host" "${f%.native}.$label" ||
         fail "$label: $name: not the portable build's output on the host"
     fi
   done
