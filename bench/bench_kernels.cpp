@@ -261,7 +261,7 @@ void peakFma(benchmark::State& state) {
   state.counters["simd_width"] = tie::bench::simdWidth();
 }
 
-const bool registered = [] {
+const bool kernel_benchmarks_registered = [] {
   for (const std::string p : {"toy2d", "eightd", "moonlander", "quadrotor"}) {
     benchmark::RegisterBenchmark(("BM_Inclusion/scalar/" + p).c_str(), inclusionScalar, p)
         ->UseRealTime();

@@ -58,7 +58,7 @@ void BM_OmplSst(benchmark::State& state, std::string problem_name) {
   state.counters["best_cost"] = cost;
 }
 
-const bool registered = [] {
+const bool plan_benchmarks_registered = [] {
   for (const char* p : {"toy2d", "quadrotor"}) {
     benchmark::RegisterBenchmark((std::string("BM_OmplSst/") + p).c_str(), BM_OmplSst, p)
         ->Unit(benchmark::kMillisecond)

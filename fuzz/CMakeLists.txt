@@ -18,11 +18,15 @@ set(_tie_read_sources
   engine/src/problem.cpp engine/src/yaml_document.cpp engine/src/yaml_reader.cpp
   engine/src/input_reporter.cpp engine/src/text_file.cpp)
 list(TRANSFORM _tie_read_sources PREPEND ${PROJECT_SOURCE_DIR}/)
+# (Each on its own in a unity build, CI's: a unity batch is compiled with the target's options
+# only, so merged into one these sources would lose their coverage instrumentation.)
 set_source_files_properties(${_tie_read_sources} TARGET_DIRECTORY tie_engine
-                            PROPERTIES COMPILE_OPTIONS -fsanitize=fuzzer-no-link)
+                            PROPERTIES COMPILE_OPTIONS -fsanitize=fuzzer-no-link
+                                       SKIP_UNITY_BUILD_INCLUSION ON)
 set_source_files_properties(${PROJECT_SOURCE_DIR}/planners/src/strategy_registry.cpp
                             TARGET_DIRECTORY tie_planners
-                            PROPERTIES COMPILE_OPTIONS -fsanitize=fuzzer-no-link)
+                            PROPERTIES COMPILE_OPTIONS -fsanitize=fuzzer-no-link
+                                       SKIP_UNITY_BUILD_INCLUSION ON)
 
 function(tie_add_fuzzer name)
   add_executable(${name} ${name}.cpp ${ARGN})

@@ -40,6 +40,10 @@ function(tie_simd_sources target)
   if(TIE_KERNELS_SIMD AND TIE_KERNELS_AVX512)
     set_source_files_properties(${ARGN} PROPERTIES COMPILE_OPTIONS "${TIE_KERNELS_AVX512_FLAGS}")
   endif()
+  # Never merged into a unity build's batches (-DCMAKE_UNITY_BUILD=ON, as CI builds): these
+  # sources may carry AVX-512 flags of their own, and their code must not share a translation
+  # unit (and its inline functions) with the baseline sources.
+  set_source_files_properties(${ARGN} PROPERTIES SKIP_UNITY_BUILD_INCLUSION ON)
 endfunction()
 
 # The hot loops live in Eigen-free translation units, so they may use AVX-512 even though GCC 12

@@ -17,10 +17,29 @@
 #define TIE_SANITIZED_ALLOCATOR 1
 #endif
 
+#include <algorithm>
+#include <cstddef>
+
 namespace tie_test {
 #if defined(TIE_TEST_ASAN)
 inline constexpr bool kAddressSanitizer = true;
 #else
 inline constexpr bool kAddressSanitizer = false;
 #endif
+#if defined(TIE_TEST_ASAN) || defined(TIE_THREAD_SANITIZER)
+inline constexpr bool kSanitized = true;
+#else
+inline constexpr bool kSanitized = false;
+#endif
+
+// The sample or vertex count of a long oracle loop (kernels against the scalar reference): the
+// full count in a plain build, a quarter of it under a sanitizer. An instrumented build is there
+// to check every memory access, every operation's definedness and every shared write of the
+// code that runs, and every path of these loops (each lane count, fallback, tail) runs within
+// the first few hundred samples; the full counts give the comparisons their reach into rare
+// cases (a tight T's fallbacks), which needs the speed of the Release job, where they run.
+// (At ASan's -O1 these loops are 20x slower than in Release: CI's time budget, issue 12.)
+inline std::size_t oracleCount(std::size_t full) {
+  return kSanitized ? std::max<std::size_t>(full / 4, 1) : full;
+}
 }  // namespace tie_test

@@ -1,12 +1,14 @@
 // Batched Alg. 2 gives VertexInclusion's verdicts on 10^5 realistic vertices per shipped problem
-// (and on horizons reaching past the library, and for t > T). A mismatch is allowed only for a
-// state within 1e-9 of a set boundary (|d2 - 1| < 1e-9 for a member of a tested set); the kernel
-// hands those to the engine, so none is expected.
+// (a quarter of them under a sanitizer: tests/sanitizer_build.hpp), on horizons reaching past the
+// library, and for t > T. A mismatch is allowed only for a state within 1e-9 of a set boundary
+// (|d2 - 1| < 1e-9 for a member of a tested set); the kernel hands those to the engine, so none
+// is expected.
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <string>
 
+#include "sanitizer_build.hpp"
 #include "tie/bench/workload.hpp"
 #include "tie/engine/problem_file.hpp"
 #include "tie/engine/reach_library.hpp"
@@ -36,8 +38,9 @@ bool nearBoundary(const ReachLibrary& lib, const Eigen::VectorXd& x, double t, d
 
 class KernelInclusion : public ::testing::TestWithParam<std::string> {};
 
-void compare(const ReachLibrary& lib, const Problem& p, double T, std::size_t count,
+void compare(const ReachLibrary& lib, const Problem& p, double T, std::size_t full_count,
              std::uint64_t seed, bool flip_some_beyond_T) {
+  const std::size_t count = tie_test::oracleCount(full_count);
   const kernels::PackedLibrary packed(lib);
   const kernels::BatchedInclusion batched(packed);
   const VertexInclusion oracle(lib);

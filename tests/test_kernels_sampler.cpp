@@ -11,6 +11,7 @@
 #include <string>
 
 #include "../kernels/src/detail.hpp"
+#include "sanitizer_build.hpp"
 #include "test_support.hpp"
 #include "tie/engine/time_informed_sampler.hpp"
 #include "tie/kernels/batched_sampler.hpp"
@@ -26,7 +27,8 @@ bool sameBits(double a, double b) {
 }
 
 void expectIdentical(const ReachLibrary& lib, const Box& bounds, int n_s, double T,
-                     std::size_t count, std::uint64_t seed, const std::string& what) {
+                     std::size_t full_count, std::uint64_t seed, const std::string& what) {
+  const std::size_t count = tie_test::oracleCount(full_count);
   const kernels::PackedLibrary packed(lib);
   const kernels::BatchedSampler batched(packed, bounds, n_s);
   TimeInformedSampler oracle(lib, bounds, n_s);

@@ -15,6 +15,7 @@
 #include <string>
 
 #include "../kernels/src/detail.hpp"
+#include "sanitizer_build.hpp"
 #include "test_support.hpp"
 #include "tie/bench/chain_problem.hpp"
 #include "tie/engine/sampler_options.hpp"
@@ -62,7 +63,9 @@ std::string label(const SamplerOptions& o) {
 }
 
 void expectIdentical(const ReachLibrary& lib, const Box& bounds, const SamplerOptions& options,
-                     double T, std::size_t count, std::uint64_t seed, const std::string& what) {
+                     double T, std::size_t full_count, std::uint64_t seed,
+                     const std::string& what) {
+  const std::size_t count = tie_test::oracleCount(full_count);
   const kernels::PackedLibrary packed(lib);
   const kernels::BatchedSampler batched(packed, bounds, options);
   const auto oracle = reference(lib, bounds, options);

@@ -44,7 +44,12 @@ install_packages() {
 }
 
 build() {
-  cmake -S . -B "$BUILD_DIR" -DCMAKE_BUILD_TYPE=Release -DTIE_WERROR=ON
+  # A unity build (CMake's CMAKE_UNITY_BUILD: up to 8 sources per translation unit) builds a fresh
+  # tree in well under half the time, because the templates of Eigen, nlohmann-json, CLI11 and
+  # gtest are compiled once per batch; the vector kernels stay files of their own
+  # (kernels/CMakeLists.txt) and the results are the same bits. For incremental work on a few
+  # files, a build folder configured without it rebuilds less.
+  cmake -S . -B "$BUILD_DIR" -DCMAKE_BUILD_TYPE=Release -DTIE_WERROR=ON -DCMAKE_UNITY_BUILD=ON
   cmake --build "$BUILD_DIR" -j"$(nproc)"
 }
 

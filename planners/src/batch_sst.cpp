@@ -22,6 +22,12 @@ std::uint64_t domainSeed(std::uint64_t seed, std::uint64_t domain) {
   return z ^ (z >> 31);
 }
 
+}  // namespace
+
+// Types of BatchSST::Impl's members: named, not in the anonymous namespace, because Impl has
+// external linkage (GCC's -Wsubobject-linkage, which a unity build turns on for this file).
+namespace batch_sst_detail {
+
 enum class SlotStatus : std::uint8_t { skipped, invalid, candidate };
 
 // The points the two neighbour indexes search: tree vertices, witnesses.
@@ -37,7 +43,8 @@ struct WitnessPoints {
   const double* point(VertexId w) const { return states->data() + std::size_t(w) * n; }
 };
 
-}  // namespace
+}  // namespace batch_sst_detail
+using batch_sst_detail::SlotStatus, batch_sst_detail::VertexPoints, batch_sst_detail::WitnessPoints;
 
 struct BatchSST::Impl {
   const Problem& problem;

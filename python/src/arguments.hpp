@@ -7,6 +7,7 @@
 
 #include <Eigen/Core>
 #include <cstdint>
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -29,6 +30,8 @@ py::array_t<double> rowsToArray(const std::vector<Eigen::VectorXd>& rows, Eigen:
 // [min, max]; ValueError "<name>: must be an integer in [min, max], got <value>" (">= min" when
 // max is INT_MAX or more, no practical bound), TypeError for a non-integer.
 std::int64_t intArgument(py::handle value, const char* name, std::int64_t min, std::int64_t max);
+// intArgument's max for an argument with no upper bound of its own.
+inline constexpr std::int64_t kNoMaximum = std::numeric_limits<std::int64_t>::max();
 std::uint64_t seedArgument(py::handle value);  // "seed": a non-negative 64-bit integer
 // A best cost T: finite and > 0 ("<name>: must be > 0 and finite, got <v>").
 double costArgument(double value, const char* name);

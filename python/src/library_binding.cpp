@@ -10,7 +10,6 @@
 
 #include <cmath>
 #include <cstdint>
-#include <limits>
 #include <map>
 #include <memory>
 #include <mutex>
@@ -33,7 +32,6 @@ namespace tie::python {
 namespace {
 
 constexpr std::int64_t kMaxThreads = 256;  // as `tie plan --threads`
-constexpr std::int64_t kNoMaximum = std::numeric_limits<std::int64_t>::max();
 
 // One library with what the kernels need. Not movable: the packed library refers to `library`.
 class Library {

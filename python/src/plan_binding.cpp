@@ -12,7 +12,6 @@
 #include <chrono>
 #include <cmath>
 #include <exception>
-#include <limits>
 #include <optional>
 #include <string>
 
@@ -27,7 +26,6 @@ namespace tie::python {
 namespace {
 
 constexpr auto kSignalCheck = std::chrono::milliseconds(20);
-constexpr std::int64_t kNoMaximum = std::numeric_limits<std::int64_t>::max();
 
 py::object fromJson(const nlohmann::ordered_json& j) {
   switch (j.type()) {

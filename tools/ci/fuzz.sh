@@ -28,19 +28,33 @@ targets=(problem_file_fuzzer points_file_fuzzer study_files_fuzzer)
 asan_configure > /dev/null
 cmake --build build-asan -j"$(nproc)" --target "${targets[@]}"
 
-status=0
-for target in "${targets[@]}"; do
-  corpus="build-asan/fuzz-run/corpus/$target" findings="build-asan/fuzz-run/findings/$target"
+# The targets run at the same time (each for SECONDS of wall time; on CI's 2 cores each gets about
+# two thirds of one), so the job takes SECONDS, not three times that.
+fuzz_one() {  # fuzz_one TARGET: exit status 0 iff libFuzzer found nothing
+  local target=$1
+  local corpus="build-asan/fuzz-run/corpus/$target" findings="build-asan/fuzz-run/findings/$target"
   rm -rf "$corpus" && mkdir -p "$corpus" "$findings"
   cp fuzz/corpus/"$target"/* "$corpus"/
-  echo "fuzz: $target for ${seconds}s"
   if ! "build-asan/fuzz/$target" -max_total_time="$seconds" -rss_limit_mb=2048 -timeout=10 \
     -max_len=16384 -print_final_stats=1 -artifact_prefix="$findings/" "$corpus" \
     > "build-asan/fuzz-run/$target.log" 2>&1; then
     tail -n 60 "build-asan/fuzz-run/$target.log"
     echo "fuzz: $target FAILED; the input is in $findings/" >&2
-    status=1
+    return 1
   fi
+  echo "fuzz: $target: $(grep -m1 -o 'stat::number_of_executed_units: *[0-9]*' \
+    "build-asan/fuzz-run/$target.log" | grep -o '[0-9]*$') inputs, no findings"
+}
+
+echo "fuzz: ${targets[*]} for ${seconds}s"
+pids=()
+for target in "${targets[@]}"; do
+  fuzz_one "$target" &
+  pids+=($!)
+done
+status=0
+for pid in "${pids[@]}"; do
+  wait "$pid" || status=1
 done
 [ "$status" = 0 ] && echo "fuzz: no findings"
 exit "$status"

@@ -44,7 +44,8 @@ mkdir -p "$build"
 log=$build/portable_check
 
 cmake -S "$src" -B "$build" -DCMAKE_BUILD_TYPE=Release -DTIE_NATIVE=OFF -DTIE_WERROR=ON \
-  -DTIE_BUILD_BENCH=OFF -DTIE_BUILD_EXAMPLES=OFF -DTIE_BUILD_PYTHON=OFF >"$log.cmake.log" 2>&1 ||
+  -DTIE_BUILD_BENCH=OFF -DTIE_BUILD_EXAMPLES=OFF -DTIE_BUILD_PYTHON=OFF -DCMAKE_UNITY_BUILD=ON \
+  >"$log.cmake.log" 2>&1 ||
   { cat "$log.cmake.log" >&2; exit 1; }
 tests=()
 ((with_tests)) && tests=(test_kernels_sampler test_kernels_membership test_kernels_inclusion)
@@ -129,10 +130,8 @@ outputs() {  # $1: the tie binary, $2: label, then the command prefix (empty: th
   done
 }
 
-outputs "$native/tools/tie/tie" native
-for label in host Haswell Nehalem; do
-  t0=$SECONDS
-  prefix=()
+check_cpu() {  # check_cpu LABEL: the portable binary on the host (LABEL host) or under qemu as LABEL
+  local label=$1 t0=$SECONDS prefix=() f name i
   [[ $label != host ]] && prefix=(qemu-x86_64 -cpu "$label")
   outputs "$tie" "$label" "${prefix[@]}"
   for f in "$work"/plan.native "$work"/sample_*.native; do
@@ -150,7 +149,19 @@ for label in host Haswell Nehalem; do
       { tail -20 "$work/${tests[$i]}.$label" >&2; fail "$label: ${tests[$i]}"; }
   done
   echo "portable_check: $label done in $((SECONDS - t0)) s"
-done
+  return "$failed"
+}
+
+outputs "$native/tools/tie/tie" native
+check_cpu host || true  # (its failures are already in $failed)
+# The two emulated CPUs at the same time (qemu-user runs one thread: one core each); each in a
+# subshell, so its failures come back as its exit status.
+check_cpu Haswell &
+haswell=$!
+check_cpu Nehalem &
+nehalem=$!
+wait "$haswell" || failed=1
+wait "$nehalem" || failed=1
 
 echo "portable_check: $((SECONDS - start)) s in all"
 if ((failed)); then exit 1; fi

@@ -35,10 +35,11 @@ case "$job" in
       ctest --test-dir build-asan --output-on-failure -j"$jobs" -E "$asan_excluded" -L ompl_sst
     ;;
   tsan)
-    # GCC 12 (the compiler of the Release build), -O1 with line tables (-g1), asserts on.
+    # GCC 12 (the compiler of the Release build), -O1 with line tables (-g1), asserts on; a unity
+    # build like CI's others (tools/ci/asan_build.sh says why).
     cmake -S . -B build-tsan -DCMAKE_BUILD_TYPE=RelWithDebInfo \
       -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -g1" -DTIE_WERROR=ON -DTIE_SANITIZE=thread \
-      -DTIE_BUILD_BENCH=OFF -DTIE_BUILD_PYTHON=OFF -DTIE_BUILD_EXAMPLES=OFF
+      -DTIE_BUILD_BENCH=OFF -DTIE_BUILD_PYTHON=OFF -DTIE_BUILD_EXAMPLES=OFF -DCMAKE_UNITY_BUILD=ON
     binaries=(test_planner test_plan_setup test_point_index test_kernels_sampler
       test_kernels_sampler_options test_kernels_inclusion test_kernels_membership
       test_kernels_determinism test_fused_proposals test_ompl_adapters)
