@@ -9,7 +9,7 @@
 # runs it on the host and under qemu-user emulating a Haswell (AVX2, no AVX-512) and a Nehalem
 # (no AVX at all: such an instruction is a SIGILL there): `tie plan problems/quadrotor.yaml
 # --strategy tie --iterations 3000` and `tie sample problems/quadrotor.yaml --cost 6 --count 2000`
-# for every sampler and proposal. On the host its plan must be the native build's (apart from the
+# for every sampler and proposal (200 for the uniform sampler with member proposals). On the host its plan must be the native build's (apart from the
 # wall-clock progress times) and its samples the native build's up to rounding (close_outputs
 # below); under qemu, the same against its own output on the host.
 # --with-tests also builds the kernels' oracle tests (test_kernels_sampler, _membership,
@@ -122,9 +122,14 @@ outputs() {  # $1: the tie binary, $2: label, then the command prefix (empty: th
   shift 2
   "$@" "$bin" plan "$src/problems/quadrotor.yaml" --strategy tie --iterations 3000 \
     2>"$work/plan.$label.err" | strip_times >"$work/plan.$label" || fail "$label: tie plan"
+  local count
   for sampler in "${samplers[@]}"; do
     read -r s p <<<"$sampler"
-    "$@" "$bin" sample "$src/problems/quadrotor.yaml" --cost 6 --count 2000 --sampler "$s" \
+    # 200 samples of the uniform sampler with member proposals: most of them draw up to its guard
+    # of 100 000 candidates (9 CPU seconds for 2000 on the host, over two minutes under qemu).
+    count=2000
+    [[ $sampler == "uniform member" ]] && count=200
+    "$@" "$bin" sample "$src/problems/quadrotor.yaml" --cost 6 --count "$count" --sampler "$s" \
       --proposal "$p" >"$work/sample_${s}_$p.$label" 2>"$work/sample_${s}_$p.$label.err" ||
       fail "$label: tie sample $sampler"  # (qemu warns on stderr about CPU features)
   done

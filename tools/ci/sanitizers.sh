@@ -40,19 +40,20 @@ case "$job" in
     cmake -S . -B build-tsan -DCMAKE_BUILD_TYPE=RelWithDebInfo \
       -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -g1" -DTIE_WERROR=ON -DTIE_SANITIZE=thread \
       -DTIE_BUILD_BENCH=OFF -DTIE_BUILD_PYTHON=OFF -DTIE_BUILD_EXAMPLES=OFF -DCMAKE_UNITY_BUILD=ON
-    binaries=(test_planner test_plan_setup test_point_index test_kernels_sampler
-      test_kernels_sampler_options test_kernels_inclusion test_kernels_membership
-      test_kernels_determinism test_fused_proposals test_ompl_adapters)
+    binaries=(test_planner test_kernels_sampler_options test_ompl_adapters test_plan_setup
+      test_kernels_sampler test_kernels_inclusion test_fused_proposals test_point_index
+      test_kernels_membership test_kernels_determinism)
     cmake --build build-tsan -j"$jobs" --target tie "${binaries[@]}"
     export TSAN_OPTIONS="halt_on_error=1:second_deadlock_stack=1"
-    # Every test of these binaries (each binary in one process, the two longest in two shards, two
-    # processes at a time), except the planner's correctness runs on eightd and the 12-D problems:
+    # Every test of these binaries (each binary in one process, the two longest in shards, the
+    # longest processes first, two at a time), except the planner's correctness runs on eightd and the 12-D problems:
     # they run the same parallel code as the other problems' (the threading does not depend on
     # the problem) and would double the job's time under TSan's 5-15x slowdown.
-    runs=()
+    runs=("test_planner 0 4" "test_planner 1 4" "test_planner 2 4" "test_planner 3 4"
+      "test_kernels_sampler_options 0 2" "test_kernels_sampler_options 1 2")
     for b in "${binaries[@]}"; do
       case "$b" in
-        test_planner | test_kernels_sampler_options) runs+=("$b 0 2" "$b 1 2") ;;
+        test_planner | test_kernels_sampler_options) ;;
         *) runs+=("$b 0 1") ;;
       esac
     done
