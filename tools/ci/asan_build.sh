@@ -9,8 +9,8 @@
 # libasan preloaded into an uninstrumented interpreter; the Release job runs the Python tests.
 # Benchmarks are left out: they measure, they test nothing. A unity build (CMake's
 # CMAKE_UNITY_BUILD: up to 8 sources per translation unit), as in every CI build: the templates of
-# Eigen, nlohmann-json, CLI11 and gtest that each file instantiates are compiled and instrumented
-# once per batch instead of once per file (the vector kernels and the fuzzed readers, which carry
+# Eigen, nlohmann-json and CLI11 that each file instantiates are compiled and instrumented once
+# per batch instead of once per file (the vector kernels and the fuzzed readers, which carry
 # flags of their own, stay separate).
 asan_configure() {  # asan_configure [extra cmake args...]
   cmake -S . -B build-asan -DCMAKE_BUILD_TYPE=RelWithDebInfo \

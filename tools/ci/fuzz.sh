@@ -6,7 +6,7 @@
 #   points_file_fuzzer    the points CSV of `tie inside` (tools/tie/points_file.cpp)
 #   study_files_fuzzer    a study folder's records, header, task list entries, planner configs
 #
-#   bash tools/ci/fuzz.sh [SECONDS]     (per target; default 60)
+#   bash tools/ci/fuzz.sh [SECONDS]     (wall time, the targets at the same time; default 60)
 #
 # Any crash, sanitizer report, uncaught exception other than the reader's documented error,
 # timeout (> 10 s for one input) or memory use over 2 GiB fails the job; libFuzzer writes the
