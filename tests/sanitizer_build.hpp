@@ -26,7 +26,7 @@ inline constexpr bool kAddressSanitizer = true;
 #else
 inline constexpr bool kAddressSanitizer = false;
 #endif
-#if defined(TIE_TEST_ASAN) || defined(TIE_THREAD_SANITIZER)
+#if defined(TIE_SANITIZED_ALLOCATOR)  // ASan or TSan: any sanitizer build
 inline constexpr bool kSanitized = true;
 #else
 inline constexpr bool kSanitized = false;
