@@ -44,13 +44,7 @@ install_packages() {
 }
 
 build() {
-  # A unity build (CMake's CMAKE_UNITY_BUILD: up to 8 sources per translation unit): the templates
-  # of Eigen, nlohmann-json and CLI11 are compiled once per batch instead of once per file, so a
-  # fresh build of the libraries and `tie` takes about a third of the time and the whole tree
-  # (one test program per file, which batching cannot merge) about two thirds (README,
-  # "Continuous integration"). The vector kernels stay files of their own (kernels/CMakeLists.txt)
-  # and the results are the same bits. For incremental work on a few files, a build folder
-  # configured without it rebuilds less.
+  # A unity build, for a fresh tree's build time (README, "Options": CMAKE_UNITY_BUILD).
   cmake -S . -B "$BUILD_DIR" -DCMAKE_BUILD_TYPE=Release -DTIE_WERROR=ON -DCMAKE_UNITY_BUILD=ON
   cmake --build "$BUILD_DIR" -j"$(nproc)"
 }

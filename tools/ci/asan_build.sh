@@ -7,11 +7,8 @@
 # NDEBUG), -O1 with line tables only (stack traces name file and line; full debug info would
 # double the compile time). The Python module is left out: an instrumented extension needs
 # libasan preloaded into an uninstrumented interpreter; the Release job runs the Python tests.
-# Benchmarks are left out: they measure, they test nothing. A unity build (CMake's
-# CMAKE_UNITY_BUILD: up to 8 sources per translation unit), as in every CI build: the templates of
-# Eigen, nlohmann-json and CLI11 that each file instantiates are compiled and instrumented once
-# per batch instead of once per file (the vector kernels and the fuzzed readers, which carry
-# flags of their own, stay separate).
+# Benchmarks are left out: they measure, they test nothing. A unity build, as every CI build
+# (README, "Options": CMAKE_UNITY_BUILD).
 asan_configure() {  # asan_configure [extra cmake args...]
   cmake -S . -B build-asan -DCMAKE_BUILD_TYPE=RelWithDebInfo \
     -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -gline-tables-only" -DCMAKE_CXX_COMPILER=clang++-14 \

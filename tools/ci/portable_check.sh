@@ -9,9 +9,10 @@
 # runs it on the host and under qemu-user emulating a Haswell (AVX2, no AVX-512) and a Nehalem
 # (no AVX at all: such an instruction is a SIGILL there): `tie plan problems/quadrotor.yaml
 # --strategy tie --iterations 3000` and `tie sample problems/quadrotor.yaml --cost 6 --count 2000`
-# for every sampler and proposal (200 for the uniform sampler with member proposals). On the host its plan must be the native build's (apart from the
-# wall-clock progress times) and its samples the native build's up to rounding (close_outputs
-# below); under qemu, the same against its own output on the host.
+# for every sampler and proposal (200 samples for the uniform sampler with member proposals). On
+# the host its plan must be the native build's (apart from the wall-clock progress times) and its
+# samples the native build's up to rounding (close_outputs below); under qemu, the same against
+# its own output on the host.
 # --with-tests also builds the kernels' oracle tests (test_kernels_sampler, _membership,
 # _inclusion) portably and runs a subset small enough for emulation (CI leaves them out for
 # time). Exit status 0 iff every check passed.
@@ -135,7 +136,7 @@ outputs() {  # $1: the tie binary, $2: label, then the command prefix (empty: th
   done
 }
 
-check_cpu() {  # check_cpu LABEL: the portable binary on the host (LABEL host) or under qemu as LABEL
+check_cpu() {  # check_cpu LABEL: the portable binary on the host (host) or under qemu as LABEL
   local label=$1 t0=$SECONDS prefix=() f name i
   [[ $label != host ]] && prefix=(qemu-x86_64 -cpu "$label")
   outputs "$tie" "$label" "${prefix[@]}"
@@ -154,19 +155,12 @@ check_cpu() {  # check_cpu LABEL: the portable binary on the host (LABEL host) o
       { tail -20 "$work/${tests[$i]}.$label" >&2; fail "$label: ${tests[$i]}"; }
   done
   echo "portable_check: $label done in $((SECONDS - t0)) s"
-  return "$failed"
 }
 
 outputs "$native/tools/tie/tie" native
-check_cpu host || true  # (its failures are already in $failed)
-# The two emulated CPUs at the same time (qemu-user runs one thread: one core each); each in a
-# subshell, so its failures come back as its exit status.
-check_cpu Haswell &
-haswell=$!
-check_cpu Nehalem &
-nehalem=$!
-wait "$haswell" || failed=1
-wait "$nehalem" || failed=1
+for label in host Haswell Nehalem; do
+  check_cpu "$label"
+done
 
 echo "portable_check: $((SECONDS - start)) s in all"
 if ((failed)); then exit 1; fi

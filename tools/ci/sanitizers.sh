@@ -36,7 +36,7 @@ case "$job" in
     ;;
   tsan)
     # GCC 12 (the compiler of the Release build), -O1 with line tables (-g1), asserts on; a unity
-    # build like CI's others (tools/ci/asan_build.sh says why).
+    # build like CI's others (README, "Options": CMAKE_UNITY_BUILD).
     cmake -S . -B build-tsan -DCMAKE_BUILD_TYPE=RelWithDebInfo \
       -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -g1" -DTIE_WERROR=ON -DTIE_SANITIZE=thread \
       -DTIE_BUILD_BENCH=OFF -DTIE_BUILD_PYTHON=OFF -DTIE_BUILD_EXAMPLES=OFF -DCMAKE_UNITY_BUILD=ON
@@ -45,17 +45,18 @@ case "$job" in
       test_kernels_membership test_kernels_determinism)
     cmake --build build-tsan -j"$jobs" --target tie "${binaries[@]}"
     export TSAN_OPTIONS="halt_on_error=1:second_deadlock_stack=1"
-    # Every test of these binaries (each binary in one process, the two longest in shards, the
-    # longest processes first, two at a time), except the planner's correctness runs on eightd and the 12-D problems:
-    # they run the same parallel code as the other problems' (the threading does not depend on
-    # the problem) and would double the job's time under TSan's 5-15x slowdown.
-    runs=("test_planner 0 4" "test_planner 1 4" "test_planner 2 4" "test_planner 3 4"
-      "test_kernels_sampler_options 0 2" "test_kernels_sampler_options 1 2")
+    # Every test of these binaries (listed longest first; the two longest in gtest shards; two
+    # processes at a time), except the planner's correctness runs on eightd and the 12-D
+    # problems: they run the same parallel code as the other problems' (the threading does not
+    # depend on the problem) and would double the job's time under TSan's 5-15x slowdown.
+    runs=()
     for b in "${binaries[@]}"; do
       case "$b" in
-        test_planner | test_kernels_sampler_options) ;;
-        *) runs+=("$b 0 1") ;;
+        test_planner) shards=4 ;;
+        test_kernels_sampler_options) shards=2 ;;
+        *) shards=1 ;;
       esac
+      for ((k = 0; k < shards; ++k)); do runs+=("$b $k $shards"); done
     done
     mkdir -p build-tsan/logs
     printf '%s\n' "${runs[@]}" | xargs -P "$jobs" -L 1 bash -c '
