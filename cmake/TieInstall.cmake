@@ -6,7 +6,7 @@
 #   <prefix>/lib/cmake/tie/{tieConfig,tieConfigVersion,tieTargets*}.cmake
 #   <prefix>/bin/tie
 #   <prefix>/share/tie/problems/*.yaml
-#   <prefix>/share/tie/tools/*.py
+#   <prefix>/share/tie/scripts/*.py
 #
 # Exported as tie::engine, tie::kernels, tie::planners, tie::ompl (EXPORT_NAME, tie_add_library).
 include(GNUInstallDirs)
@@ -33,20 +33,20 @@ endforeach()
 install(DIRECTORY "${PROJECT_SOURCE_DIR}/problems/" DESTINATION "${TIE_INSTALL_DATADIR}/problems"
   FILES_MATCHING PATTERN "*.yaml")
 install(PROGRAMS
-  "${PROJECT_SOURCE_DIR}/tools/plot_plan.py"
-  "${PROJECT_SOURCE_DIR}/tools/plot_reach.py"
-  "${PROJECT_SOURCE_DIR}/tools/summarize_plan.py"
-  "${PROJECT_SOURCE_DIR}/tools/plot_study.py"
-  "${PROJECT_SOURCE_DIR}/tools/study_report.py"
-  "${PROJECT_SOURCE_DIR}/tools/study_data.py"
-  DESTINATION "${TIE_INSTALL_DATADIR}/tools")
+  "${PROJECT_SOURCE_DIR}/scripts/plot_plan.py"
+  "${PROJECT_SOURCE_DIR}/scripts/plot_reach.py"
+  "${PROJECT_SOURCE_DIR}/scripts/summarize_plan.py"
+  "${PROJECT_SOURCE_DIR}/scripts/plot_study.py"
+  "${PROJECT_SOURCE_DIR}/scripts/study_report.py"
+  "${PROJECT_SOURCE_DIR}/scripts/study_data.py"
+  DESTINATION "${TIE_INSTALL_DATADIR}/scripts")
 # The installed `tie` finds those scripts relative to its own location, so that a prefix works
-# wherever it is moved; the build-tree binary has no such directory and uses TIE_TOOLS_DIR.
+# wherever it is moved; the build-tree binary has no such directory and uses TIE_SCRIPTS_DIR.
 # TIE_INSTALLED_PROBLEMS_DIR is the same for the installed problems.
-file(RELATIVE_PATH _tie_tools_from_bin "/${CMAKE_INSTALL_BINDIR}" "/${TIE_INSTALL_DATADIR}/tools")
+file(RELATIVE_PATH _tie_scripts_from_bin "/${CMAKE_INSTALL_BINDIR}" "/${TIE_INSTALL_DATADIR}/scripts")
 file(RELATIVE_PATH _tie_problems_from_bin "/${CMAKE_INSTALL_BINDIR}"
      "/${TIE_INSTALL_DATADIR}/problems")
-target_compile_definitions(tie PRIVATE TIE_INSTALLED_TOOLS_DIR="${_tie_tools_from_bin}"
+target_compile_definitions(tie PRIVATE TIE_INSTALLED_SCRIPTS_DIR="${_tie_scripts_from_bin}"
                                        TIE_INSTALLED_PROBLEMS_DIR="${_tie_problems_from_bin}")
 
 install(EXPORT tieTargets

@@ -1,8 +1,8 @@
 # Examples built with the project. examples/api/*.cpp are the programs docs/api.md quotes (between
-# "doc:begin NAME" / "doc:end NAME" comments; tools/check_api_doc.py, CTest docs_api_snippets, fails
+# "doc:begin NAME" / "doc:end NAME" comments; tools/checks/check_api_doc.py, CTest docs_api_snippets, fails
 # when a quote differs from its source); each one checks what its section of the document claims
 # and runs in CTest. examples/consumer/ is not built here: it is a separate project built against an
-# installed tie (tools/test_consumer.sh, CTest install_consumer).
+# installed tie (tests/apps/install_consumer.sh, CTest install_consumer).
 add_executable(api_reach_library api/reach_library.cpp)
 target_link_libraries(api_reach_library PRIVATE tie::engine)
 add_executable(api_batched_loop api/batched_loop.cpp)

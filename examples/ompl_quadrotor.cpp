@@ -13,7 +13,7 @@
 // runs per planner (default 10; 0 skips the benchmark); --log: the benchmark log (default
 // ompl_quadrotor.log); --seed: ompl::RNG's seed (default: OMPL's own). Exit status 0 iff the plan
 // is an exact solution whose PathControl passes check() and whose duration is the reported cost,
-// and the benchmark (if run) recorded every planner. tools/compare_ompl_adapter.sh uses the plan.
+// and the benchmark (if run) recorded every planner. scripts/compare_ompl_adapter.sh uses the plan.
 // The regions between "doc:begin NAME" and "doc:end NAME" are quoted in docs/api.md.
 #include <ompl/base/OptimizationObjective.h>
 #include <ompl/base/goals/GoalState.h>

@@ -39,16 +39,16 @@ tie_add_fuzzer(problem_file_fuzzer)
 target_link_libraries(problem_file_fuzzer PRIVATE tie::engine)
 
 # The points CSV of `tie inside`.
-tie_add_fuzzer(points_file_fuzzer ${PROJECT_SOURCE_DIR}/tools/tie/points_file.cpp)
-target_include_directories(points_file_fuzzer PRIVATE ${PROJECT_SOURCE_DIR}/tools/tie)
+tie_add_fuzzer(points_file_fuzzer ${PROJECT_SOURCE_DIR}/apps/tie/points_file.cpp)
+target_include_directories(points_file_fuzzer PRIVATE ${PROJECT_SOURCE_DIR}/apps/tie)
 target_link_libraries(points_file_fuzzer PRIVATE tie::engine)
 
 # The study folder's records, header, task list entries and planner configurations.
-set(_tie_study ${PROJECT_SOURCE_DIR}/tools/tie/study)
+set(_tie_study ${PROJECT_SOURCE_DIR}/study/src)
 tie_add_fuzzer(study_files_fuzzer
   ${_tie_study}/trial_record.cpp
   ${_tie_study}/study_header.cpp
   ${_tie_study}/study_config.cpp
   ${_tie_study}/json_fields.cpp)
-target_include_directories(study_files_fuzzer PRIVATE ${PROJECT_SOURCE_DIR}/tools/tie)
+target_include_directories(study_files_fuzzer PRIVATE ${PROJECT_SOURCE_DIR}/study/include)
 target_link_libraries(study_files_fuzzer PRIVATE tie::planners nlohmann_json::nlohmann_json)

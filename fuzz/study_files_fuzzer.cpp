@@ -17,14 +17,14 @@
 #include <stdexcept>
 #include <string>
 
-#include "study/json_fields.hpp"
-#include "study/study_config.hpp"
-#include "study/study_header.hpp"
-#include "study/trial_record.hpp"
+#include "tie/study/json_fields.hpp"
+#include "tie/study/study_config.hpp"
+#include "tie/study/study_header.hpp"
+#include "tie/study/trial_record.hpp"
 
 namespace {
 
-namespace study = tie::cli::study;
+namespace study = tie::study;
 using nlohmann::json;
 
 // Reads `j` with `read`; if it is accepted, writes it with toJson, reads that back and checks

@@ -20,7 +20,7 @@ PACKAGES=(
   clang-format libnanoflann-dev pybind11-dev python3-dev python3-numpy python3-pytest
 )
 BUILD_DIR="${TIE_BUILD_DIR:-build}"  # override only to keep several build trees apart
-TIE="$BUILD_DIR/tools/tie/tie"
+TIE="$BUILD_DIR/apps/tie/tie"
 PYTHON=/usr/bin/python3  # Debian's python, the one with matplotlib
 
 usage() {
@@ -60,14 +60,14 @@ demo() {
     "$TIE" plan problems/toy2d.yaml --strategy "$strategy" --iterations 150000 --seed 1 \
       --save-tree "out/toy2d_$strategy.json" > "out/toy2d_${strategy}_plan.json"
   done
-  "$PYTHON" tools/summarize_plan.py out/toy2d_uniform_plan.json out/toy2d_tie_plan.json
-  "$PYTHON" tools/plot_plan.py out/toy2d_uniform.json out/toy2d_tie.json --out out/toy2d_plans.png
+  "$PYTHON" scripts/summarize_plan.py out/toy2d_uniform_plan.json out/toy2d_tie_plan.json
+  "$PYTHON" scripts/plot_plan.py out/toy2d_uniform.json out/toy2d_tie.json --out out/toy2d_plans.png
   echo "Trees and paths (uniform | tie): out/toy2d_plans.png"
   # The reachability library behind TIE: F(t), B(T - t) and their intersection (Fig. 2).
   "$TIE" reach problems/toy2d.yaml > out/toy2d_reach.json
   echo
   echo "Reachability library of problems/toy2d.yaml (out/toy2d_reach.json):"
-  "$PYTHON" tools/plot_reach.py out/toy2d_reach.json --times 2,5,8 --cost 20 \
+  "$PYTHON" scripts/plot_reach.py out/toy2d_reach.json --times 2,5,8 --cost 20 \
     --problem-yaml problems/toy2d.yaml --out out/toy2d_reach.png --summary
   echo "Plot of F(t), B(20 - t) and their intersection at t = 2, 5, 8: out/toy2d_reach.png"
 }

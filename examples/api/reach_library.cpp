@@ -2,7 +2,7 @@
 // (no problem file), queried with the scalar Algorithms 1 and 2. The checks after the snippets
 // confirm what the text claims: the sets contain real trajectories, and the scalar algorithms
 // answer as described. Exit status 0 iff they hold. The regions between "doc:begin NAME" and
-// "doc:end NAME" are quoted in docs/api.md (tools/check_api_doc.py keeps them equal).
+// "doc:end NAME" are quoted in docs/api.md (tools/checks/check_api_doc.py keeps them equal).
 #include <Eigen/Dense>
 #include <cmath>
 #include <cstdint>

@@ -5,7 +5,7 @@
 #
 # It needs no flags of tie's: the targets carry their include directories, the compile definitions
 # that fix Eigen's layout, and every library they link (also the private ones of the static
-# libraries). tools/test_consumer.sh builds and runs it against a fresh install in CI; the regions
+# libraries). tests/apps/install_consumer.sh builds and runs it against a fresh install in CI; the regions
 # between "doc:begin NAME" and "doc:end NAME" are quoted in docs/api.md.
 cmake_minimum_required(VERSION 3.22)
 project(tie_consumer LANGUAGES CXX)

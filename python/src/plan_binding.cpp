@@ -1,6 +1,7 @@
 // tie.plan and tie.strategies. A plan is assembled by the same code as `tie plan`'s
-// (cli::makePlanSetup) and returned as the same document (cli::planDocument) converted to Python,
-// with the path as numpy arrays; so for a fixed seed and iteration budget it equals the CLI's.
+// (frontend::makePlanSetup) and returned as the same document (frontend::planDocument) converted to
+// Python, with the path as numpy arrays; so for a fixed seed and iteration budget it equals the
+// CLI's.
 //
 // The GIL is released while the library is built and while the planner runs. The planner's stop
 // predicate (checked once per round) takes the GIL back at most every kSignalCheck to run
@@ -17,9 +18,9 @@
 
 #include "arguments.hpp"
 #include "bindings.hpp"
-#include "json_document.hpp"
-#include "plan_request.hpp"
 #include "tie/engine/input_reporter.hpp"
+#include "tie/frontend/json_document.hpp"
+#include "tie/frontend/plan_request.hpp"
 #include "tie/planners/strategy_registry.hpp"
 
 namespace tie::python {
@@ -60,7 +61,7 @@ py::object fromJson(const nlohmann::ordered_json& j) {
 // "progress" as (P, 2) arrays.
 py::dict planDict(const Problem& problem, const std::string& strategy, std::uint64_t seed,
                   const PlanResult& result) {
-  py::dict doc = fromJson(cli::planDocument(problem, strategy, seed, result)).cast<py::dict>();
+  py::dict doc = fromJson(frontend::planDocument(problem, strategy, seed, result)).cast<py::dict>();
   std::vector<Eigen::VectorXd> u;
   py::array_t<std::int64_t> steps(static_cast<py::ssize_t>(result.controls.size()));
   for (std::size_t i = 0; i < result.controls.size(); ++i) {
@@ -138,7 +139,7 @@ py::dict plan(const std::shared_ptr<Problem>& problem, const std::string& strate
               py::handle seed, py::handle threads, py::handle batch,
               const std::optional<py::object>& directions,
               const std::optional<py::function>& progress, const py::kwargs& options) {
-  cli::PlanRequest request;
+  frontend::PlanRequest request;
   request.strategy = strategy;
   request.options = strategyOptions(findStrategy(strategy), options);
   if (time && iterations) fail("give time or iterations, not both");
@@ -153,7 +154,7 @@ py::dict plan(const std::shared_ptr<Problem>& problem, const std::string& strate
   request.batch = int(intArgument(batch, "batch", 1, 1 << 16));
   if (directions) request.directions = int(intArgument(*directions, "directions", 0, 1 << 16));
 
-  PlanSetup setup = cli::makePlanSetup(*problem, request);
+  PlanSetup setup = frontend::makePlanSetup(*problem, request);
   PythonHooks hooks{progress, nullptr, {}};
   setup.settings().stop = [&hooks] { return hooks.stop(); };
   PlanResult result;

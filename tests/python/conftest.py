@@ -1,7 +1,7 @@
 """Shared helpers of the tie Python tests: the shipped problems and the `tie` CLI they are compared
 with. CTest sets TIE_CLI (the tie executable) and PYTHONPATH (<build>/python); by hand:
 
-    PYTHONPATH=build/python TIE_CLI=build/tools/tie/tie /usr/bin/python3 -m pytest tests/python
+    PYTHONPATH=build/python TIE_CLI=build/apps/tie/tie /usr/bin/python3 -m pytest tests/python
 """
 
 import json

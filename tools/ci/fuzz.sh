@@ -3,7 +3,7 @@
 # UBSan, each for a bounded time, starting from the seed corpus in fuzz/corpus/<target>/:
 #
 #   problem_file_fuzzer   problem files (YAML parse + validation, engine/src/problem_file.cpp)
-#   points_file_fuzzer    the points CSV of `tie inside` (tools/tie/points_file.cpp)
+#   points_file_fuzzer    the points CSV of `tie inside` (apps/tie/points_file.cpp)
 #   study_files_fuzzer    a study folder's records, header, task list entries, planner configs
 #
 #   bash tools/ci/fuzz.sh [SECONDS]     (wall time, the targets at the same time; default 60)

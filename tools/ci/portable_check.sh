@@ -60,7 +60,7 @@ cmake --build "$native" -j2 --target tie >"$log.native.log" 2>&1 ||
   { tail -40 "$log.native.log" >&2; exit 1; }
 echo "portable_check: built in $((SECONDS - start)) s"
 
-tie="$build/tools/tie/tie"
+tie="$build/apps/tie/tie"
 # The oracle tests under emulation: toy2d and quadrotor (n = 2 and 6: the lane path and the
 # compile-time sizes), the odd dimensions (the dynamic path).
 filters=('*KernelSampler.*/0:*KernelSampler.*/3:KernelSampler.IdenticalInOddAndOtherDimensions'
@@ -157,7 +157,7 @@ check_cpu() {  # check_cpu LABEL: the portable binary on the host (host) or unde
   echo "portable_check: $label done in $((SECONDS - t0)) s"
 }
 
-outputs "$native/tools/tie/tie" native
+outputs "$native/apps/tie/tie" native
 for label in host Haswell Nehalem; do
   check_cpu "$label"
 done

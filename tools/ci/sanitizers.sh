@@ -69,9 +69,9 @@ case "$job" in
         echo "tsan: $0 (shard $1 of $2) FAILED; the whole report is in $log" >&2
         exit 255
       fi'
-    build-tsan/tools/tie/tie plan problems/quadrotor.yaml --strategy tie --threads 2 --batch 64 \
+    build-tsan/apps/tie/tie plan problems/quadrotor.yaml --strategy tie --threads 2 --batch 64 \
       --iterations 20000 > /dev/null
-    build-tsan/tools/tie/tie plan problems/toy2d.yaml --strategy tie --sampler uniform \
+    build-tsan/apps/tie/tie plan problems/toy2d.yaml --strategy tie --sampler uniform \
       --proposal fused --threads 2 --batch 64 --iterations 4000 > /dev/null
     echo "tsan: no reports"
     ;;

@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # A single-node Slurm on this machine, from Debian's packages (slurm-wlm, munge), for the
-# `tie study --executor slurm` tests (tests/test_study_slurm.cpp) and docs/cluster.md's examples.
+# `tie study --executor slurm` tests (tests/study/test_study_slurm.cpp) and docs/cluster.md's examples.
 # Run as root; idempotent: a second run leaves a running cluster as it is (it rewrites the same
 # slurm.conf and starts only the daemons that are not running).
 #

@@ -1,0 +1,172 @@
+// tie sample PROBLEM --cost T --count N [--seed S] [--n-s K] [--sampler paper|uniform]
+// [--proposal member|fused]: N samples of a time-informed sampler for best cost T. Sample i is
+// TimeInformedSampler / UniformTimeInformedSampler::sample(T, S, i), drawn by the batched kernels
+// (which give the same bits, on any number of threads), so any i can be reproduced alone.
+//
+//   {"problem", "cost", "sampler", "proposal",
+//    "samples": [{"x": [...], "t": t, "fallback": bool}, ...],
+//    "calls", "fallbacks"[, "candidates"]}
+//
+// Every option is checked and the library is built before the first byte is written; the samples
+// are then drawn in chunks and streamed, so memory does not grow with --count.
+#include <CLI/CLI.hpp>
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <cstdio>
+#include <memory>
+#include <nlohmann/json.hpp>
+#include <span>
+#include <string>
+#include <vector>
+
+#include "cli_common.hpp"
+#include "strategy_flags.hpp"
+#include "tie/engine/input_error.hpp"
+#include "tie/engine/limits.hpp"
+#include "tie/engine/reach_library.hpp"
+#include "tie/engine/sampler_options.hpp"
+#include "tie/frontend/option_values.hpp"
+#include "tie/kernels/batched_sampler.hpp"
+#include "tie/kernels/packed_library.hpp"
+#include "tie/planners/strategy_registry.hpp"
+
+namespace tie::cli {
+namespace {
+
+// Upper bound on --count (the output is streamed; this bounds the run time).
+constexpr std::int64_t kMaxCount = 10'000'000;
+// Samples drawn (in parallel) per chunk before they are written.
+constexpr std::int64_t kChunk = 4096;
+
+struct SampleArgs {
+  std::string problem;
+  std::string cost;
+  std::string count;
+  std::string seed = "1";
+  std::string n_s;
+  std::string sampler = "paper", proposal = "member";
+};
+
+// "key": value pairs of the document, written as they come (the document is one JSON object).
+class StreamedObject {
+ public:
+  StreamedObject() { std::fputc('{', stdout); }
+  void field(const char* key, const nlohmann::ordered_json& value) {
+    begin(key);
+    write(value.dump());
+  }
+  void beginArray(const char* key) {
+    begin(key);
+    std::fputc('[', stdout);
+    first_item_ = true;
+  }
+  void item(const nlohmann::ordered_json& value) {
+    if (!first_item_) std::fputc(',', stdout);
+    first_item_ = false;
+    write(value.dump());
+  }
+  void endArray() { std::fputc(']', stdout); }
+  void close() {
+    std::fputs("}\n", stdout);
+    std::fflush(stdout);
+  }
+
+ private:
+  void begin(const char* key) {
+    if (!first_) std::fputc(',', stdout);
+    first_ = false;
+    write(nlohmann::ordered_json(key).dump());
+    std::fputc(':', stdout);
+  }
+  static void write(const std::string& text) { std::fwrite(text.data(), 1, text.size(), stdout); }
+  bool first_ = true, first_item_ = true;
+};
+
+void runSample(const SampleArgs& args, bool n_s_given) {
+  const double cost = parseCost(args.cost);
+  const auto count = static_cast<std::int64_t>(parseUnsigned("--count", args.count, 1, kMaxCount));
+  const std::uint64_t seed = parseSeed("--seed", args.seed);
+  int n_s = 0;
+  if (n_s_given) n_s = parseInt("--n-s", args.n_s, 1, kMaxAttempts);
+  // The registry's options are the sampler's (their values, names and messages come from it).
+  StrategyOptions choice;
+  for (const auto& [key, text] :
+       {std::pair{"sampler", &args.sampler}, {"proposal", &args.proposal}}) {
+    const StrategyOption& option = findStrategyOption(key);
+    option.set(choice, option.parse(*text));
+  }
+
+  const Problem problem = loadProblemArgument(args.problem);
+  if (!n_s_given) n_s = problem.tie.n_s;
+  const ReachLibrary library = ReachLibrary::build(problem, ReachOptions::fromProblem(problem));
+  const SamplerOptions options{
+      .sampler = choice.tie.sampler, .proposal = choice.tie.proposal, .n_s = n_s};
+  const kernels::PackedLibrary packed(library);
+  const kernels::BatchedSampler sampler(packed, problem.state_bounds, options);
+
+  StreamedObject doc;
+  doc.field("problem", problem.name);
+  doc.field("cost", cost);
+  doc.field("sampler", toString(options.sampler));
+  doc.field("proposal", toString(options.proposal));
+  doc.beginArray("samples");
+  const int n = library.dimension();
+  const auto chunk = static_cast<std::size_t>(std::min(count, kChunk));
+  std::vector<double> x(chunk * std::size_t(n)), t(chunk);
+  std::vector<std::uint8_t> fallback(chunk);
+  std::vector<std::int32_t> attempts(chunk), candidates(chunk);
+  std::uint64_t fallbacks = 0, candidates_total = 0;
+  Eigen::VectorXd state(n);
+  for (std::int64_t first = 0; first < count; first += kChunk) {
+    const auto size = static_cast<std::size_t>(std::min(kChunk, count - first));
+    const kernels::SampleOutputView out{std::span(x).first(size * std::size_t(n)),
+                                        n,
+                                        std::span(t).first(size),
+                                        std::span(fallback).first(size),
+                                        std::span(attempts).first(size),
+                                        std::span(candidates).first(size)};
+    fallbacks += sampler.sampleParallel(cost, seed, static_cast<std::uint64_t>(first), out);
+    for (std::size_t j = 0; j < size; ++j) {
+      candidates_total += std::uint64_t(candidates[j]);
+      state = Eigen::Map<const Eigen::VectorXd>(out.x().state(j), n);
+      doc.item({{"x", toJson(state)}, {"t", t[j]}, {"fallback", fallback[j] != 0}});
+    }
+  }
+  doc.endArray();
+  doc.field("calls", std::uint64_t(count));
+  doc.field("fallbacks", fallbacks);
+  if (options.sampler == SamplerKind::uniform) doc.field("candidates", candidates_total);
+  doc.close();
+}
+
+}  // namespace
+
+void addSampleCommand(CLI::App& app) {
+  auto args = std::make_shared<SampleArgs>();
+  CLI::App* cmd = app.add_subcommand(
+      "sample",
+      "Draw samples of the time-informed set (Algorithm 1 or the uniform sampler), as JSON");
+  cmd->add_option("problem", args->problem, "Problem file (YAML)")->required();
+  cmd->add_option("--cost", args->cost, "Current best cost T (> 0, finite)")->required();
+  cmd->add_option("--count", args->count,
+                  "Number of samples N (1 .. " + std::to_string(kMaxCount) + ")")
+      ->required();
+  cmd->add_option("--seed", args->seed, "Seed S, 0 to 2^64 - 1; sample i uses stream (S, i)")
+      ->capture_default_str();
+  CLI::Option* n_s =
+      cmd->add_option("--n-s", args->n_s,
+                      "Attempts before the uniform fallback, 1 to " + std::to_string(kMaxAttempts) +
+                          " (default: the problem's tie.n_s)");
+  for (const auto& [key, target] :
+       {std::pair{"sampler", &args->sampler}, {"proposal", &args->proposal}}) {
+    const StrategyOption& option = findStrategyOption(key);
+    cmd->add_option(option.flag(), *target,
+                    std::string(option.description) + ": " + option.valueList())
+        ->capture_default_str()
+        ->check(optionValidator(option));
+  }
+  cmd->callback([args, n_s] { runSample(*args, n_s->count() > 0); });
+}
+
+}  // namespace tie::cli

@@ -1,0 +1,31 @@
+# apps/tie: the `tie` executable, its subcommands, exit statuses and messages.
+tie_add_test(test_cli)
+add_dependencies(test_cli tie)
+target_link_libraries(test_cli PRIVATE nlohmann_json::nlohmann_json)
+# The limits of every input (numbers, problem sizes, magnitudes) and the shell-free plot.
+tie_add_test(test_cli_limits)
+add_dependencies(test_cli_limits tie)
+# Mutated problem and points files through reach/plan/sample/inside: exit 0 or 2 only, no crash,
+# hang or memory blow-up (mutation_check.py; `--count 1500` is the full run).
+# (Under AddressSanitizer, whose shadow memory needs terabytes of address space, the memory limit
+# is ASan's resident-memory limit instead of RLIMIT_AS.)
+set(_tie_mutation_asan "")
+if(TIE_SANITIZE MATCHES "address")
+  set(_tie_mutation_asan --asan)
+endif()
+add_test(NAME mutation_check
+         COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/mutation_check.py
+                 --tie $<TARGET_FILE:tie> --count 60 --jobs 2 ${_tie_mutation_asan})
+set_tests_properties(mutation_check PROPERTIES LABELS mutation_check TIMEOUT 900)
+
+# The installed package: cmake --install into a fresh prefix, examples/consumer configured, built
+# and run against it, and the installed `tie` with its problems and scripts.
+add_test(NAME install_consumer
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/install_consumer.sh ${PROJECT_BINARY_DIR})
+set_tests_properties(install_consumer PROPERTIES TIMEOUT 900)
+# The layers of docs/architecture.md: no include (or Python import) crosses one the wrong way.
+add_test(NAME layers COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/tools/checks/check_layers.py)
+# docs/api.md quotes compiled sources only: every code block equals its doc:begin/doc:end region.
+add_test(NAME docs_api_snippets
+         COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/tools/checks/check_api_doc.py
+                 ${PROJECT_SOURCE_DIR}/docs/api.md)

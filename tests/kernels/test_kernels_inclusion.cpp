@@ -1,0 +1,90 @@
+// Batched Alg. 2 gives VertexInclusion's verdicts on 10^5 realistic vertices per shipped problem
+// (a quarter of them under a sanitizer: tests/support/sanitizer_build.hpp), on horizons reaching
+// past the library, and for t > T. A mismatch is allowed only for a state within 1e-9 of a set
+// boundary
+// (|d2 - 1| < 1e-9 for a member of a tested set); the kernel hands those to the engine, so none
+// is expected.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <string>
+
+#include "sanitizer_build.hpp"
+#include "tie/bench/workload.hpp"
+#include "tie/engine/problem_file.hpp"
+#include "tie/engine/reach_library.hpp"
+#include "tie/engine/vertex_inclusion.hpp"
+#include "tie/kernels/batched_inclusion.hpp"
+
+namespace tie {
+namespace {
+
+const std::vector<std::string> kProblems = {"toy2d", "eightd", "moonlander", "quadrotor",
+                                            "quadrotor_free"};
+
+Problem shipped(const std::string& name) {
+  return loadProblem(std::string(TIE_SOURCE_DIR) + "/problems/" + name + ".yaml");
+}
+
+bool nearBoundary(const ReachLibrary& lib, const Eigen::VectorXd& x, double t, double T) {
+  if (t > T) return false;
+  const int last = std::min(lib.lastIndex(), static_cast<int>(std::ceil((T - t) / lib.delta())));
+  for (int k = 0; k <= last; ++k) {
+    for (const Ellipsoid& e : lib.backward(k).members()) {
+      if (std::abs(e.normalizedDistance2(x) - 1.0) < 1e-9) return true;
+    }
+  }
+  return false;
+}
+
+class KernelInclusion : public ::testing::TestWithParam<std::string> {};
+
+void compare(const ReachLibrary& lib, const Problem& p, double T, std::size_t full_count,
+             std::uint64_t seed, bool flip_some_beyond_T) {
+  const std::size_t count = tie_test::oracleCount(full_count);
+  const kernels::PackedLibrary packed(lib);
+  const kernels::BatchedInclusion batched(packed);
+  const VertexInclusion oracle(lib);
+  bench::VertexWorkload w = bench::makeVertexWorkload(lib, p.state_bounds, T, count, seed);
+  if (flip_some_beyond_T) {
+    for (std::size_t i = 0; i < w.size(); i += 97) w.cost_to_come[i] = T + 1e-3 * (i % 7);
+  }
+  std::vector<std::uint8_t> keep(w.size());
+  const int n = lib.dimension();
+  batched.include({w.states, n, w.size()}, w.cost_to_come, T, keep);
+  std::size_t kept = 0, mismatches = 0, tolerated = 0;
+  for (std::size_t i = 0; i < w.size(); ++i) {
+    const Eigen::VectorXd x = Eigen::Map<const Eigen::VectorXd>(&w.states[i * n], n);
+    const bool expected = oracle.include(x, w.cost_to_come[i], T);
+    kept += expected;
+    if (expected != bool(keep[i])) {
+      if (nearBoundary(lib, x, w.cost_to_come[i], T)) {
+        ++tolerated;
+      } else {
+        ++mismatches;
+        if (mismatches < 5)
+          ADD_FAILURE() << p.name << ": vertex " << i << " t = " << w.cost_to_come[i];
+      }
+    }
+  }
+  EXPECT_EQ(mismatches, 0u) << p.name << " T = " << T;
+  EXPECT_EQ(tolerated, 0u) << p.name << ": boundary states decided differently (allowed)";
+  const double fraction = double(kept) / double(w.size());
+  std::cout << "[ inclusion ] " << p.name << " T = " << T << ": " << w.size() << " vertices, "
+            << 100.0 * fraction << "% kept, " << tolerated << " boundary mismatches\n";
+}
+
+TEST_P(KernelInclusion, SameVerdictsAsVertexInclusion) {
+  const Problem p = shipped(GetParam());
+  const ReachLibrary lib = ReachLibrary::build(p);
+  const double lower = lib.lowerBound(p.start);
+  ASSERT_GT(lower, 0.0);
+  // A realistic bound (the benchmarks' T) and one whose horizons reach past the library.
+  compare(lib, p, 1.5 * lower, 100000, 11, true);
+  compare(lib, p, lib.horizon() + 2.0, 20000, 12, false);
+}
+
+INSTANTIATE_TEST_SUITE_P(Problems, KernelInclusion, ::testing::ValuesIn(kProblems));
+
+}  // namespace
+}  // namespace tie
