@@ -50,6 +50,7 @@ constexpr std::size_t kPoints = 1024;
 
 struct Setup {
   tie::Problem problem;
+  int n_s = tie::TieParams{}.n_s;  // Alg. 1 attempts: the problem file's
   tie::ReachLibrary library;
   std::unique_ptr<tie::kernels::PackedLibrary> packed;
   double T = 0.0;
@@ -73,10 +74,17 @@ const Setup& setup(const std::string& name) {
     auto s = std::make_unique<Setup>();
     // chainN: N / 2 double integrators built in code, typical cost twice the lower bound.
     const bool chain = name.starts_with("chain");
-    s->problem =
-        chain ? tie::bench::chainOfIntegrators(std::stoi(name.substr(5)))
-              : tie::loadProblem(std::string(TIE_SOURCE_DIR) + "/problems/" + name + ".yaml");
-    s->library = tie::ReachLibrary::build(s->problem);
+    if (chain) {
+      s->problem = tie::bench::chainOfIntegrators(std::stoi(name.substr(5)));
+      s->library = tie::ReachLibrary::build(s->problem, tie::bench::chainReachOptions());
+    } else {
+      const tie::ProblemFile f =
+          tie::loadProblemFile(std::string(TIE_SOURCE_DIR) + "/problems/" + name + ".yaml");
+      s->problem = f.problem;
+      s->n_s = f.config.tie.n_s;
+      s->library =
+          tie::ReachLibrary::build(s->problem, tie::ReachOptions::fromParams(f.config.tie));
+    }
     s->packed = std::make_unique<tie::kernels::PackedLibrary>(s->library);
     s->T = 1.2 * (chain ? 2.0 * s->library.lowerBound(s->problem.start) : typicalBestCost(name));
     s->vertices =
@@ -144,7 +152,7 @@ void inclusionBatched(benchmark::State& state, std::string name, bool parallel) 
 // (the same n_s), uniform (fused proposals, the default guard).
 tie::SamplerOptions samplerOptions(const std::string& variant, const Setup& s) {
   tie::SamplerOptions o;
-  o.n_s = s.problem.tie.n_s;
+  o.n_s = s.n_s;
   o.sampler = variant == "uniform" ? tie::SamplerKind::uniform : tie::SamplerKind::paper;
   o.proposal = variant == "paper-member" ? tie::ProposalKind::member : tie::ProposalKind::fused;
   return o;

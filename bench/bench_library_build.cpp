@@ -8,14 +8,14 @@
 namespace {
 
 void BM_LibraryBuild(benchmark::State& state, const char* name) {
-  const tie::Problem problem =
-      tie::loadProblem(std::string(TIE_SOURCE_DIR) + "/problems/" + name + ".yaml");
-  const auto options = tie::ReachOptions::fromProblem(problem);
+  const auto [problem, config] =
+      tie::loadProblemFile(std::string(TIE_SOURCE_DIR) + "/problems/" + name + ".yaml");
+  const auto options = tie::ReachOptions::fromParams(config.tie);
   for (auto _ : state) {
     auto library = tie::ReachLibrary::build(problem, options);
     benchmark::DoNotOptimize(library);
   }
-  state.counters["grid_points"] = 1 + problem.tie.horizon / problem.tie.delta;
+  state.counters["grid_points"] = 1 + config.tie.horizon / config.tie.delta;
   state.counters["directions"] = options.directions;
 }
 

@@ -37,12 +37,12 @@ void BM_Plan(benchmark::State& state, std::string problem_name, std::string stra
 // same number of iterations (its loop evaluates the termination condition once per iteration).
 void BM_OmplSst(benchmark::State& state, std::string problem_name) {
   ompl::msg::setLogLevel(ompl::msg::LOG_WARN);
-  const tie::Problem problem =
-      tie::loadProblem(std::string(TIE_SOURCE_DIR) + "/problems/" + problem_name + ".yaml");
+  const tie::ProblemFile file =
+      tie::loadProblemFile(std::string(TIE_SOURCE_DIR) + "/problems/" + problem_name + ".yaml");
   double cost = 0.0;
   for (auto _ : state) {
-    auto setup = tie::ompl_adapter::makeSimpleSetup(problem);
-    setup->setPlanner(tie::ompl_adapter::makeOmplSst(setup, problem));
+    auto setup = tie::ompl_adapter::makeSimpleSetup(file.problem, file.config.planner);
+    setup->setPlanner(tie::ompl_adapter::makeOmplSst(setup, file.config.planner));
     setup->setup();
     std::uint64_t evaluations = 0;
     const ompl::base::PlannerTerminationCondition ptc([&] { return evaluations++ >= kIterations; });

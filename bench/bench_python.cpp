@@ -46,10 +46,12 @@ std::string quadrotorPath() {
 // The C++ side: the kernels, their output buffers and the points for inclusion (the samples of
 // one call).
 struct CppSide {
-  tie::Problem problem = tie::loadProblem(quadrotorPath());
-  tie::ReachLibrary library = tie::ReachLibrary::build(problem);
+  tie::ProblemFile file = tie::loadProblemFile(quadrotorPath());
+  tie::Problem& problem = file.problem;
+  tie::ReachLibrary library =
+      tie::ReachLibrary::build(problem, tie::ReachOptions::fromParams(file.config.tie));
   tie::kernels::PackedLibrary packed{library};
-  tie::kernels::BatchedSampler sampler{packed, problem.state_bounds, problem.tie.n_s};
+  tie::kernels::BatchedSampler sampler{packed, problem.state_bounds, file.config.tie.n_s};
   tie::kernels::BatchedInclusion inclusion{packed};
   tbb::task_arena arena2{2};
   std::vector<double> x = std::vector<double>(kCount * std::size_t(problem.dimension()));

@@ -46,7 +46,7 @@ install(PROGRAMS
 file(RELATIVE_PATH _tie_scripts_from_bin "/${CMAKE_INSTALL_BINDIR}" "/${TIE_INSTALL_DATADIR}/scripts")
 file(RELATIVE_PATH _tie_problems_from_bin "/${CMAKE_INSTALL_BINDIR}"
      "/${TIE_INSTALL_DATADIR}/problems")
-target_compile_definitions(tie PRIVATE TIE_INSTALLED_SCRIPTS_DIR="${_tie_scripts_from_bin}"
+target_compile_definitions(tie_frontend PRIVATE TIE_INSTALLED_SCRIPTS_DIR="${_tie_scripts_from_bin}"
                                        TIE_INSTALLED_PROBLEMS_DIR="${_tie_problems_from_bin}")
 
 install(EXPORT tieTargets

@@ -25,6 +25,9 @@ tie_add_library(engine
   src/ellipsoid_fusion.cpp
   src/pair_proposals.cpp
   src/uniform_time_informed_sampler.cpp
+  src/parallel_jobs.cpp
+  src/limits.cpp
+  src/plan_config.cpp
 )
 target_link_libraries(tie_engine PUBLIC Eigen3::Eigen PRIVATE TBB::tbb yaml-cpp)
 # No implicit FMA contraction, here and in everything that includes our headers (PUBLIC): the

@@ -33,8 +33,10 @@ int main(int argc, char** argv) {
     return app.exit(e) == 0 ? 0 : 2;
   }
   try {
-    const tie::Problem p = tie::loadProblem(file);
-    const tie::ReachLibrary lib = tie::ReachLibrary::build(p);
+    const tie::ProblemFile f = tie::loadProblemFile(file);
+    const tie::Problem& p = f.problem;
+    const tie::ReachLibrary lib =
+        tie::ReachLibrary::build(p, tie::ReachOptions::fromParams(f.config.tie));
     const int n = p.dimension();
     const int last = std::min(lib.lastIndex(), static_cast<int>(T / lib.delta()));
     Eigen::VectorXd x(n);

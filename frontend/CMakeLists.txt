@@ -10,3 +10,8 @@ tie_add_library(frontend
   src/input_files.cpp
 )
 target_link_libraries(tie_frontend PUBLIC tie::engine tie::planners nlohmann_json::nlohmann_json)
+# Where a build-tree front end finds the plotting scripts and the shipped problems
+# (TIE_SCRIPTS_DIR and TIE_PROBLEMS_DIR in the environment override; cmake/TieInstall.cmake adds
+# where an installed `tie` finds them).
+target_compile_definitions(tie_frontend PRIVATE TIE_SCRIPTS_DIR="${PROJECT_SOURCE_DIR}/scripts"
+                                                TIE_PROBLEMS_DIR="${PROJECT_SOURCE_DIR}/problems")

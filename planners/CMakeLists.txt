@@ -7,8 +7,11 @@ tie_add_library(planners
   src/propagator.cpp
   src/workspace_collision.cpp
   src/problem_validity_checker.cpp
-  src/uniform_exploration.cpp
-  src/time_informed_exploration.cpp
+  src/uniform_sampling.cpp
+  src/kernel_library.cpp
+  src/time_informed_sampling.cpp
+  src/time_informed_inclusion.cpp
+  src/strategy_options.cpp
   src/strategy_registry.cpp
   src/plan_setup.cpp
   src/batch_sst.cpp

@@ -13,7 +13,3 @@ add_executable(tie
 )
 target_link_libraries(tie PRIVATE tie::study tie::frontend tie::engine tie::kernels tie::planners
                                   tie::ompl CLI11::CLI11 nlohmann_json::nlohmann_json)
-# Where `tie plan --plot` finds its plotting script (TIE_SCRIPTS_DIR in the environment overrides).
-target_compile_definitions(tie PRIVATE TIE_SCRIPTS_DIR="${PROJECT_SOURCE_DIR}/scripts")
-# Where `tie study --problems NAME` finds the shipped problems (TIE_PROBLEMS_DIR overrides).
-target_compile_definitions(tie PRIVATE TIE_PROBLEMS_DIR="${PROJECT_SOURCE_DIR}/problems")

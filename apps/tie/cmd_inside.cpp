@@ -25,8 +25,6 @@
 namespace tie::cli {
 namespace {
 
-constexpr std::size_t kMaxFileBytes = std::size_t{1} << 30;  // 1 GiB
-
 struct InsideArgs {
   std::string problem;
   std::string cost;
@@ -45,7 +43,7 @@ std::string readAll(const std::string& path, const std::string& name) {
     file = std::fopen(path.c_str(), "rb");
     if (file == nullptr) fail("cannot open", errno);
   }
-  const FileText in = tie::readAll(file, kMaxFileBytes);
+  const FileText in = tie::readAll(file, std::size_t(limits::kPointsFileBytes));
   if (file != stdin) std::fclose(file);
   if (in.read_errno != 0) fail("cannot read", in.read_errno);
   if (in.too_large) throw InputError(name + ": larger than 1 GiB; not a points file");
@@ -55,12 +53,12 @@ std::string readAll(const std::string& path, const std::string& name) {
 
 void runInside(const InsideArgs& args) {
   const double cost = parseCost(args.cost);
-  const Problem problem = loadProblemArgument(args.problem);
+  const auto [problem, config] = loadProblemArgument(args.problem);
   const std::string name = args.points == "-" ? "<stdin>" : args.points;
   const std::vector<Point> points =
       parsePoints(readAll(args.points, name), name, problem.dimension());
 
-  const ReachLibrary library = ReachLibrary::build(problem, ReachOptions::fromProblem(problem));
+  const ReachLibrary library = ReachLibrary::build(problem, ReachOptions::fromParams(config.tie));
   const VertexInclusion inclusion(library);
   nlohmann::ordered_json inside = nlohmann::ordered_json::array();
   for (const Point& p : points) inside.push_back(inclusion.include(p.x, p.t, cost));

@@ -28,9 +28,9 @@ struct PlanArgs {
 };
 
 // The tree for the plot: every live vertex's edge from its parent as a re-simulated polyline.
-nlohmann::ordered_json treeJson(const Problem& p, const BatchSST& sst) {
+nlohmann::ordered_json treeJson(const Problem& p, double step, const BatchSST& sst) {
   const SearchTree& tree = sst.tree();
-  const LinearPropagator prop(p.system, p.planner.step);
+  const LinearPropagator prop(p.system, step);
   nlohmann::ordered_json edges = nlohmann::ordered_json::array();
   Eigen::VectorXd a(p.dimension()), b(p.dimension());
   for (VertexId v = 0; v < tree.capacity(); ++v) {
@@ -47,15 +47,10 @@ nlohmann::ordered_json treeJson(const Problem& p, const BatchSST& sst) {
   return edges;
 }
 
-// The plotting scripts: $TIE_SCRIPTS_DIR, the installed share/tie/scripts, or the source tree.
-std::string toolsDir() {
-  return dataDir("TIE_SCRIPTS_DIR", TIE_INSTALLED_SCRIPTS_DIR, "plot_plan.py", TIE_SCRIPTS_DIR);
-}
-
-nlohmann::ordered_json plotDocument(const Problem& p, const nlohmann::ordered_json& plan,
-                                    const BatchSST& sst) {
+nlohmann::ordered_json plotDocument(const Problem& p, double step,
+                                    const nlohmann::ordered_json& plan, const BatchSST& sst) {
   nlohmann::ordered_json doc = plan;
-  doc["tree"] = treeJson(p, sst);
+  doc["tree"] = treeJson(p, step, sst);
   nlohmann::ordered_json boxes = nlohmann::ordered_json::array();
   for (const auto& b : p.obstacles.state_boxes) boxes.push_back({toJson(b.lower), toJson(b.upper)});
   doc["problem_geometry"] = {
@@ -72,7 +67,7 @@ void writePlot(const nlohmann::ordered_json& doc, const std::string& out) {
   const auto tmp =
       std::filesystem::temp_directory_path() / ("tie-plot-" + std::to_string(::getpid()) + ".json");
   writeFileAtomically(tmp, doc.dump());
-  const std::string script = toolsDir() + "/plot_plan.py";
+  const std::string script = scriptsDir() + "/plot_plan.py";
   ProgramOutput r;
   try {
     r = runProgram("/usr/bin/python3", {script, tmp.string(), "--out", out});
@@ -104,14 +99,14 @@ void addPlanCommand(CLI::App& app) {
   time->excludes(iters);
   cmd->add_option("--seed", args->seed, "Random seed, 0 to 2^64 - 1 (default 1)");
   cmd->add_option("--threads", args->threads,
-                  "Worker threads, 1 to " + std::to_string(kMaxThreads) + " (default 1)");
+                  "Worker threads, " + limits::kThreads.rangeText() + " (default 1)");
   cmd->add_option(
       "--batch", args->batch,
-      "Samples per round, 1 to " + std::to_string(kMaxBatch) + " (default 1 = classic SST)");
+      "Samples per round, " + limits::kBatch.rangeText() + " (default 1 = classic SST)");
   auto* directions =
       cmd->add_option("--directions", args->directions,
-                      "Direction-tight ellipsoids per grid point, 0 to " +
-                          std::to_string(kMaxDirections) + " (tie; default from the problem)");
+                      "Direction-tight ellipsoids per grid point, " +
+                          limits::kDirections.rangeText() + " (tie; default from the problem)");
   cmd->add_option("--plot", args->plot, "Draw the tree and the path to this PNG (2-D problems)");
   cmd->add_option(
       "--save-tree", args->save_tree,
@@ -122,20 +117,21 @@ void addPlanCommand(CLI::App& app) {
     request.strategy = args->strategy;
     request.options = strategyOptionsFrom(findStrategy(args->strategy), args->options);
     if (directions->count())
-      request.directions = parseInt("--directions", args->directions, 0, kMaxDirections);
-    // --iterations or --time (exclusive); neither: 5 seconds.
+      request.parameters["directions"] =
+          parseInt("--directions", args->directions, limits::kDirections);
+    // --iterations or --time (exclusive); neither: kDefaultSeconds.
     if (iters->count())
-      request.iterations = parseUnsigned("--iterations", args->iterations, 1, kMaxIterations);
-    if (time->count()) request.time = parseSeconds("--time", args->time, kMaxSeconds);
+      request.iterations = parseUnsigned("--iterations", args->iterations, limits::kIterations);
+    if (time->count()) request.time = parseSeconds("--time", args->time, limits::kSeconds);
     request.seed = parseSeed("--seed", args->seed);
-    request.threads = parseInt("--threads", args->threads, 1, kMaxThreads);
-    request.batch = parseInt("--batch", args->batch, 1, kMaxBatch);
-    const Problem problem = loadProblemArgument(args->problem);
+    request.threads = parseInt("--threads", args->threads, limits::kThreads);
+    request.batch = parseInt("--batch", args->batch, limits::kBatch);
+    const auto [problem, config] = loadProblemArgument(args->problem);
     if (!args->plot.empty() && problem.dimension() != 2) {
       throw InputError("--plot: only 2-D problems can be drawn; " + problem.name + " is " +
                        std::to_string(problem.dimension()) + "-D");
     }
-    PlanSetup setup = makePlanSetup(problem, request);
+    PlanSetup setup = makePlanSetup(problem, config, request);
     const SstSettings& settings = setup.settings();
     setup.setup();  // the library is built here, before the planning clock starts
     BatchSST& sst = setup.planner();
@@ -154,7 +150,8 @@ void addPlanCommand(CLI::App& app) {
     if (tty && next_report > 1.0) std::fputc('\n', stderr);
     const nlohmann::ordered_json doc = planDocument(problem, args->strategy, request.seed, result);
     if (!args->plot.empty() || !args->save_tree.empty()) {
-      const nlohmann::ordered_json plot_doc = plotDocument(problem, doc, sst);
+      const nlohmann::ordered_json plot_doc =
+          plotDocument(problem, setup.config().planner.step, doc, sst);
       if (!args->save_tree.empty()) writeFileAtomically(args->save_tree, plot_doc.dump());
       if (!args->plot.empty()) writePlot(plot_doc, args->plot);
     }

@@ -52,14 +52,14 @@ void runReach(const ReachArgs& args, bool method_given, bool directions_given,
     if (method == ReachMethod::sphere) {
       throw InputError("--directions applies to --method ellipsoid only (the sphere has none)");
     }
-    directions = parseInt("--directions", args.directions, 0, kMaxDirections);
+    directions = parseInt("--directions", args.directions, limits::kDirections);
   }
   if (substeps_given) {
-    substeps = parseInt("--substeps", args.substeps, 1, kMaxSubsteps);
+    substeps = parseInt("--substeps", args.substeps, limits::kSubsteps);
   }
 
-  const Problem problem = loadProblemArgument(args.problem);
-  ReachOptions options = ReachOptions::fromProblem(problem);
+  const auto [problem, config] = loadProblemArgument(args.problem);
+  ReachOptions options = ReachOptions::fromParams(config.tie);
   options.method = method;
   if (directions_given) options.directions = directions;
   if (substeps_given) options.substeps = substeps;
@@ -94,11 +94,11 @@ void addReachCommand(CLI::App& app) {
       cmd->add_option("--method", args->method, "Library method: ellipsoid (default) or sphere");
   CLI::Option* directions =
       cmd->add_option("--directions", args->directions,
-                      "Direction-tight ellipsoids per set, 0 to " + std::to_string(kMaxDirections) +
+                      "Direction-tight ellipsoids per set, " + limits::kDirections.rangeText() +
                           " (default: the problem's tie.directions); ellipsoid method only");
   CLI::Option* substeps = cmd->add_option(
       "--substeps", args->substeps,
-      "Recursion steps per grid interval, 1 to " + std::to_string(kMaxSubsteps) + " (default 10)");
+      "Recursion steps per grid interval, " + limits::kSubsteps.rangeText() + " (default 10)");
   cmd->callback([args, method, directions, substeps] {
     runReach(*args, method->count() > 0, directions->count() > 0, substeps->count() > 0);
   });

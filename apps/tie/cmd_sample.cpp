@@ -35,7 +35,6 @@ namespace tie::cli {
 namespace {
 
 // Upper bound on --count (the output is streamed; this bounds the run time).
-constexpr std::int64_t kMaxCount = 10'000'000;
 // Samples drawn (in parallel) per chunk before they are written.
 constexpr std::int64_t kChunk = 4096;
 
@@ -85,23 +84,22 @@ class StreamedObject {
 
 void runSample(const SampleArgs& args, bool n_s_given) {
   const double cost = parseCost(args.cost);
-  const auto count = static_cast<std::int64_t>(parseUnsigned("--count", args.count, 1, kMaxCount));
+  const auto count =
+      static_cast<std::int64_t>(parseUnsigned("--count", args.count, limits::kSamples));
   const std::uint64_t seed = parseSeed("--seed", args.seed);
   int n_s = 0;
-  if (n_s_given) n_s = parseInt("--n-s", args.n_s, 1, kMaxAttempts);
+  if (n_s_given) n_s = parseInt("--n-s", args.n_s, limits::kAttempts);
   // The registry's options are the sampler's (their values, names and messages come from it).
   StrategyOptions choice;
   for (const auto& [key, text] :
        {std::pair{"sampler", &args.sampler}, {"proposal", &args.proposal}}) {
-    const StrategyOption& option = findStrategyOption(key);
-    option.set(choice, option.parse(*text));
+    choice.set(findStrategyOption(key), *text);
   }
 
-  const Problem problem = loadProblemArgument(args.problem);
-  if (!n_s_given) n_s = problem.tie.n_s;
-  const ReachLibrary library = ReachLibrary::build(problem, ReachOptions::fromProblem(problem));
-  const SamplerOptions options{
-      .sampler = choice.tie.sampler, .proposal = choice.tie.proposal, .n_s = n_s};
+  const auto [problem, config] = loadProblemArgument(args.problem);
+  if (!n_s_given) n_s = config.tie.n_s;
+  const ReachLibrary library = ReachLibrary::build(problem, ReachOptions::fromParams(config.tie));
+  const SamplerOptions options = timeInformedSamplerOptions(choice, n_s);
   const kernels::PackedLibrary packed(library);
   const kernels::BatchedSampler sampler(packed, problem.state_bounds, options);
 
@@ -149,14 +147,13 @@ void addSampleCommand(CLI::App& app) {
       "Draw samples of the time-informed set (Algorithm 1 or the uniform sampler), as JSON");
   cmd->add_option("problem", args->problem, "Problem file (YAML)")->required();
   cmd->add_option("--cost", args->cost, "Current best cost T (> 0, finite)")->required();
-  cmd->add_option("--count", args->count,
-                  "Number of samples N (1 .. " + std::to_string(kMaxCount) + ")")
+  cmd->add_option("--count", args->count, "Number of samples N, " + limits::kSamples.rangeText())
       ->required();
   cmd->add_option("--seed", args->seed, "Seed S, 0 to 2^64 - 1; sample i uses stream (S, i)")
       ->capture_default_str();
   CLI::Option* n_s =
       cmd->add_option("--n-s", args->n_s,
-                      "Attempts before the uniform fallback, 1 to " + std::to_string(kMaxAttempts) +
+                      "Attempts before the uniform fallback, " + limits::kAttempts.rangeText() +
                           " (default: the problem's tie.n_s)");
   for (const auto& [key, target] :
        {std::pair{"sampler", &args->sampler}, {"proposal", &args->proposal}}) {

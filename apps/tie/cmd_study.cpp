@@ -38,8 +38,6 @@ std::vector<std::string> withOmplSst(std::vector<std::string> names) {
 }
 
 // Limits of the numeric options (README, `tie study`).
-constexpr int kMaxTrials = 100000;
-constexpr int kMaxJobs = 256;
 
 // As given on the command line; every number still text, read strictly in run().
 struct StudyArgs {
@@ -56,27 +54,6 @@ struct StudyArgs {
   std::vector<std::string> slurm_sbatch_args;
   bool dry_run = false, wait = false;
 };
-
-// The shipped problems: $TIE_PROBLEMS_DIR, the installed share/tie/problems, or the source tree.
-std::string problemsDir() {
-  return dataDir("TIE_PROBLEMS_DIR", TIE_INSTALLED_PROBLEMS_DIR, "toy2d.yaml", TIE_PROBLEMS_DIR);
-}
-
-// A path to a problem file, or the name of a shipped problem.
-std::string resolveProblem(const std::string& arg) {
-  if (fs::is_regular_file(arg)) return arg;
-  const fs::path shipped = fs::path(problemsDir()) / (arg + ".yaml");
-  if (fs::is_regular_file(shipped)) return shipped.string();
-  std::string names;
-  if (fs::is_directory(problemsDir())) {
-    std::set<std::string> sorted;
-    for (const auto& e : fs::directory_iterator(problemsDir()))
-      if (e.path().extension() == ".yaml") sorted.insert(e.path().stem().string());
-    for (const auto& n : sorted) names += (names.empty() ? "" : ", ") + n;
-  }
-  throw InputError("--problems: '" + arg + "' is neither a problem file nor a shipped problem (" +
-                   names + ")");
-}
 
 // A problem name names folders and files of the study (trials/<name>/, <name>.log).
 bool safeFolderName(const std::string& name) {
@@ -96,9 +73,10 @@ std::vector<StudyProblemFile> loadProblems(const std::vector<std::string>& args)
   std::vector<StudyProblemFile> problems;
   std::map<std::string, std::size_t> folders;  // fileSafe(name) -> index
   for (const std::string& arg : args) {
-    const std::string file = fs::absolute(resolveProblem(arg)).lexically_normal().string();
+    const std::string file =
+        fs::absolute(resolveProblem(arg, "--problems")).lexically_normal().string();
     const std::string text = readTextFile(file);
-    const Problem p = parseProblem(text, file);
+    const Problem p = parseProblemFile(text, file).problem;
     if (!safeFolderName(p.name))
       throw InputError(file + ": name " + nlohmann::json(p.name).dump() +
                        ": not usable as a study folder name (it must be non-empty, not . or .., "
@@ -204,7 +182,7 @@ void collect(const fs::path& dir) {
 
 void runTask(const fs::path& dir, const std::string& task) {
   const StudyStore store = StudyStore::open(dir);
-  const int k = parseInt("--run-task", task, 0, std::numeric_limits<int>::max());
+  const int k = parseInt("--run-task", task, limits::kSlurmTaskIndex);
   if (const int failed = runSlurmTask(store, k))
     throw EngineError("study: " + std::to_string(failed) + " trial(s) of task " + task + " failed");
 }
@@ -255,25 +233,25 @@ void run(const StudyArgs& a, const CLI::App& cmd) {
   // Inputs first: nothing is created before they are all known to be good.
   const std::vector<StudyProblemFile> problems = loadProblems(a.problems);
   StudyAxes axes;
-  axes.n_s = parseInts("--n-s", a.n_s, 1, kMaxAttempts);
-  axes.directions = parseInts("--directions", a.directions, 0, kMaxDirections);
-  axes.batch = parseInts("--batch", a.batch, 1, kMaxBatch);
-  axes.threads = parseInts("--threads", a.threads, 1, kMaxThreads);
+  axes.n_s = parseInts("--n-s", a.n_s, limits::kAttempts);
+  axes.directions = parseInts("--directions", a.directions, limits::kDirections);
+  axes.batch = parseInts("--batch", a.batch, limits::kBatch);
+  axes.threads = parseInts("--threads", a.threads, limits::kThreads);
   for (const auto& [key, values] : a.option_flags.values) {
     const StrategyOption& option = findStrategyOption(key);
     for (const std::string& v : values) axes.options[key].push_back(option.parse(v));
   }
   const std::vector<PlannerConfig> planners = expandPlanners(a.planners, axes);
   const int trials =
-      !a.trials.empty() ? parseInt("--trials", a.trials, 1, kMaxTrials) : (a.quick ? 2 : 10);
+      !a.trials.empty() ? parseInt("--trials", a.trials, limits::kTrials) : (a.quick ? 2 : 10);
   Budget budget;
   if (!a.iterations.empty()) {
-    budget.iterations = parseUnsigned("--iterations", a.iterations, 1, kMaxIterations);
+    budget.iterations = parseUnsigned("--iterations", a.iterations, limits::kIterations);
   } else {
     budget.seconds =
-        !a.time.empty() ? parseSeconds("--time", a.time, kMaxSeconds) : (a.quick ? 1.0 : 20.0);
+        !a.time.empty() ? parseSeconds("--time", a.time, limits::kSeconds) : (a.quick ? 1.0 : 20.0);
   }
-  const int jobs = !a.jobs.empty() ? parseInt("--jobs", a.jobs, 1, kMaxJobs) : 2;
+  const int jobs = !a.jobs.empty() ? parseInt("--jobs", a.jobs, limits::kJobs) : 2;
   const std::uint64_t seed = parseSeed("--seed", a.seed);
   if (seed > std::numeric_limits<std::uint64_t>::max() - std::uint64_t(trials - 1))
     throw InputError("--seed: " + a.seed + " + --trials " + std::to_string(trials) +
@@ -281,13 +259,14 @@ void run(const StudyArgs& a, const CLI::App& cmd) {
   SlurmOptions slurm_options;
   slurm_options.partition = a.slurm_partition;
   if (!a.slurm_max_running.empty())
-    slurm_options.max_running = parseInt("--slurm-max-running", a.slurm_max_running, 1, 100000);
+    slurm_options.max_running =
+        parseInt("--slurm-max-running", a.slurm_max_running, limits::kSlurmRunning);
   if (!a.jobs.empty()) slurm_options.max_running = jobs;  // at most J trials at once, also there
   if (!a.slurm_time.empty())
     slurm_options.time_seconds = parseSlurmTime("--slurm-time", a.slurm_time);
   if (!a.slurm_trials_per_task.empty())
     slurm_options.trials_per_task =
-        parseInt("--slurm-trials-per-task", a.slurm_trials_per_task, 1, kMaxTrials);
+        parseInt("--slurm-trials-per-task", a.slurm_trials_per_task, limits::kTrials);
   slurm_options.sbatch_args = a.slurm_sbatch_args;
   slurm_options.dry_run = a.dry_run;
   slurm_options.wait = a.wait;
@@ -383,19 +362,23 @@ void addStudyCommand(CLI::App& app) {
       ->check(CLI::IsMember(studyPlannerNames()))
       ->capture_default_str();
   cmd->add_option("--trials", a->trials,
-                  "Trials per planner and problem, 1 to 100000 (default 10; 2 with --quick)");
-  CLI::Option* time = cmd->add_option(
-      "--time", a->time,
-      "Planning budget per trial in seconds, > 0 and <= 1e6 (default 20; 1 with --quick)");
+                  "Trials per planner and problem, " + limits::kTrials.rangeText() +
+                      " (default 10; 2 with --quick)");
+  CLI::Option* time =
+      cmd->add_option("--time", a->time,
+                      "Planning budget per trial in seconds, " + limits::kSeconds.rangeText() +
+                          " (default 20; 1 with --quick)");
   CLI::Option* iterations =
       cmd->add_option("--iterations", a->iterations,
-                      "Budget per trial in iterations, 1 to 10^12, instead of --time: results "
-                      "depend only on problem, planner, seed and budget");
+                      "Budget per trial in iterations, " + limits::kIterations.rangeText() +
+                          ", instead of --time: results depend only on problem, planner, seed "
+                          "and budget");
   time->excludes(iterations);
   iterations->excludes(time);
   cmd->add_option("--jobs", a->jobs,
-                  "Trials run at once, 1 to 256 (default 2; each single-threaded unless "
-                  "--threads); with --executor slurm, the array throttle if given");
+                  "Trials run at once, " + limits::kJobs.rangeText() +
+                      " (default 2; each single-threaded unless --threads); with --executor "
+                      "slurm, the array throttle if given");
   cmd->add_option("--seed", a->seed, "Seed of trial 1 (trial k uses seed + k - 1), 0 to 2^64 - 1")
       ->capture_default_str();
   cmd->add_option("--clock", a->clock,
@@ -435,7 +418,8 @@ void addStudyCommand(CLI::App& app) {
                   "budget, 2 x --time + 5 min per trial, 1 h per trial for --iterations)");
   cmd->add_option("--slurm-trials-per-task", a->slurm_trials_per_task,
                   "Trials per array task, run one after another (default: as few as keep the "
-                  "array at 1000 tasks or fewer)");
+                  "array at " +
+                      std::to_string(limits::kSlurmTasks.max) + " tasks or fewer)");
   cmd->add_option("--slurm-sbatch-arg", a->slurm_sbatch_args,
                   "An sbatch option for both jobs, e.g. --slurm-sbatch-arg=--mem=4G (repeatable)");
   cmd->add_flag("--dry-run", a->dry_run,

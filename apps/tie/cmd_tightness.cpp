@@ -49,7 +49,8 @@ double cleanTime(double t) {
 }
 
 std::vector<RowSpec> rowSpecs(const TightnessArgs& args, bool method_given, bool directions_given) {
-  const std::vector<int> directions = parseInts("--directions", args.directions, 0, kMaxDirections);
+  const std::vector<int> directions =
+      parseInts("--directions", args.directions, limits::kDirections);
   std::vector<RowSpec> rows;
   if (!method_given && !directions_given) {
     rows.push_back({ReachMethod::sphere, 0});
@@ -98,10 +99,11 @@ std::string markdownTable(const std::vector<double>& times, const std::vector<Ro
 
 void runTightness(const TightnessArgs& args, bool method_given, bool directions_given,
                   bool substeps_given) {
-  const int substeps = substeps_given ? parseInt("--substeps", args.substeps, 1, kMaxSubsteps) : 0;
+  const int substeps =
+      substeps_given ? parseInt("--substeps", args.substeps, limits::kSubsteps) : 0;
   if (args.times.empty()) throw InputError("--times: no times given");
   const std::vector<RowSpec> specs = rowSpecs(args, method_given, directions_given);
-  const Problem problem = loadProblemArgument(args.problem);
+  const auto [problem, config] = loadProblemArgument(args.problem);
   if (problem.dimension() != 2) {
     throw InputError(args.problem + ": tightness needs a 2-D problem, this one is " +
                      std::to_string(problem.dimension()) + "-D");
@@ -109,12 +111,12 @@ void runTightness(const TightnessArgs& args, bool method_given, bool directions_
   // The stored sets exist up to the library's horizon only.
   std::vector<double> times;
   for (const std::string& t : args.times)
-    times.push_back(parseReal("--times", t, 0.0, problem.tie.horizon,
+    times.push_back(parseReal("--times", t, 0.0, config.tie.horizon,
                               "a time of the library (tie.horizon of the problem)"));
 
   std::vector<std::vector<TightnessRow>> results;
   for (const RowSpec& spec : specs) {
-    ReachOptions options = ReachOptions::fromProblem(problem);
+    ReachOptions options = ReachOptions::fromParams(config.tie);
     options.method = spec.method;
     options.directions = spec.directions;
     if (substeps_given) options.substeps = substeps;

@@ -9,29 +9,15 @@
 #include <system_error>
 
 #include "tie/engine/input_error.hpp"
+#include "tie/engine/input_reporter.hpp"
 
 namespace tie::cli {
 namespace {
 
-// User text made safe to quote in a one-line message: control characters escaped, long text cut.
+// User text made safe to quote in a one-line message (input::printable: control characters
+// escaped, long text cut).
 std::string quote(std::string_view s) {
-  constexpr std::size_t kMax = 40;
-  std::string out;
-  for (const char ch : s) {
-    if (out.size() >= kMax) {
-      out += "...";
-      break;
-    }
-    const auto c = static_cast<unsigned char>(ch);
-    if (c < 0x20 || c == 0x7f) {
-      char buf[8];
-      std::snprintf(buf, sizeof buf, "\\x%02x", c);
-      out += buf;
-    } else {
-      out += ch;
-    }
-  }
-  return "'" + out + "'";
+  return "'" + input::printable(std::string(s)) + "'";
 }
 
 std::string_view trim(std::string_view s) {

@@ -7,11 +7,14 @@
 #include <string>
 #include <vector>
 
+#include "tie/engine/limits.hpp"
+
 namespace tie::cli {
 
 // Rows of a points file (memory: the points and the answers are held until the document is
-// printed); one more is an InputError "<name>:<line>: more than 10000000 points ...".
-inline constexpr std::size_t kMaxPoints = 10'000'000;
+// printed): limits::kPoints; one more is an InputError "<name>:<line>: more than 10000000
+// points ...".
+inline constexpr auto kMaxPoints = std::size_t(limits::kPoints.max);
 
 struct Point {
   double t = 0.0;

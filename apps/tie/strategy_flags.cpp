@@ -41,8 +41,8 @@ CLI::Option* addStrategyFlag(CLI::App& cmd, std::string& name) {
 
 void addStrategyOptionFlags(CLI::App& cmd, StrategyOptionFlags& flags, bool lists) {
   for (const StrategyOption& option : strategyOptionTable()) {
-    std::string help = std::string(option.description) + ": " + option.valueList() + " (for " +
-                       option.readers() + "; default " + std::string(option.values.front()) + ")";
+    std::string help = option.description + ": " + option.valueList() + " (for " +
+                       optionReaders(option) + "; default " + option.defaultValue() + ")";
     if (lists) help = "Vary: " + help + ", a comma list";
     CLI::Option* o = cmd.add_option(option.flag(), flags.values[std::string(option.key)], help)
                          ->check(optionValidator(option));
@@ -63,7 +63,7 @@ StrategyOptions strategyOptionsFrom(const StrategyInfo& strategy,
     if (!strategy.reads(option.key)) {
       throw InputError(option.flag() + ": " + strategy.lacksOption(option));
     }
-    option.set(options, option.parse(it->second.back()));
+    options.set(option, it->second.back());
   }
   return options;
 }

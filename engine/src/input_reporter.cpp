@@ -1,5 +1,7 @@
 #include "tie/engine/input_reporter.hpp"
 
+#include <algorithm>
+#include <cctype>
 #include <charconv>
 #include <cmath>
 #include <cstdio>
@@ -7,6 +9,60 @@
 #include "tie/engine/input_error.hpp"
 
 namespace tie::input {
+
+namespace {
+
+std::size_t editDistance(const std::string& a, const std::string& b) {
+  std::vector<std::size_t> row(b.size() + 1);
+  for (std::size_t j = 0; j <= b.size(); ++j) row[j] = j;
+  for (std::size_t i = 1; i <= a.size(); ++i) {
+    std::size_t diag = row[0];
+    row[0] = i;
+    for (std::size_t j = 1; j <= b.size(); ++j) {
+      const std::size_t up = row[j];
+      row[j] = std::min({row[j] + 1, row[j - 1] + 1, diag + (a[i - 1] == b[j - 1] ? 0 : 1)});
+      diag = up;
+    }
+  }
+  return row[b.size()];
+}
+
+}  // namespace
+
+std::string asciiLower(std::string s) {
+  for (char& c : s) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  return s;
+}
+
+std::optional<std::string> suggestion(const std::string& name,
+                                      const std::vector<std::string>& known) {
+  for (const auto& k : known) {
+    if (asciiLower(k) == asciiLower(name)) return k;
+  }
+  std::optional<std::string> best;
+  std::size_t best_d = 3;
+  for (const auto& k : known) {
+    const std::size_t d = editDistance(name, k);
+    if (d < best_d && d < name.size()) best = k, best_d = d;
+  }
+  return best;
+}
+
+std::string orList(const std::vector<std::string>& names) {
+  std::string s;
+  for (std::size_t i = 0; i < names.size(); ++i) {
+    if (i > 0) s += i + 1 == names.size() ? " or " : ", ";
+    s += names[i];
+  }
+  return s;
+}
+
+std::string unknownName(const char* what, const std::string& name,
+                        const std::vector<std::string>& known) {
+  std::string out = std::string("unknown ") + what + " '" + printable(name) + "'";
+  if (const auto s = suggestion(name, known)) return out + " (did you mean '" + *s + "'?)";
+  return out + " (expected one of: " + joinNames(known) + ")";
+}
 
 void Reporter::note(const std::string& path, int line) {
   if (line > 0) lines_.emplace(path, line);

@@ -111,10 +111,19 @@ void checkControls(const ControlSet& u, Eigen::Index m, const Reporter& r) {
   }
 }
 
+// The start and goal on their own (the model's part of a problem).
+void checkStartGoal(const Eigen::VectorXd& start, const GoalRegion& goal, Eigen::Index n,
+                    const Reporter& r) {
+  checkLength(r, start, "start", n, kStateDim);
+  checkFinite(r, start, "start");
+  checkLength(r, goal.center, "goal.center", n, kStateDim);
+  checkFinite(r, goal.center, "goal.center");
+  checkPositive(r, goal.radius, "goal.radius");
+}
+
+// The start and goal against the state bounds.
 void checkBoundsStartGoal(const Problem& p, Eigen::Index n, const Reporter& r) {
   checkBox(r, p.state_bounds, "state_bounds", n, kStateDim);
-  checkLength(r, p.start, "start", n, kStateDim);
-  checkFinite(r, p.start, "start");
   for (Eigen::Index i = 0; i < n; ++i) {
     const double lo = p.state_bounds.lower[i], hi = p.state_bounds.upper[i];
     if (p.start[i] < lo || p.start[i] > hi) {
@@ -122,9 +131,6 @@ void checkBoundsStartGoal(const Problem& p, Eigen::Index n, const Reporter& r) {
                                           numberText(lo) + ", " + numberText(hi) + "]");
     }
   }
-  checkLength(r, p.goal.center, "goal.center", n, kStateDim);
-  checkFinite(r, p.goal.center, "goal.center");
-  checkPositive(r, p.goal.radius, "goal.radius");
   const Eigen::VectorXd nearest =
       p.goal.center.cwiseMax(p.state_bounds.lower).cwiseMin(p.state_bounds.upper);
   if ((nearest - p.goal.center).norm() > p.goal.radius) {
@@ -179,66 +185,33 @@ void checkObstacles(const Problem& p, Eigen::Index n, const Reporter& r) {
   }
 }
 
-void checkPlanner(const PlannerParams& pl, const Reporter& r) {
-  checkPositive(r, pl.step, "planner.step");
-  input::checkAtLeast(r, pl.min_steps, 1, "planner.min_steps");
-  if (pl.max_steps < pl.min_steps) {
-    r.fail("planner.max_steps",
-           "must be at least planner.min_steps = " + std::to_string(pl.min_steps) + ", got " +
-               std::to_string(pl.max_steps));
-  }
-  checkPositive(r, pl.selection_radius, "planner.selection_radius");
-  checkPositive(r, pl.pruning_radius, "planner.pruning_radius");
-  input::checkInRange(r, pl.goal_bias, 0.0, 1.0, "planner.goal_bias");
+Eigen::MatrixXd asMatrix(const Eigen::VectorXd& v) {
+  return Eigen::MatrixXd(v);
 }
 
-void checkTie(const TieParams& t, const Reporter& r) {
-  checkPositive(r, t.delta, "tie.delta");
-  checkFinite(r, t.horizon, "tie.horizon");
-  if (!(t.horizon > t.delta)) {
-    r.fail("tie.horizon", "must be greater than tie.delta = " + numberText(t.delta) + ", got " +
-                              numberText(t.horizon));
-  }
-  input::checkAtLeast(r, t.n_s, 1, "tie.n_s");
-  input::checkAtLeast(r, t.directions, 0, "tie.directions");
-}
-
-// limits.hpp: magnitudes of every real entry, then the sizes of the run (the library, the
-// sampler, the propagation), so that what passes validation can be built and planned on.
-void checkMagnitude(const Reporter& r, const Eigen::MatrixXd& m, const std::string& path) {
-  for (Eigen::Index i = 0; i < m.rows(); ++i)
-    for (Eigen::Index j = 0; j < m.cols(); ++j) {
-      if (std::abs(m(i, j)) <= kMaxMagnitude) continue;
-      const std::string at = m.cols() > 1   ? elementPath(path, i, j)
-                             : m.rows() > 1 ? elementPath(path, i)
-                                            : path;
-      r.fail(at, numberText(m(i, j)) + " is above the maximum magnitude of " +
-                     numberText(kMaxMagnitude));
-    }
-}
-
-void checkMagnitude(const Reporter& r, double v, const std::string& path) {
-  checkMagnitude(r, Eigen::MatrixXd::Constant(1, 1, v), path);
-}
-
-void checkMagnitudes(const Problem& p, const Reporter& r) {
-  const auto vector = [](const Eigen::VectorXd& v) { return Eigen::MatrixXd(v); };
-  checkMagnitude(r, p.system.A, "dynamics.A");
-  checkMagnitude(r, p.system.B, "dynamics.B");
-  checkMagnitude(r, vector(p.system.c), "dynamics.c");
-  const ControlSet& u = p.system.controls;
+void checkModelMagnitudes(const LinearSystem& sys, const Eigen::VectorXd& start,
+                          const GoalRegion& goal, const Reporter& r) {
+  checkMagnitude(r, sys.A, "dynamics.A");
+  checkMagnitude(r, sys.B, "dynamics.B");
+  checkMagnitude(r, asMatrix(sys.c), "dynamics.c");
+  const ControlSet& u = sys.controls;
   if (u.kind == ControlSet::Kind::box) {
-    checkMagnitude(r, vector(u.lower), "controls.box.lower");
-    checkMagnitude(r, vector(u.upper), "controls.box.upper");
+    checkMagnitude(r, asMatrix(u.lower), "controls.box.lower");
+    checkMagnitude(r, asMatrix(u.upper), "controls.box.upper");
   } else {
-    checkMagnitude(r, vector(u.center), "controls.ellipsoid.center");
+    checkMagnitude(r, asMatrix(u.center), "controls.ellipsoid.center");
     checkMagnitude(r, u.shape, "controls.ellipsoid.shape");
   }
+  checkMagnitude(r, asMatrix(start), "start");
+  checkMagnitude(r, asMatrix(goal.center), "goal.center");
+  checkMagnitude(r, goal.radius, "goal.radius");
+}
+
+// The magnitudes of what is not the model: bounds and obstacles.
+void checkMagnitudes(const Problem& p, const Reporter& r) {
+  const auto vector = asMatrix;
   checkMagnitude(r, vector(p.state_bounds.lower), "state_bounds.lower");
   checkMagnitude(r, vector(p.state_bounds.upper), "state_bounds.upper");
-  checkMagnitude(r, vector(p.start), "start");
-  checkMagnitude(r, vector(p.goal.center), "goal.center");
-  checkMagnitude(r, p.goal.radius, "goal.radius");
   for (std::size_t k = 0; k < p.obstacles.state_boxes.size(); ++k) {
     const std::string bp = elementPath("obstacles.state_boxes", static_cast<Eigen::Index>(k));
     checkMagnitude(r, vector(p.obstacles.state_boxes[k].lower), bp + ".lower");
@@ -264,40 +237,25 @@ void checkMagnitudes(const Problem& p, const Reporter& r) {
       checkMagnitude(r, Eigen::MatrixXd(w->boxes[k].rpy), bp + ".rpy");
     }
   }
-  checkMagnitude(r, p.planner.step, "planner.step");
-  checkMagnitude(r, p.planner.selection_radius, "planner.selection_radius");
-  checkMagnitude(r, p.planner.pruning_radius, "planner.pruning_radius");
-  checkMagnitude(r, p.tie.delta, "tie.delta");
-  checkMagnitude(r, p.tie.horizon, "tie.horizon");
-}
-
-void checkSizes(const Problem& p, const Reporter& r) {
-  if (p.planner.max_steps > kMaxStepsPerControl)
-    r.fail("planner.max_steps", std::to_string(p.planner.max_steps) + " is above the maximum of " +
-                                    std::to_string(kMaxStepsPerControl));
-  if (p.tie.n_s > kMaxAttempts)
-    r.fail("tie.n_s",
-           std::to_string(p.tie.n_s) + " is above the maximum of " + std::to_string(kMaxAttempts));
-  if (p.tie.directions > kMaxDirections)
-    r.fail("tie.directions", std::to_string(p.tie.directions) + " is above the maximum of " +
-                                 std::to_string(kMaxDirections));
-  if (gridPoints(p.tie.delta, p.tie.horizon) > kMaxGridPoints)
-    r.fail("tie.horizon", numberText(p.tie.horizon) + " / tie.delta = " + numberText(p.tie.delta) +
-                              " makes more than " + std::to_string(kMaxGridPoints) +
-                              " grid points (the maximum)");
-  if (const std::string why = reachOptionsViolation(ReachOptions::fromProblem(p), p.dimension());
-      !why.empty())
-    r.fail("tie", "the reachability library is too large: " + why);
-  const double radius = reachRadiusBound(p.system, p.start, p.goal, p.tie.horizon);
-  if (!(radius <= kMaxReachRadius))
-    r.fail("tie.horizon",
-           "the reachable sets over " + numberText(p.tie.horizon) + " s may reach a radius of " +
-               numberText(radius) +
-               " (Gronwall bound, ||dynamics.A||_2 = " + numberText(spectralNorm(p.system.A)) +
-               "), above the maximum of " + numberText(kMaxReachRadius) + "; shorten the horizon");
 }
 
 }  // namespace
+
+void checkMagnitude(const Reporter& r, const Eigen::MatrixXd& m, const std::string& path) {
+  for (Eigen::Index i = 0; i < m.rows(); ++i)
+    for (Eigen::Index j = 0; j < m.cols(); ++j) {
+      if (std::abs(m(i, j)) <= kMaxMagnitude) continue;
+      const std::string at = m.cols() > 1   ? elementPath(path, i, j)
+                             : m.rows() > 1 ? elementPath(path, i)
+                                            : path;
+      r.fail(at, numberText(m(i, j)) + " is above the maximum magnitude of " +
+                     numberText(kMaxMagnitude));
+    }
+}
+
+void checkMagnitude(const Reporter& r, double v, const std::string& path) {
+  checkMagnitude(r, Eigen::MatrixXd::Constant(1, 1, v), path);
+}
 
 void checkStateIndex(const Reporter& r, int idx, const std::string& path, int n) {
   if (idx < 0 || idx >= n) {
@@ -307,17 +265,28 @@ void checkStateIndex(const Reporter& r, int idx, const std::string& path, int n)
   }
 }
 
+void checkSystemDynamics(const LinearSystem& sys, const Reporter& r) {
+  checkDynamics(sys, r);
+  checkMagnitude(r, sys.A, "dynamics.A");
+  checkMagnitude(r, sys.B, "dynamics.B");
+  checkMagnitude(r, asMatrix(sys.c), "dynamics.c");
+}
+
+void checkModel(const LinearSystem& sys, const Eigen::VectorXd& start, const GoalRegion& goal,
+                const Reporter& r) {
+  checkSystemDynamics(sys, r);
+  checkControls(sys.controls, sys.B.cols(), r);
+  checkStartGoal(start, goal, sys.A.rows(), r);
+  checkModelMagnitudes(sys, start, goal, r);
+}
+
 void checkProblem(const Problem& p, const Reporter& r) {
   checkNameAndDescription(p, r);
-  checkDynamics(p.system, r);
-  const Eigen::Index n = p.system.A.rows(), m = p.system.B.cols();
-  checkControls(p.system.controls, m, r);
+  checkModel(p.system, p.start, p.goal, r);
+  const Eigen::Index n = p.system.A.rows();
   checkBoundsStartGoal(p, n, r);
   checkObstacles(p, n, r);
-  checkPlanner(p.planner, r);
-  checkTie(p.tie, r);
   checkMagnitudes(p, r);
-  checkSizes(p, r);
 }
 
 }  // namespace tie

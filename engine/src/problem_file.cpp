@@ -16,6 +16,7 @@
 
 #include "problem_checks.hpp"
 #include "problem_workspace3d.hpp"
+#include "tie/engine/limits.hpp"
 #include "tie/engine/yaml_reader.hpp"
 
 namespace tie {
@@ -30,8 +31,6 @@ using input::readNumber;
 using input::readString;
 using input::readVector;
 using input::Reporter;
-
-constexpr std::size_t kMaxFileBytes = 16u << 20;  // 16 MiB: far above any sensible problem
 
 const char* const kTopLevelKeys = "name, dynamics, controls, state_bounds, start and goal";
 
@@ -146,8 +145,9 @@ void readTie(Reporter& r, const Field& f, TieParams& t) {
 }
 
 // Stage 2, in schema order.
-Problem readProblem(Reporter& r, const Field& root) {
-  Problem p;
+ProblemFile readProblemFile(Reporter& r, const Field& root) {
+  ProblemFile file;
+  Problem& p = file.problem;
   const MapView top(r, root,
                     {"name", "description", "dynamics", "controls", "state_bounds", "start", "goal",
                      "obstacles", "planner", "tie"});
@@ -159,37 +159,52 @@ Problem readProblem(Reporter& r, const Field& root) {
   p.start = readVector(r, top.require("start"));
   p.goal = readGoal(r, top.require("goal"));
   if (const auto obs = top.get("obstacles")) p.obstacles = readObstacles(r, *obs);
-  if (const auto planner = top.get("planner")) readPlanner(r, *planner, p.planner);
-  if (const auto tie = top.get("tie")) readTie(r, *tie, p.tie);
-  return p;
+  if (const auto planner = top.get("planner")) readPlanner(r, *planner, file.config.planner);
+  if (const auto tie = top.get("tie")) readTie(r, *tie, file.config.tie);
+  return file;
 }
 
-// Stages 1 to 3 with the reporter `r`.
-Problem parseWith(Reporter& r, const std::string& yaml_text) {
+// Stages 1 to 3 with the reporter `r`: the problem, then the configuration it suggests.
+ProblemFile parseWith(Reporter& r, const std::string& yaml_text) {
   const Field root = input::parseYamlDocument(
       yaml_text, r, std::string("a mapping with the keys ") + kTopLevelKeys);
-  Problem p;
-  input::reportYamlErrors(r, [&] { p = readProblem(r, root); });
-  checkProblem(p, r);
-  return p;
+  ProblemFile file;
+  input::reportYamlErrors(r, [&] { file = readProblemFile(r, root); });
+  checkProblem(file.problem, r);
+  file.config.validate(file.problem, r);
+  return file;
 }
 
 }  // namespace
 
+ProblemFile loadProblemFile(const std::string& path) {
+  return parseProblemFile(
+      input::readInputFile(path, std::size_t(limits::kProblemFileBytes), "a problem file"), path);
+}
+
 Problem loadProblem(const std::string& path) {
-  return parseProblem(input::readInputFile(path, kMaxFileBytes, "a problem file"), path);
+  return loadProblemFile(path).problem;
 }
 
-Problem parseProblem(const std::string& yaml_text, const std::string& source) {
+ProblemFile parseProblemFile(const std::string& yaml_text, const std::string& source) {
   Reporter r(source);
-  Problem p = parseWith(r, yaml_text);
-  p.source = source;
-  return p;
+  ProblemFile file = parseWith(r, yaml_text);
+  file.problem.source = source;
+  return file;
 }
 
-Problem parseGeneratedProblem(const std::string& yaml_text, const std::string& source) {
+ProblemFile parseGeneratedProblemFile(const std::string& yaml_text, const std::string& source) {
   Reporter r(source, false);
   return parseWith(r, yaml_text);
+}
+
+void validateModel(const LinearSystem& system, const Eigen::VectorXd& start, const GoalRegion& goal,
+                   const std::string& source) {
+  checkModel(system, start, goal, Reporter(source));
+}
+
+void validateDynamics(const LinearSystem& system, const std::string& source) {
+  checkSystemDynamics(system, Reporter(source));
 }
 
 void validateProblem(const Problem& problem) {

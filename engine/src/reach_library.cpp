@@ -1,8 +1,5 @@
 #include "tie/engine/reach_library.hpp"
 
-#include <tbb/parallel_for.h>
-#include <tbb/task_arena.h>
-
 #include <Eigen/Cholesky>
 #include <cmath>
 #include <numbers>
@@ -12,8 +9,9 @@
 
 #include "ellipsoid_recursion.hpp"
 #include "tie/engine/input_error.hpp"
-#include "tie/engine/instrumented_threads.hpp"
 #include "tie/engine/limits.hpp"
+#include "tie/engine/parallel_jobs.hpp"
+#include "tie/engine/problem_file.hpp"
 #include "tie/engine/random_stream.hpp"
 #include "tie/engine/reach_limits.hpp"
 #include "tie/engine/zero_order_hold.hpp"
@@ -30,27 +28,29 @@ ReachMethod parseReachMethod(const std::string& text, const std::string& name) {
   throw InputError(name + ": unknown method '" + text + "' (expected ellipsoid or sphere)");
 }
 
-ReachOptions ReachOptions::fromProblem(const Problem& problem) {
+void ReachOptions::validate(int n, const input::Reporter& r) const {
+  input::checkPositive(r, delta, "delta");
+  input::checkFinite(r, horizon, "horizon");
+  if (!(horizon > delta))
+    r.fail("horizon", "must be greater than delta = " + input::numberText(delta) + ", got " +
+                          input::numberText(horizon));
+  input::checkAtLeast(r, directions, int(limits::kDirections.min), "directions");
+  input::checkAtLeast(r, substeps, int(limits::kSubsteps.min), "substeps");
+  input::checkPositive(r, start_radius, "start_radius");
+  input::checkInRange(r, weight_floor, 0.0, 1.0, "weight_floor");
+  if (!(weight_floor > 0.0)) r.fail("weight_floor", "must be positive, got 0");
+  if (const std::string why = reachOptionsViolation(*this, n); !why.empty()) r.fail("", why);
+}
+
+ReachOptions ReachOptions::fromParams(const TieParams& params) {
   ReachOptions options;
-  options.delta = problem.tie.delta;
-  options.horizon = problem.tie.horizon;
-  options.directions = problem.tie.directions;
+  options.delta = params.delta;
+  options.horizon = params.horizon;
+  options.directions = params.directions;
   return options;
 }
 
 namespace {
-
-// Calls job(k) for every k in [0, jobs) in parallel: oneTBB, or tie's instrumented threads in a
-// ThreadSanitizer build (instrumented_threads.hpp).
-template <class Job>
-void parallelJobs(int jobs, const Job& job) {
-  if constexpr (kInstrumentedThreads) {
-    runOnInstrumentedThreads(std::size_t(jobs), tbb::this_task_arena::max_concurrency(),
-                             [&](std::size_t k) { job(int(k)); });
-  } else {
-    tbb::parallel_for(0, jobs, job);
-  }
-}
 
 // (e^{a t} - 1) / a, and t when a = 0: the Gronwall growth factor.
 double growth(double a, double t) {
@@ -147,89 +147,18 @@ std::string timeLabel(double t) {
   return out.str();
 }
 
-// The inputs of a library built in code, refused with InputError before any work (limits.hpp):
-// messages describe the values ("reach: A is 2 x 3, it must be square"), as no file is involved.
-[[noreturn]] void refuse(const std::string& what) {
-  throw InputError("reach: " + what);
-}
-
-void checkEntries(const Eigen::MatrixXd& m, const std::string& name) {
-  for (Eigen::Index i = 0; i < m.rows(); ++i)
-    for (Eigen::Index j = 0; j < m.cols(); ++j) {
-      const double v = m(i, j);
-      if (std::isfinite(v) && std::abs(v) <= kMaxMagnitude) continue;
-      std::ostringstream out;
-      out << name << "[" << i << "]";
-      if (m.cols() > 1) out << "[" << j << "]";
-      out << " = " << v << " is not a finite number of magnitude at most " << kMaxMagnitude;
-      refuse(out.str());
-    }
-}
-
-void checkSize(Eigen::Index got, Eigen::Index expected, const std::string& what) {
-  if (got != expected)
-    refuse(what + " has " + std::to_string(got) + " entries, expected " + std::to_string(expected));
-}
-
+// The inputs of a library, refused with InputError before any work (limits.hpp): the model with
+// the problem checks' own messages, then the options.
 void checkLibraryInputs(const LinearSystem& sys, const Eigen::VectorXd& start,
                         const GoalRegion& goal, const ReachOptions& opt) {
-  const Eigen::Index n = sys.A.rows(), m = sys.B.cols();
-  if (n != sys.A.cols() || n < 1 || n > kMaxDimension)
-    refuse("A is " + std::to_string(n) + " x " + std::to_string(sys.A.cols()) +
-           "; it must be square, n x n with n from 1 to " + std::to_string(kMaxDimension));
-  if (sys.B.rows() != n || m < 1 || m > kMaxDimension)
-    refuse("B is " + std::to_string(sys.B.rows()) + " x " + std::to_string(m) +
-           "; it must be n x m with n = " + std::to_string(n) + " and m from 1 to " +
-           std::to_string(kMaxDimension));
-  checkSize(sys.c.size(), n, "c");
-  checkSize(start.size(), n, "the start");
-  checkSize(goal.center.size(), n, "the goal centre");
-  const ControlSet& u = sys.controls;
-  if (u.kind == ControlSet::Kind::box) {
-    checkSize(u.lower.size(), m, "the control box's lower corner");
-    checkSize(u.upper.size(), m, "the control box's upper corner");
-  } else {
-    checkSize(u.center.size(), m, "the control ellipsoid's centre");
-    if (u.shape.rows() != m || u.shape.cols() != m)
-      refuse("the control ellipsoid's shape is " + std::to_string(u.shape.rows()) + " x " +
-             std::to_string(u.shape.cols()) + ", expected " + std::to_string(m) + " x " +
-             std::to_string(m));
-  }
-  checkEntries(sys.A, "A");
-  checkEntries(sys.B, "B");
-  checkEntries(sys.c, "c");
-  if (u.kind == ControlSet::Kind::box) {
-    checkEntries(u.lower, "the control box's lower corner");
-    checkEntries(u.upper, "the control box's upper corner");
-    if ((u.lower.array() > u.upper.array()).any())
-      refuse("the control box's lower corner exceeds its upper corner");
-  } else {
-    checkEntries(u.center, "the control ellipsoid's centre");
-    checkEntries(u.shape, "the control ellipsoid's shape");
-    if (Eigen::LLT<Eigen::MatrixXd>(u.shape).info() != Eigen::Success)
-      refuse("the control ellipsoid's shape is not positive definite");
-  }
-  checkEntries(start, "the start");
-  checkEntries(goal.center, "the goal centre");
-  if (!(goal.radius >= 0.0 && goal.radius <= kMaxMagnitude))
-    refuse("the goal radius " + timeLabel(goal.radius) + " is not a number from 0 to " +
-           timeLabel(kMaxMagnitude));
-  if (!(opt.delta > 0.0) || !std::isfinite(opt.delta)) refuse("delta must be > 0 and finite");
-  if (!(opt.horizon > opt.delta) || !std::isfinite(opt.horizon))
-    refuse("horizon must be > delta and finite");
-  if (opt.directions < 0) refuse("directions must be >= 0");
-  if (opt.substeps < 1) refuse("substeps must be >= 1");
-  if (!(opt.start_radius > 0.0) || !(opt.start_radius <= kMaxMagnitude))
-    refuse("the start radius must be > 0 and at most " + timeLabel(kMaxMagnitude));
-  if (!(opt.weight_floor > 0.0) || !(opt.weight_floor <= 1.0))
-    refuse("the weight floor must be in (0, 1]");
-  if (const std::string why = reachOptionsViolation(opt, int(n)); !why.empty()) refuse(why);
+  validateModel(sys, start, goal, "reach");
+  opt.validate(int(sys.A.rows()), input::Reporter("reach"));
   const double radius = reachRadiusBound(sys, start, goal, opt.horizon);
   if (!(radius <= kMaxReachRadius))
-    refuse("the reachable sets over the horizon " + timeLabel(opt.horizon) +
-           " may reach a radius of " + timeLabel(radius) +
-           " (Gronwall bound, ||A|| = " + timeLabel(spectralNorm(sys.A)) +
-           "), above the maximum of " + timeLabel(kMaxReachRadius));
+    throw InputError("reach: horizon: the reachable sets over " + timeLabel(opt.horizon) +
+                     " s may reach a radius of " + timeLabel(radius) +
+                     " (Gronwall bound, ||A|| = " + timeLabel(spectralNorm(sys.A)) +
+                     "), above the maximum of " + timeLabel(kMaxReachRadius));
 }
 
 }  // namespace
@@ -308,7 +237,8 @@ ReachLibrary ReachLibrary::build(const LinearSystem& sys, const Eigen::VectorXd&
     bwd_shapes.resize(families);
     // Every family is an independent recursion: run them in parallel (the result does not depend
     // on the schedule).
-    parallelJobs(2 * families, [&](int job) {
+    parallelJobs(std::size_t(2 * families), 1, [&](std::size_t index) {
+      const int job = static_cast<int>(index);
       const bool forward = job < families;
       const int f = forward ? job : job - families;
       const Eigen::VectorXd* l = f == 0 ? nullptr : &dirs[f - 1];
@@ -320,7 +250,8 @@ ReachLibrary ReachLibrary::build(const LinearSystem& sys, const Eigen::VectorXd&
   lib.forward_.resize(last + 1);
   lib.backward_.resize(last + 1);
   const int families = static_cast<int>(fwd_shapes.size());
-  parallelJobs(2 * (last + 1), [&](int job) {
+  parallelJobs(std::size_t(2 * (last + 1)), 1, [&](std::size_t index) {
+    const int job = static_cast<int>(index);
     const bool forward = job <= last;
     const int k = forward ? job : job - (last + 1);
     const auto& shapes = forward ? fwd_shapes : bwd_shapes;

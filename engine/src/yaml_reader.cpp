@@ -19,34 +19,6 @@ bool isQuotedOrString(const YAML::Node& node) {
   return tag == "!" || tag == "tag:yaml.org,2002:str";
 }
 
-std::size_t editDistance(const std::string& a, const std::string& b) {
-  std::vector<std::size_t> row(b.size() + 1);
-  for (std::size_t j = 0; j <= b.size(); ++j) row[j] = j;
-  for (std::size_t i = 1; i <= a.size(); ++i) {
-    std::size_t diag = row[0];
-    row[0] = i;
-    for (std::size_t j = 1; j <= b.size(); ++j) {
-      const std::size_t up = row[j];
-      row[j] = std::min({row[j] + 1, row[j - 1] + 1, diag + (a[i - 1] == b[j - 1] ? 0 : 1)});
-      diag = up;
-    }
-  }
-  return row[b.size()];
-}
-
-std::string lower(std::string s) {
-  for (char& c : s) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-  return s;
-}
-
-// "unknown <what> '<name>'" and a suggestion or the list of known names.
-std::string unknownName(const char* what, const std::string& name,
-                        const std::vector<std::string>& known) {
-  std::string out = std::string("unknown ") + what + " '" + printable(name) + "'";
-  if (const auto s = suggestion(name, known)) return out + " (did you mean '" + *s + "'?)";
-  return out + " (expected one of: " + joinNames(known) + ")";
-}
-
 [[noreturn]] void failType(const Reporter& r, const Field& f, const std::string& expected) {
   r.failAt(f.line(), f.path(), "expected " + expected + ", got " + f.describe());
 }
@@ -70,7 +42,7 @@ bool skipPlus(const char*& first, const char* last) {
 // Parses YAML number syntax (decimal, exponent, .inf, .nan); nullopt if it is not a number.
 // Out-of-range values and non-finite numbers are reported here.
 std::optional<double> toDouble(const Reporter& r, const Field& f, const std::string& text) {
-  const std::string low = lower(text);
+  const std::string low = asciiLower(text);
   const std::string unsigned_low =
       (!low.empty() && (low[0] == '+' || low[0] == '-')) ? low.substr(1) : low;
   if (unsigned_low == ".inf" || unsigned_low == ".nan" || unsigned_low == "inf" ||
@@ -134,20 +106,6 @@ void reportYamlErrors(const Reporter& r, const std::function<void()>& read) {
 
 // ---------------------------------------------------------------------------------------------
 // Structure
-
-std::optional<std::string> suggestion(const std::string& name,
-                                      const std::vector<std::string>& known) {
-  for (const auto& k : known) {
-    if (lower(k) == lower(name)) return k;
-  }
-  std::optional<std::string> best;
-  std::size_t best_d = 3;
-  for (const auto& k : known) {
-    const std::size_t d = editDistance(name, k);
-    if (d < best_d && d < name.size()) best = k, best_d = d;
-  }
-  return best;
-}
 
 MapView::MapView(Reporter& r, const Field& f, std::vector<std::string> known)
     : r_(r), f_(f), known_(std::move(known)) {

@@ -36,7 +36,7 @@ struct Tree {
 
 int main() {
   // The double integrator (docs/api.md's first section shows how a system is built).
-  const tie::Problem problem = example::doubleIntegrator(8.0);
+  const tie::Problem problem = example::doubleIntegrator();
   const tie::LinearSystem& system = problem.system;
   const Eigen::VectorXd& start = problem.start;
   const tie::Box& bounds = problem.state_bounds;

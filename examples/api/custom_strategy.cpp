@@ -1,78 +1,63 @@
-// docs/api.md, "A custom exploration strategy": a strategy of our own (uniform samples, informed
-// propagation and Alg. 2 pruning of new vertices, i.e. TIE without Alg. 1) and a validity checker
-// of our own, run with tie's BatchSST on a problem built in code. The checks after the snippets
-// confirm the text's claims: the plan is a valid path into the goal, the strategy's pruning ran,
-// and the plan does not depend on the thread count. Exit status 0 iff they hold.
+// docs/api.md, "A custom exploration strategy": a strategy composed of tie's own parts and one of
+// ours, with no header of tie changed: Alg. 1's samples (tie's TimeInformedSampling), IP's
+// propagation bound (tie's RemainingTime) and, instead of Alg. 2, an inclusion test of our own (a
+// distance bound that knows the system's top speed); and a validity checker of our own, on a
+// problem built in code, through PlanSetup. The checks after the snippets confirm the text's
+// claims: the plan is a valid path into the goal, our test pruned candidates, and the plan does
+// not depend on the thread count. Exit status 0 iff they hold.
 // The regions between "doc:begin NAME" and "doc:end NAME" are quoted in docs/api.md.
 #include <Eigen/Dense>
 #include <algorithm>
 #include <cstdint>
 #include <cstdio>
+#include <memory>
 #include <span>
-#include <stdexcept>
 #include <string>
 #include <utility>
 
 #include "example_support.hpp"
+#include "tie/engine/plan_config.hpp"
 #include "tie/engine/problem.hpp"
-#include "tie/engine/random_stream.hpp"
-#include "tie/engine/reach_library.hpp"
 #include "tie/engine/zero_order_hold.hpp"
-#include "tie/kernels/batched_inclusion.hpp"
-#include "tie/kernels/packed_library.hpp"
-#include "tie/planners/exploration_strategy.hpp"
+#include "tie/planners/composed_strategy.hpp"
+#include "tie/planners/inclusion.hpp"
 #include "tie/planners/plan_setup.hpp"
+#include "tie/planners/propagation_bound.hpp"
 #include "tie/planners/state_validity_checker.hpp"
+#include "tie/planners/time_informed_sampling.hpp"
 
 using example::check;
 
 namespace {
 
-// doc:begin strategy
-// Uniform samples, IP's propagation bound and Alg. 2 on every new vertex; no Alg. 1.
-class PruningExploration : public tie::ExplorationStrategy {
+// doc:begin part
+// An inclusion test of our own: a candidate at position p with cost-to-come t cannot improve on
+// T if even at top speed it needs longer than T - t to reach the goal's positions, so it is
+// refused. Sound for this system: |p'| <= v_max (its state bounds) and the goal holds positions
+// within `radius` of `goal`.
+class DistanceInclusion : public tie::Inclusion {
  public:
-  // `library` must outlive the strategy (the packed copy keeps a reference to it).
-  PruningExploration(const tie::Problem& problem, const tie::ReachLibrary& library)
-      : bounds_(problem.state_bounds), packed_(library), inclusion_(packed_) {}
-
-  std::string name() const override { return "uniform+alg2"; }
-
-  void sampleBatch(double /*best_cost*/, std::uint64_t seed, std::uint64_t first_index,
-                   tie::StateBatch samples) override {
-    // Column i only from the stream (seed, first_index + i): the plan is then the same for every
-    // thread count and batch split.
-    for (Eigen::Index i = 0; i < samples.cols(); ++i) {
-      tie::RandomStream rng(seed, first_index + static_cast<std::uint64_t>(i));
-      for (Eigen::Index d = 0; d < samples.rows(); ++d) {
-        samples(d, i) = rng.uniform(bounds_.lower[d], bounds_.upper[d]);
-      }
-    }
-  }
-
-  // A vertex with cost-to-come t is propagated for at most best_cost - t (+inf before a solution).
-  double propagationLimit(double t, double best_cost) const override { return best_cost - t; }
+  DistanceInclusion(double goal, double radius, double v_max)
+      : goal_(goal), radius_(radius), v_max_(v_max) {}
 
   void includeBatch(double best_cost, tie::ConstStateBatch states, std::span<const double> costs,
                     std::span<std::uint8_t> keep) override {
-    if (best_cost == tie::kNoSolution) {  // nothing to compare with yet: keep everything
-      std::fill(keep.begin(), keep.end(), std::uint8_t{1});
-      return;
+    tests_ += costs.size();
+    for (std::size_t i = 0; i < costs.size(); ++i) {
+      const double p = states(0, Eigen::Index(i));
+      const double to_go = std::max(0.0, std::abs(p - goal_) - radius_) / v_max_;
+      keep[i] = costs[i] + to_go <= best_cost;  // +inf before the first solution: keep all
     }
-    // The kernels read state i at states.data() + i * n: a StateBatch's columns are contiguous
-    // by construction.
-    const tie::kernels::StatesView batch{
-        std::span(states.data(), static_cast<std::size_t>(states.size())),
-        static_cast<int>(states.rows()), static_cast<std::size_t>(states.cols())};
-    inclusion_.includeParallel(batch, costs, best_cost, keep);  // in BatchSST's thread arena
+  }
+  void addCounters(tie::StrategyCounters& counters) const override {
+    counters.emplace_back("distance_tests", tests_);
   }
 
  private:
-  tie::Box bounds_;
-  tie::kernels::PackedLibrary packed_;
-  tie::kernels::BatchedInclusion inclusion_;
+  double goal_, radius_, v_max_;
+  std::uint64_t tests_ = 0;
 };
-// doc:end strategy
+// doc:end part
 
 // doc:begin validity
 // Asked at every propagation step, from several threads at once: must be thread-safe.
@@ -111,26 +96,37 @@ int main() {
   problem.start = Eigen::Vector2d(0.0, 0.0);
   problem.goal.center = Eigen::Vector2d(4.0, 0.0);
   problem.goal.radius = 0.3;
-  problem.tie.horizon = 12.0;  // library horizon: the longest cost TIE can prune against
-  // problem.planner (step 0.05 s, 1..20 steps per control, SST radii, goal bias): the defaults.
+  // How it is planned: the defaults (step 0.05 s, 1..20 steps per control, SST radii, goal bias)
+  // but the library's horizon, the longest cost Alg. 1 can sample for.
+  tie::PlanConfig config;
+  config.tie.horizon = 12.0;
   const auto validity =
       std::make_shared<DiskObstacle>(problem.state_bounds, Eigen::Vector2d(2.0, 1.6), 0.6);
   // doc:end problem
 
   // doc:begin run
-  // The strategy as a row of our own: PlanSetup builds the library (problem.tie's grid) because
-  // it says it needs one, and a fresh strategy for every run.
-  const tie::StrategyInfo pruning{
-      .name = "uniform+alg2",
-      .description = "uniform samples, IP's bound and Alg. 2 on every new vertex",
+  // The strategy as a row of our own, composed of its parts: PlanSetup builds the library (the
+  // config's tie grid) because the row says it needs one, and a fresh strategy for every run.
+  const tie::StrategyInfo alg1_distance{
+      .name = "alg1+distance",
+      .description = "Alg. 1 samples, IP's bound, a distance test instead of Alg. 2",
+      .sampling = "Alg. 1 (tie::TimeInformedSampling)",
+      .inclusion = "the distance test (DistanceInclusion)",
+      .propagation = "the time left, T - t (tie::RemainingTime)",
       .uses_library = true,
       .options = {},
-      .make = [](const tie::Problem& p, const tie::ReachLibrary* library,
+      .make = [](const tie::StrategyContext& c,
                  const tie::StrategyOptions&) -> std::unique_ptr<tie::ExplorationStrategy> {
-        return std::make_unique<PruningExploration>(p, *library);
+        const auto packed = std::make_shared<const tie::KernelLibrary>(*c.library);
+        return std::make_unique<tie::ComposedStrategy>(
+            std::make_unique<tie::TimeInformedSampling>(
+                c.problem, packed, tie::SamplerOptions{.n_s = c.config.tie.n_s}),
+            std::make_unique<DistanceInclusion>(c.problem.goal.center[0], c.problem.goal.radius,
+                                                c.problem.state_bounds.upper[1]),
+            std::make_unique<tie::RemainingTime>());
       }};
-  tie::PlanSetup setup(problem);
-  setup.setStrategy(pruning);
+  tie::PlanSetup setup(problem, config);
+  setup.setStrategy(alg1_distance);
   setup.setValidityChecker(validity);
   tie::SstSettings& settings = setup.settings();
   settings.seed = 1;
@@ -141,8 +137,8 @@ int main() {
   setup.planner().onImprovement(
       [](const tie::PlanResult& r) { std::printf("  best cost %.2f s\n", r.cost); });
   const tie::PlanResult result = setup.solve();
-  std::printf("%s: solved %d, cost %.2f s, %llu of %llu candidates pruned by Alg. 2\n",
-              setup.strategy().name().c_str(), int(result.solved), result.cost,
+  std::printf("%s: solved %d, cost %.2f s, %llu of %llu candidates refused by the distance test\n",
+              setup.strategyInfo().name.c_str(), int(result.solved), result.cost,
               static_cast<unsigned long long>(result.stats.rejected_by_inclusion),
               static_cast<unsigned long long>(result.stats.candidates));
   // doc:end run
@@ -166,7 +162,8 @@ int main() {
   const double bound = library.lowerBound(problem.start);
   check(bound > 0.0 && result.cost > bound - library.delta(),
         "the cost respects the library's lower bound");
-  check(result.stats.rejected_by_inclusion > 0, "the strategy's Alg. 2 pruned candidates");
+  check(result.stats.rejected_by_inclusion > 0, "our distance test refused candidates");
+  check(result.stats.counter("sampler_calls") > 0, "Alg. 1 drew the samples after a solution");
 
   // Same seed and budget on one thread: the same plan (a new run of the same setup; the library
   // is kept).
@@ -180,7 +177,7 @@ int main() {
   // For comparison: uniform exploration with the same seed and budget (not a claim, a number).
   setup.setStrategy("uniform");
   const tie::PlanResult u = setup.solve();
-  std::printf("uniform: solved %d, cost %.2f s, %llu vertices (uniform+alg2: %llu)\n",
+  std::printf("uniform: solved %d, cost %.2f s, %llu vertices (alg1+distance: %llu)\n",
               int(u.solved), u.cost, static_cast<unsigned long long>(u.stats.vertices),
               static_cast<unsigned long long>(result.stats.vertices));
   return example::exitStatus();

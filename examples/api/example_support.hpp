@@ -6,6 +6,7 @@
 #include <cstdio>
 
 #include "tie/engine/problem.hpp"
+#include "tie/engine/reach_library.hpp"
 
 namespace example {
 
@@ -21,8 +22,8 @@ inline int exitStatus() {
 }
 
 // p'' = u, |u| <= 1, from rest at p = 0 to the ball of radius 0.3 around rest at p = 4 (4 s to the
-// goal point by bang-bang), p in [-2, 6], p' in [-3, 3], no obstacles; library horizon `horizon`.
-inline tie::Problem doubleIntegrator(double horizon) {
+// goal point by bang-bang), p in [-2, 6], p' in [-3, 3], no obstacles.
+inline tie::Problem doubleIntegrator() {
   tie::Problem problem;
   problem.name = "double_integrator";
   problem.system.A = (Eigen::MatrixXd(2, 2) << 0.0, 1.0, 0.0, 0.0).finished();
@@ -35,8 +36,14 @@ inline tie::Problem doubleIntegrator(double horizon) {
   problem.start = Eigen::Vector2d(0.0, 0.0);
   problem.goal.center = Eigen::Vector2d(4.0, 0.0);
   problem.goal.radius = 0.3;
-  problem.tie.horizon = horizon;
   return problem;
+}
+
+// The library options of a horizon of `horizon` seconds, the rest the defaults.
+inline tie::ReachOptions horizonOptions(double horizon) {
+  tie::ReachOptions options;
+  options.horizon = horizon;
+  return options;
 }
 
 }  // namespace example

@@ -22,19 +22,21 @@ int main() {
   ompl::msg::setLogLevel(ompl::msg::LOG_WARN);
   // The double integrator (4 s to the goal point by bang-bang; a little less to the edge of the
   // goal ball).
-  const tie::Problem problem = example::doubleIntegrator(12.0);
+  const tie::Problem problem = example::doubleIntegrator();
+  const tie::PlanConfig config;  // the defaults: step 0.05 s, SST's radii, n_s 10
 
   // doc:begin sampler
   // An OMPL control problem (here tie's own; any RealVectorStateSpace whose first n coordinates
   // are the model's works) whose state space draws its samples with Alg. 1.
-  auto setup = tie::ompl_adapter::makeSimpleSetup(problem);
-  auto library = std::make_shared<const tie::ReachLibrary>(tie::ReachLibrary::build(problem));
+  auto setup = tie::ompl_adapter::makeSimpleSetup(problem, config.planner);
+  auto library = std::make_shared<const tie::ReachLibrary>(
+      tie::ReachLibrary::build(problem, example::horizonOptions(12.0)));
   auto counters = std::make_shared<tie::ompl_adapter::SamplerCounters>();
   double best = tie::kNoSolution;  // the sampler reads the current best cost through this
   setup->getStateSpace()->setStateSamplerAllocator(tie::ompl_adapter::timeInformedSamplerAllocator(
-      library, problem.state_bounds, problem.tie.n_s, [&best] { return best; }, /*seed=*/1,
+      library, problem.state_bounds, config.tie.n_s, [&best] { return best; }, /*seed=*/1,
       counters));
-  setup->setPlanner(tie::ompl_adapter::makeOmplSst(setup, problem));
+  setup->setPlanner(tie::ompl_adapter::makeOmplSst(setup, config.planner));
   // OMPL 1.5.2's SST reports no intermediate solutions, so plan in slices and pass the best cost
   // on between them (SST continues its tree on every solve()).
   for (int slice = 0; slice < 10; ++slice) {

@@ -26,9 +26,10 @@ int main() {
   problem.start = Eigen::Vector2d(0.0, 0.0);
   problem.goal.center = Eigen::Vector2d(4.0, 0.0);
   problem.goal.radius = 0.3;
-  problem.tie.horizon = 10.0;
+  tie::PlanConfig config;
+  config.tie.horizon = 10.0;
 
-  tie::PlanSetup plan_setup(problem);
+  tie::PlanSetup plan_setup(problem, config);
   plan_setup.setStrategy("tie");
   plan_setup.settings().iterations = 20000;
   plan_setup.settings().batch = 16;
@@ -52,8 +53,8 @@ int main() {
 
   // The same problem through OMPL: tie's state space, propagation and time objective.
   ompl::msg::setLogLevel(ompl::msg::LOG_WARN);  // no line per improvement
-  const auto setup = tie::ompl_adapter::makeSimpleSetup(problem);
-  setup->setPlanner(tie::ompl_adapter::makeOmplSst(setup, problem));
+  const auto setup = tie::ompl_adapter::makeSimpleSetup(problem, config.planner);
+  setup->setPlanner(tie::ompl_adapter::makeOmplSst(setup, config.planner));
   const bool exact = setup->solve(2.0) == ompl::base::PlannerStatus::EXACT_SOLUTION;
   const unsigned space = setup->getStateSpace()->getDimension();
   std::printf("OMPL SST through tie::ompl: state space dimension %u, exact solution %d\n", space,

@@ -30,6 +30,14 @@ nlohmann::ordered_json planDocument(const Problem& problem, std::string_view str
   for (const auto& x : result.states) states.push_back(toJson(x));
   for (const auto& [s, c] : result.progress) progress.push_back({s, c});
   const auto& st = result.stats;
+  // The planner's counters, then the strategy's own by name, then how it ran.
+  nlohmann::ordered_json stats = {{"iterations", st.iterations},
+                                  {"vertices", st.vertices},
+                                  {"candidates", st.candidates},
+                                  {"rejected_by_inclusion", st.rejected_by_inclusion}};
+  for (const auto& [name, value] : st.counters) stats[name] = value;
+  stats["threads"] = st.threads;
+  stats["batch"] = st.batch;
   return {{"problem", problem.name},
           {"strategy", std::string(strategy)},
           {"seed", seed},
@@ -40,15 +48,7 @@ nlohmann::ordered_json planDocument(const Problem& problem, std::string_view str
           {"controls", controls},
           {"states", states},
           {"progress", progress},
-          {"stats",
-           {{"iterations", st.iterations},
-            {"vertices", st.vertices},
-            {"candidates", st.candidates},
-            {"rejected_by_inclusion", st.rejected_by_inclusion},
-            {"sampler_calls", st.sampler_calls},
-            {"fallbacks", st.fallbacks},
-            {"threads", st.threads},
-            {"batch", st.batch}}}};
+          {"stats", stats}};
 }
 
 }  // namespace tie::frontend

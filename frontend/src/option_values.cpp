@@ -44,6 +44,8 @@ std::string shortNumber(double value) {
 
 }  // namespace
 
+namespace {
+
 std::uint64_t parseUnsigned(std::string_view flag, std::string_view text, std::uint64_t min,
                             std::uint64_t max) {
   std::uint64_t value = 0;
@@ -53,15 +55,22 @@ std::uint64_t parseUnsigned(std::string_view flag, std::string_view text, std::u
   return value;
 }
 
-int parseInt(std::string_view flag, std::string_view text, int min, int max) {
-  // Every range of the study's options is non-negative.
-  return static_cast<int>(parseUnsigned(flag, text, std::uint64_t(min), std::uint64_t(max)));
+}  // namespace
+
+std::uint64_t parseUnsigned(std::string_view flag, std::string_view text,
+                            const IntegerLimit& limit) {
+  // Every range of the options is non-negative (a seed has its own parser).
+  return parseUnsigned(flag, text, std::uint64_t(limit.min), std::uint64_t(limit.max));
 }
 
-std::vector<int> parseInts(std::string_view flag, const std::vector<std::string>& texts, int min,
-                           int max) {
+int parseInt(std::string_view flag, std::string_view text, const IntegerLimit& limit) {
+  return static_cast<int>(parseUnsigned(flag, text, limit));
+}
+
+std::vector<int> parseInts(std::string_view flag, const std::vector<std::string>& texts,
+                           const IntegerLimit& limit) {
   std::vector<int> out;
-  for (const std::string& t : texts) out.push_back(parseInt(flag, t, min, max));
+  for (const std::string& t : texts) out.push_back(parseInt(flag, t, limit));
   return out;
 }
 
@@ -69,11 +78,11 @@ std::uint64_t parseSeed(std::string_view flag, std::string_view text) {
   return parseUnsigned(flag, text, 0, std::numeric_limits<std::uint64_t>::max());
 }
 
-double parseSeconds(std::string_view flag, std::string_view text, double max) {
+double parseSeconds(std::string_view flag, std::string_view text, const RealLimit& limit) {
   double value = 0.0;
-  if (!readReal(text, value) || !(value > 0.0) || value > max)
-    throw InputError(quoted(flag, text) +
-                     " is not a number of seconds greater than 0 and at most " + shortNumber(max));
+  if (!readReal(text, value) || !limit.contains(value))
+    throw InputError(quoted(flag, text) + " is not a number of seconds greater than " +
+                     shortNumber(limit.min) + " and at most " + shortNumber(limit.max));
   return value;
 }
 
@@ -115,10 +124,10 @@ long parseSlurmTime(std::string_view flag, std::string_view text) {
   } else {
     refuse();
   }
-  constexpr std::uint64_t kMax = 365ull * 86400;
+  constexpr auto kMax = std::uint64_t(limits::kSlurmSeconds.max);
   if (days > kMax / 86400 || hours > kMax / 3600 || minutes > kMax / 60) refuse();
   const std::uint64_t total = days * 86400 + hours * 3600 + minutes * 60 + seconds;
-  if (total < 60 || total > kMax) refuse();
+  if (!limits::kSlurmSeconds.contains(std::int64_t(total))) refuse();
   return static_cast<long>(total);
 }
 

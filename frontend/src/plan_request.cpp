@@ -2,12 +2,11 @@
 
 namespace tie::frontend {
 
-PlanSetup makePlanSetup(const Problem& problem, const PlanRequest& request) {
-  PlanSetup setup(problem);
+PlanSetup makePlanSetup(const Problem& problem, const PlanConfig& config,
+                        const PlanRequest& request) {
+  PlanSetup setup(problem, config);
   setup.setStrategy(request.strategy, request.options);
-  ReachOptions reach = ReachOptions::fromProblem(problem);
-  if (request.directions) reach.directions = *request.directions;
-  setup.setReachOptions(reach);
+  for (const auto& [name, value] : request.parameters) setup.setParameter(name, value);
   SstSettings& settings = setup.settings();
   settings.seed = request.seed;
   settings.threads = request.threads;
@@ -15,7 +14,7 @@ PlanSetup makePlanSetup(const Problem& problem, const PlanRequest& request) {
   if (request.iterations) {
     settings.iterations = *request.iterations;
   } else {
-    settings.time_limit = request.time ? *request.time : 5.0;
+    settings.time_limit = request.time ? *request.time : kDefaultSeconds;
   }
   return setup;
 }

@@ -8,7 +8,9 @@
 #include "point_index.hpp"
 #include "tie/engine/ball_sampler.hpp"
 #include "tie/engine/input_error.hpp"
-#include "tie/kernels/parallel.hpp"
+#include "tie/engine/limits.hpp"
+#include "tie/engine/parallel_jobs.hpp"
+#include "tie/engine/problem_file.hpp"
 
 namespace tie {
 namespace {
@@ -188,7 +190,7 @@ struct BatchSST::Impl {
       }
     };
     if (!round_witnesses.empty()) {
-      kernels::parallelInvoke(witnesses, vertices);
+      parallelInvoke(witnesses, vertices);
     } else {
       witnesses();
       vertices();
@@ -373,7 +375,7 @@ struct BatchSST::Impl {
       const int count = static_cast<int>(std::min<std::uint64_t>(B, budget_end - iteration));
       const StateBatch batch(samples.data(), n, count);
       strategy.sampleBatch(best, sample_seed, iteration, batch);
-      kernels::parallelJobs(std::size_t(count), 4, [&](std::size_t i) {
+      parallelJobs(std::size_t(count), 4, [&](std::size_t i) {
         Scratch& sc = scratch.local();
         extend(int(i), iteration + i, sc.a, sc.b);
       });
@@ -416,63 +418,26 @@ struct BatchSST::Impl {
     s.vertices = tree.size();
     s.active_vertices = tree.activeCount();
     s.witnesses = witness_rep.size();
-    s.sampler_calls = strategy.samplerCalls();
-    s.fallbacks = strategy.fallbacks();
+    s.counters = strategy.counters();
     s.threads = std::max(1, settings.threads);
     s.batch = B;
     return s;
   }
 };
 
-namespace {
-
-// A problem built in code, before any work: the sizes the planner indexes with and the
-// parameters it steps with (a problem file has had the same checks, with its field names).
-void checkPlannerInputs(const Problem& p, const PlannerParams& pl) {
-  const Eigen::Index n = p.system.A.rows();
-  const auto refuse = [](const std::string& what) { throw InputError("planner: " + what); };
-  if (n < 1 || n > kMaxDimension || p.system.A.cols() != n || p.system.B.rows() != n ||
-      p.system.B.cols() < 1 || p.system.B.cols() > kMaxDimension || p.system.c.size() != n)
-    refuse("the system's A, B, c do not form an n-dimensional system with n and m from 1 to " +
-           std::to_string(kMaxDimension));
-  if (p.start.size() != n || p.goal.center.size() != n || p.state_bounds.lower.size() != n ||
-      p.state_bounds.upper.size() != n)
-    refuse("the start, the goal centre and the state bounds must have " + std::to_string(n) +
-           " entries (the state dimension)");
-  if (!p.start.allFinite() || !p.goal.center.allFinite() || !p.state_bounds.lower.allFinite() ||
-      !p.state_bounds.upper.allFinite() || !p.system.A.allFinite() || !p.system.B.allFinite() ||
-      !p.system.c.allFinite())
-    refuse("the system, the start, the goal and the state bounds must be finite");
-  if (!(pl.step > 0.0 && pl.step <= kMaxMagnitude))
-    refuse("the propagation step must be > 0 and at most 1e15, got " + std::to_string(pl.step));
-  if (pl.min_steps < 1 || pl.max_steps < pl.min_steps || pl.max_steps > kMaxStepsPerControl)
-    refuse("steps per control must satisfy 1 <= min_steps <= max_steps <= " +
-           std::to_string(kMaxStepsPerControl) + ", got " + std::to_string(pl.min_steps) + " and " +
-           std::to_string(pl.max_steps));
-  if (!(pl.selection_radius > 0.0 && std::isfinite(pl.selection_radius)) ||
-      !(pl.pruning_radius > 0.0 && std::isfinite(pl.pruning_radius)))
-    refuse("the selection and pruning radii must be > 0 and finite");
-  if (!(pl.goal_bias >= 0.0 && pl.goal_bias <= 1.0))
-    refuse("the goal bias must be in [0, 1], got " + std::to_string(pl.goal_bias));
-}
-
-}  // namespace
-
 void BatchSST::checkInputs(const Problem& problem, const SstSettings& settings) {
   if (!settings.iterations && !settings.time_limit && !settings.stop)
     throw InputError("planner: give an iteration budget, a time limit or a stop predicate");
-  if (settings.batch < 1 || settings.batch > kMaxBatch)
-    throw InputError("planner: the batch size must be from 1 to " + std::to_string(kMaxBatch) +
-                     ", got " + std::to_string(settings.batch));
-  if (settings.threads < 1 || settings.threads > kMaxThreads)
-    throw InputError("planner: the thread count must be from 1 to " + std::to_string(kMaxThreads) +
-                     ", got " + std::to_string(settings.threads));
-  if (settings.iterations && *settings.iterations < 1)
-    throw InputError("planner: the iteration budget must be >= 1");
-  if (settings.time_limit && !(*settings.time_limit > 0.0 && std::isfinite(*settings.time_limit)))
-    throw InputError("planner: the time limit must be > 0 and finite, got " +
-                     std::to_string(*settings.time_limit));
-  checkPlannerInputs(problem, settings.planner);
+  limits::kBatch.check(settings.batch, "batch");
+  limits::kThreads.check(settings.threads, "threads");
+  if (settings.iterations)
+    limits::kIterations.check(
+        std::int64_t(std::min<std::uint64_t>(*settings.iterations,
+                                             std::uint64_t(limits::kIterations.max) + 1)),
+        "iterations");
+  if (settings.time_limit) limits::kSeconds.check(*settings.time_limit, "time limit");
+  validateProblem(problem);
+  settings.planner.validate(input::Reporter("config"));
 }
 
 BatchSST::BatchSST(const Problem& problem, const StateValidityChecker& validity,

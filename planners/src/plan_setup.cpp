@@ -34,9 +34,10 @@ bool sameLibraryInputs(const Problem& p, const ReachOptions& po, const Problem& 
 
 struct PlanSetup::Impl {
   Problem problem;
-  StrategyInfo strategy_info = findStrategy("uniform");
+  PlanConfig config;
+  StrategyInfo strategy_info = findStrategy(defaultStrategy());
   StrategyOptions strategy_options;
-  std::optional<ReachOptions> reach_options;  // unset: ReachOptions::fromProblem(problem)
+  std::optional<ReachOptions> reach_options;  // unset: ReachOptions::fromParams(config.tie)
   SstSettings settings;
 
   // The caller's checker, or the problem's own (built at setup, dropped with the problem).
@@ -51,10 +52,10 @@ struct PlanSetup::Impl {
   std::unique_ptr<ExplorationStrategy> strategy;
   std::unique_ptr<BatchSST> sst;
 
-  explicit Impl(Problem p) : problem(std::move(p)) {}
+  Impl(Problem p, PlanConfig c) : problem(std::move(p)), config(std::move(c)) {}
 
   ReachOptions reachOptions() const {
-    return reach_options ? *reach_options : ReachOptions::fromProblem(problem);
+    return reach_options ? *reach_options : ReachOptions::fromParams(config.tie);
   }
 
   const std::shared_ptr<const ReachLibrary>& ensureLibrary() {
@@ -82,17 +83,19 @@ struct PlanSetup::Impl {
   void setup() {
     if (sst) return;
     SstSettings run_settings = settings;
-    run_settings.planner = problem.planner;
+    run_settings.planner = config.planner;
     BatchSST::checkInputs(problem, run_settings);  // before anything is built from the problem
+    config.validate(problem);
     const ReachLibrary* lib = strategy_info.uses_library ? ensureLibrary().get() : nullptr;
     const StateValidityChecker& checker = validity();
-    auto s = strategy_info.make(problem, lib, strategy_options);
+    auto s = makeStrategy(strategy_info, StrategyContext{problem, config, lib}, strategy_options);
     sst = std::make_unique<BatchSST>(problem, checker, *s, run_settings);
     strategy = std::move(s);
   }
 };
 
-PlanSetup::PlanSetup(Problem problem) : impl_(std::make_unique<Impl>(std::move(problem))) {}
+PlanSetup::PlanSetup(Problem problem, PlanConfig config)
+    : impl_(std::make_unique<Impl>(std::move(problem), std::move(config))) {}
 PlanSetup::~PlanSetup() = default;
 PlanSetup::PlanSetup(PlanSetup&&) noexcept = default;
 PlanSetup& PlanSetup::operator=(PlanSetup&&) noexcept = default;
@@ -106,11 +109,29 @@ const Problem& PlanSetup::problem() const {
   return impl_->problem;
 }
 
+PlanConfig& PlanSetup::config() {
+  return impl_->config;
+}
+const PlanConfig& PlanSetup::config() const {
+  return impl_->config;
+}
+void PlanSetup::setConfig(const PlanConfig& config) {
+  impl_->endRun();
+  impl_->config = config;
+}
+void PlanSetup::setParameter(std::string_view name, double value) {
+  findConfigParameter(name).set(config(), value);
+}
+double PlanSetup::parameter(std::string_view name) const {
+  return findConfigParameter(name).get(impl_->config);
+}
+
 void PlanSetup::setStrategy(std::string_view name, const StrategyOptions& options) {
   setStrategy(findStrategy(name), options);
 }
 void PlanSetup::setStrategy(StrategyInfo strategy, const StrategyOptions& options) {
   if (!strategy.make) throw InputError("strategy '" + strategy.name + "' has no factory");
+  strategy.checkOptions(options);
   impl_->endRun();
   impl_->strategy_info = std::move(strategy);
   impl_->strategy_options = options;

@@ -1,135 +1,148 @@
-// The strategy and option tables. A new strategy is one more row of kStrategies (and, if it has
-// options, a member of StrategyOptions and rows of kOptions); nothing else names strategies.
+// The strategy table: uniform, ip and tie as compositions of their parts. A new strategy is one
+// more row (with its options, if it has any); nothing else names strategies.
 #include "tie/planners/strategy_registry.hpp"
 
 #include <algorithm>
 
 #include "tie/engine/input_error.hpp"
-#include "tie/planners/informed_propagation.hpp"
-#include "tie/planners/uniform_exploration.hpp"
+#include "tie/engine/input_reporter.hpp"
+#include "tie/planners/composed_strategy.hpp"
+#include "tie/planners/time_informed_inclusion.hpp"
+#include "tie/planners/time_informed_sampling.hpp"
 
 namespace tie {
 namespace {
 
-// "a", "a or b", "a, b or c".
-std::string orList(const auto& names) {
-  std::string s;
-  for (std::size_t i = 0; i < names.size(); ++i) {
-    if (i > 0) s += i + 1 == names.size() ? " or " : ", ";
-    s += names[i];
-  }
-  return s;
-}
+// TIE's options.
+const StrategyOption kTauGrid{
+    .key = "tau_grid",
+    .label = "grid",
+    .description =
+        "Alg. 2's horizon grid (paper: the paper's literal grid, which can drop "
+        "improving vertices)",
+    .values = {"sound", "paper"}};
+const StrategyOption kTreeRecheck{
+    .key = "tree_recheck",
+    .label = "recheck",
+    .description = "Re-decide the tree's active vertices with Alg. 2 after every improvement",
+    .values = {"on", "off"}};
+const StrategyOption kSampler{
+    .key = "sampler",
+    .label = "sampler",
+    .description =
+        "The time-informed sampler (paper: Alg. 1; uniform: exactly uniform over the "
+        "support of Alg. 1)",
+    .values = {"paper", "uniform"}};
+const StrategyOption kProposal{
+    .key = "proposal",
+    .label = "proposal",
+    .description =
+        "What a sampler draws from per grid pair (member: the paper's least-volume "
+        "member; fused: one region fused from all members and the bounds)",
+    .values = {"member", "fused"}};
 
-const std::vector<StrategyOption> kOptions = {
-    {.key = "tau_grid",
-     .label = "grid",
-     .description = "Alg. 2's horizon grid (paper: the paper's literal grid, which can drop "
-                    "improving vertices)",
-     .values = {"sound", "paper"},
-     .get = [](const StrategyOptions& o) { return o.tie.grid == TauGrid::paper ? 1 : 0; },
-     .set = [](StrategyOptions& o,
-               int v) { o.tie.grid = v == 1 ? TauGrid::paper : TauGrid::sound; }},
-    {.key = "tree_recheck",
-     .label = "recheck",
-     .description = "Re-decide the tree's active vertices with Alg. 2 after every improvement",
-     .values = {"on", "off"},
-     .get = [](const StrategyOptions& o) { return o.tie.recheck_tree ? 0 : 1; },
-     .set = [](StrategyOptions& o, int v) { o.tie.recheck_tree = v == 0; }},
-    {.key = "sampler",
-     .label = "sampler",
-     .description = "The time-informed sampler (paper: Alg. 1; uniform: exactly uniform over the "
-                    "support of Alg. 1)",
-     .values = {"paper", "uniform"},
-     .get = [](const StrategyOptions& o) { return o.tie.sampler == SamplerKind::uniform ? 1 : 0; },
-     .set = [](StrategyOptions& o,
-               int v) { o.tie.sampler = v == 1 ? SamplerKind::uniform : SamplerKind::paper; }},
-    {.key = "proposal",
-     .label = "proposal",
-     .description = "What a sampler draws from per grid pair (member: the paper's least-volume "
-                    "member; fused: one region fused from all members and the bounds)",
-     .values = {"member", "fused"},
-     .get = [](const StrategyOptions& o) { return o.tie.proposal == ProposalKind::fused ? 1 : 0; },
-     .set = [](StrategyOptions& o,
-               int v) { o.tie.proposal = v == 1 ? ProposalKind::fused : ProposalKind::member; }},
-};
+// TIE's parts from its options: Alg. 1 and Alg. 2 share one packing of the library.
+std::unique_ptr<ExplorationStrategy> makeTie(const StrategyContext& c, const StrategyOptions& o) {
+  const auto packed = std::make_shared<const KernelLibrary>(*c.library);
+  return std::make_unique<ComposedStrategy>(
+      std::make_unique<TimeInformedSampling>(c.problem, packed,
+                                             timeInformedSamplerOptions(o, c.config.tie.n_s)),
+      std::make_unique<TimeInformedInclusion>(
+          packed, o.value(kTauGrid) == "paper" ? TauGrid::paper : TauGrid::sound,
+          o.value(kTreeRecheck) == "on"),
+      std::make_unique<RemainingTime>());
+}
 
 const std::vector<StrategyInfo> kStrategies = {
     {.name = "uniform",
      .description = "uniform samples of the state bounds, every candidate kept (Uni)",
+     .sampling = "uniform samples of the state bounds",
+     .inclusion = "every candidate kept",
+     .propagation = "unbounded",
      .uses_library = false,
      .options = {},
-     .make = [](const Problem& p, const ReachLibrary*,
+     .make = [](const StrategyContext& c,
                 const StrategyOptions&) -> std::unique_ptr<ExplorationStrategy> {
-       return std::make_unique<UniformExploration>(p);
+       return std::make_unique<ComposedStrategy>(
+           std::make_unique<UniformSampling>(c.problem.state_bounds), std::make_unique<KeepAll>(),
+           std::make_unique<Unbounded>());
      }},
     {.name = "ip",
      .description = "informed propagation: no vertex with cost-to-come t > T is expanded, none "
                     "propagated beyond T - t",
+     .sampling = "uniform samples of the state bounds",
+     .inclusion = "every candidate kept",
+     .propagation = "the time left, T - t (IP)",
      .uses_library = false,
      .options = {},
-     .make = [](const Problem& p, const ReachLibrary*,
+     .make = [](const StrategyContext& c,
                 const StrategyOptions&) -> std::unique_ptr<ExplorationStrategy> {
-       return std::make_unique<InformedPropagation>(p);
+       return std::make_unique<ComposedStrategy>(
+           std::make_unique<UniformSampling>(c.problem.state_bounds), std::make_unique<KeepAll>(),
+           std::make_unique<RemainingTime>());
      }},
     {.name = "tie",
      .description = "time-informed exploration: Alg. 1 samples, Alg. 2 decides every candidate, "
                     "IP's propagation bound",
+     .sampling = "Alg. 1 (time-informed samples; uniform before the first solution)",
+     .inclusion = "Alg. 2 (the sound tau grid)",
+     .propagation = "the time left, T - t (IP)",
      .uses_library = true,
-     .options = {"tau_grid", "tree_recheck", "sampler", "proposal"},
-     .make = [](const Problem& p, const ReachLibrary* library,
-                const StrategyOptions& o) -> std::unique_ptr<ExplorationStrategy> {
-       return std::make_unique<TimeInformedExploration>(p, *library, o.tie);
-     }},
+     .options = {kTauGrid, kTreeRecheck, kSampler, kProposal},
+     .make = makeTie},
 };
+
+const std::string kDefaultStrategy = "tie";
+
+// Every option key once, in table order.
+std::vector<StrategyOption> allOptions() {
+  std::vector<StrategyOption> all;
+  for (const StrategyInfo& s : kStrategies)
+    for (const StrategyOption& o : s.options)
+      if (std::none_of(all.begin(), all.end(), [&](const auto& a) { return a.key == o.key; }))
+        all.push_back(o);
+  return all;
+}
 
 }  // namespace
 
-std::string StrategyOption::flag() const {
-  std::string s = "--" + std::string(key);
-  std::replace(s.begin(), s.end(), '_', '-');
-  return s;
-}
-
-int StrategyOption::parse(std::string_view value) const {
-  if (const std::string problem = check(value); !problem.empty())
-    throw InputError(std::string(key) + ": " + problem);
-  return static_cast<int>(std::find(values.begin(), values.end(), value) - values.begin());
-}
-
-std::string StrategyOption::check(std::string_view value) const {
-  if (std::find(values.begin(), values.end(), value) != values.end()) return "";
-  return "unknown value '" + std::string(value) + "' (expected " + valueList() + ")";
-}
-
-std::string StrategyOption::valueList() const {
-  return orList(values);
-}
-
-bool StrategyInfo::reads(std::string_view option_key) const {
-  return std::find(options.begin(), options.end(), option_key) != options.end();
-}
-
-std::string StrategyOption::readers() const {
-  std::string s;
-  for (const StrategyInfo& info : kStrategies) {
-    if (!info.reads(key)) continue;
-    s += (s.empty() ? "" : ", ") + info.name;
-  }
-  return s;
+const StrategyOption* StrategyInfo::option(std::string_view key) const {
+  for (const StrategyOption& o : options)
+    if (o.key == key) return &o;
+  return nullptr;
 }
 
 std::string StrategyInfo::lacksOption(const StrategyOption& option) const {
-  return "strategy '" + name + "' has no option " + std::string(option.key) + " (it applies to " +
-         option.readers() + ")";
+  const std::string readers = optionReaders(option);
+  return "strategy '" + name + "' has no option " + option.key +
+         (readers.empty() ? "" : " (it applies to " + readers + ")");
+}
+
+void StrategyInfo::checkOptions(const StrategyOptions& given) const {
+  for (const auto& [key, value] : given.values()) {
+    const StrategyOption* own = option(key);
+    if (!own) {
+      const auto& all = strategyOptionTable();
+      const auto it =
+          std::find_if(all.begin(), all.end(), [&](const auto& o) { return o.key == key; });
+      throw InputError(it != all.end() ? lacksOption(*it)
+                                       : "strategy '" + name + "' has no option " + key);
+    }
+    own->parse(value);
+  }
 }
 
 std::span<const StrategyInfo> strategyTable() {
   return kStrategies;
 }
 
+const std::string& defaultStrategy() {
+  return kDefaultStrategy;
+}
+
 std::span<const StrategyOption> strategyOptionTable() {
-  return kOptions;
+  static const std::vector<StrategyOption> all = allOptions();
+  return all;
 }
 
 const StrategyInfo& findStrategy(std::string_view name) {
@@ -140,9 +153,18 @@ const StrategyInfo& findStrategy(std::string_view name) {
 }
 
 const StrategyOption& findStrategyOption(std::string_view key) {
-  for (const StrategyOption& o : kOptions)
+  for (const StrategyOption& o : strategyOptionTable())
     if (o.key == key) return o;
   throw InputError("unknown strategy option '" + std::string(key) + "'");
+}
+
+std::string optionReaders(const StrategyOption& option) {
+  std::string s;
+  for (const StrategyInfo& info : kStrategies) {
+    if (!info.reads(option.key)) continue;
+    s += (s.empty() ? "" : ", ") + info.name;
+  }
+  return s;
 }
 
 std::vector<std::string> strategyNames() {
@@ -152,16 +174,25 @@ std::vector<std::string> strategyNames() {
 }
 
 std::string strategyNameList() {
-  return orList(strategyNames());
+  return input::orList(strategyNames());
 }
 
-std::unique_ptr<ExplorationStrategy> makeStrategy(std::string_view name, const Problem& problem,
-                                                  const ReachLibrary* library,
+SamplerOptions timeInformedSamplerOptions(const StrategyOptions& options, int n_s) {
+  return {
+      .sampler = options.value(kSampler) == "uniform" ? SamplerKind::uniform : SamplerKind::paper,
+      .proposal = options.value(kProposal) == "fused" ? ProposalKind::fused : ProposalKind::member,
+      .n_s = n_s};
+}
+
+std::unique_ptr<ExplorationStrategy> makeStrategy(const StrategyInfo& strategy,
+                                                  const StrategyContext& context,
                                                   const StrategyOptions& options) {
-  const StrategyInfo& info = findStrategy(name);
-  if (info.uses_library && !library)
-    throw InputError("strategy '" + info.name + "' needs a reachability library");
-  return info.make(problem, info.uses_library ? library : nullptr, options);
+  if (strategy.uses_library && !context.library)
+    throw InputError("strategy '" + strategy.name + "' needs a reachability library");
+  strategy.checkOptions(options);
+  return strategy.make(StrategyContext{context.problem, context.config,
+                                       strategy.uses_library ? context.library : nullptr},
+                       options);
 }
 
 }  // namespace tie

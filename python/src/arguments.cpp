@@ -52,10 +52,20 @@ std::int64_t intArgument(py::handle value, const char* name, std::int64_t min, s
   if (overflow != 0 || v < min || v > max) {
     const std::string range = max >= std::numeric_limits<int>::max()
                                   ? ">= " + std::to_string(min)
-                                  : "in [" + std::to_string(min) + ", " + std::to_string(max) + "]";
+                                  : IntegerLimit{min, max}.rangeText();
     fail(std::string(name) + ": must be an integer " + range + ", got " +
          std::string(py::str(py::handle(exact))));
   }
+  return v;
+}
+
+std::int64_t intArgument(py::handle value, const char* name, const IntegerLimit& limit) {
+  const py::int_ exact = exactInteger(value, name);
+  int overflow = 0;
+  const long long v = PyLong_AsLongLongAndOverflow(exact.ptr(), &overflow);
+  if (overflow != 0 || !limit.contains(v))
+    fail(std::string(name) + ": must be an integer " + limit.rangeText() + ", got " +
+         std::string(py::str(py::handle(exact))));
   return v;
 }
 
@@ -77,7 +87,7 @@ double costArgument(double value, const char* name) {
   return value;
 }
 
-int optionArgument(const StrategyOption& option, py::handle value) {
+std::string optionArgument(const StrategyOption& option, py::handle value) {
   if (!PyUnicode_Check(value.ptr())) {
     throw py::type_error(std::string(option.key) + ": expected a string (" + option.valueList() +
                          ")");

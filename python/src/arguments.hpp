@@ -11,6 +11,7 @@
 #include <string>
 #include <vector>
 
+#include "tie/engine/limits.hpp"
 #include "tie/planners/strategy_registry.hpp"
 
 namespace tie::python {
@@ -27,18 +28,21 @@ py::array_t<double> toArray(const Eigen::MatrixXd& m);  // C order: row i is m.r
 py::array_t<double> rowsToArray(const std::vector<Eigen::VectorXd>& rows, Eigen::Index width);
 
 // An integer argument (a Python int or anything with __index__, e.g. numpy.int64) in
-// [min, max]; ValueError "<name>: must be an integer in [min, max], got <value>" (">= min" when
-// max is INT_MAX or more, no practical bound), TypeError for a non-integer.
+// [min, max]; ValueError "<name>: must be an integer from <min> to <max>, got <value>" (">= min"
+// when max is INT_MAX or more, no practical bound), TypeError for a non-integer.
 std::int64_t intArgument(py::handle value, const char* name, std::int64_t min, std::int64_t max);
+// An integer argument within a row of the limits table (tie/engine/limits.hpp): ValueError
+// "<name>: must be an integer from <min> to <max>, got <value>", TypeError for a non-integer.
+std::int64_t intArgument(py::handle value, const char* name, const IntegerLimit& limit);
 // intArgument's max for an argument with no upper bound of its own.
 inline constexpr std::int64_t kNoMaximum = std::numeric_limits<std::int64_t>::max();
 std::uint64_t seedArgument(py::handle value);  // "seed": a non-negative 64-bit integer
 // A best cost T: finite and > 0 ("<name>: must be > 0 and finite, got <v>").
 double costArgument(double value, const char* name);
 
-// A registry option's value given as a Python string: its index among option.values
-// (StrategyOption::parse: ValueError "<key>: unknown value ..."), TypeError for a non-string.
-int optionArgument(const StrategyOption& option, py::handle value);
+// A registry option's value given as a Python string (StrategyOption::parse: ValueError "<key>:
+// unknown value ..."), TypeError for a non-string.
+std::string optionArgument(const StrategyOption& option, py::handle value);
 
 // InputError with this text (a ValueError in Python).
 [[noreturn]] void fail(const std::string& message);

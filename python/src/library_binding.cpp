@@ -31,13 +31,12 @@
 namespace tie::python {
 namespace {
 
-constexpr std::int64_t kMaxThreads = 256;  // as `tie plan --threads`
-
 // One library with what the kernels need. Not movable: the packed library refers to `library`.
 class Library {
  public:
-  Library(Problem problem, const ReachOptions& options)
-      : problem_(std::move(problem)),
+  Library(ProblemFile file, const ReachOptions& options)
+      : problem_(std::move(file.problem)),
+        config_(std::move(file.config)),
         library_(ReachLibrary::build(problem_, options)),
         packed_(library_),
         inclusion_(packed_) {}
@@ -45,6 +44,7 @@ class Library {
   Library& operator=(const Library&) = delete;
 
   const Problem& problem() const { return problem_; }
+  const PlanConfig& config() const { return config_; }
   const ReachLibrary& library() const { return library_; }
   const kernels::BatchedInclusion& inclusion() const { return inclusion_; }
 
@@ -59,6 +59,7 @@ class Library {
 
  private:
   Problem problem_;
+  PlanConfig config_;
   ReachLibrary library_;
   kernels::PackedLibrary packed_;
   kernels::BatchedInclusion inclusion_;
@@ -81,10 +82,10 @@ void runKernel(int threads, const Serial& serial, const Parallel& parallel) {
   }
 }
 
-LibraryPtr build(const std::shared_ptr<Problem>& problem, std::optional<double> delta,
+LibraryPtr build(const std::shared_ptr<ProblemFile>& problem, std::optional<double> delta,
                  std::optional<double> horizon, const std::optional<py::object>& directions,
                  const std::optional<py::object>& substeps, const std::string& method) {
-  ReachOptions options = ReachOptions::fromProblem(*problem);
+  ReachOptions options = ReachOptions::fromParams(problem->config.tie);
   options.method = parseReachMethod(method, "method");
   // Finite here; the library checks the rest (delta > 0, horizon > delta).
   for (const auto& [value, name] : {std::pair{delta, "delta"}, std::pair{horizon, "horizon"}}) {
@@ -98,9 +99,9 @@ LibraryPtr build(const std::shared_ptr<Problem>& problem, std::optional<double> 
     if (options.method == ReachMethod::sphere) {
       fail("directions: applies to method 'ellipsoid' only (the sphere has none)");
     }
-    options.directions = int(intArgument(*directions, "directions", 0, 1 << 16));
+    options.directions = int(intArgument(*directions, "directions", limits::kDirections));
   }
-  if (substeps) options.substeps = int(intArgument(*substeps, "substeps", 1, 1 << 16));
+  if (substeps) options.substeps = int(intArgument(*substeps, "substeps", limits::kSubsteps));
   py::gil_scoped_release released;
   return std::make_shared<Library>(*problem, options);
 }
@@ -145,10 +146,15 @@ struct SampleRequest {
   int threads = 1;
 };
 
-// sampler= / proposal=: the registry's option of that key (its values and messages, as
-// `tie sample --sampler` / `--proposal`).
-int samplerChoice(const char* key, const py::handle& value) {
-  return optionArgument(findStrategyOption(key), value);
+// sampler= / proposal=: the registry's options of those keys (their values and messages, as
+// `tie sample --sampler` / `--proposal`) into the sampler TIE would draw with.
+SamplerOptions samplerChoice(const py::handle& sampler, const py::handle& proposal, int n_s) {
+  StrategyOptions choice;
+  for (const auto& [key, value] : {std::pair{"sampler", sampler}, {"proposal", proposal}}) {
+    const StrategyOption& option = findStrategyOption(key);
+    choice.set(option, optionArgument(option, value));
+  }
+  return timeInformedSamplerOptions(choice, n_s);
 }
 
 py::dict sample(const Library& lib, const SampleRequest& r) {
@@ -267,7 +273,10 @@ it is built. ValueError for a bad value, with the engine's message.
           "goal_inflation", [](const Library& l) { return l.library().goalInflation(); },
           "The radius added to the goal ball for the sound tau grid (backward(0) is that ball).")
       .def_property_readonly(
-          "problem", [](const Library& l) { return std::make_shared<Problem>(l.problem()); },
+          "problem",
+          [](const Library& l) {
+            return std::make_shared<ProblemFile>(ProblemFile{l.problem(), l.config()});
+          },
           "The problem it was built for (a copy).")
       .def(
           "forward",
@@ -293,13 +302,12 @@ on memory alignment; here they are summed in a fixed order, exactly symmetric).
              py::handle proposal) {
             SampleRequest r;
             r.cost = costArgument(cost, "cost");
-            r.count = std::size_t(intArgument(count, "count", 0, kNoMaximum));
+            r.count = std::size_t(intArgument(count, "count", limits::kSamples));
             r.seed = seedArgument(seed);
-            r.options.n_s =
-                n_s ? int(intArgument(*n_s, "n_s", 1, kMaxAttempts)) : l.problem().tie.n_s;
-            r.options.sampler = SamplerKind(samplerChoice("sampler", sampler));
-            r.options.proposal = ProposalKind(samplerChoice("proposal", proposal));
-            r.threads = int(intArgument(threads, "threads", 1, kMaxThreads));
+            r.options = samplerChoice(
+                sampler, proposal,
+                n_s ? int(intArgument(*n_s, "n_s", limits::kAttempts)) : l.config().tie.n_s);
+            r.threads = int(intArgument(threads, "threads", limits::kThreads));
             return sample(l, r);
           },
           py::arg("cost"), py::arg("count"), py::kw_only(), py::arg("seed") = 1,
@@ -340,7 +348,7 @@ start itself; -1 if no backward set contains it. ReachLibrary::lowerBound.
           [](const Library& l, double cost, const DoubleArray& t, const DoubleArray& x,
              py::handle threads) {
             return inside(l, costArgument(cost, "cost"), t, x,
-                          int(intArgument(threads, "threads", 1, kMaxThreads)));
+                          int(intArgument(threads, "threads", limits::kThreads)));
           },
           py::arg("cost"), py::arg("t"), py::arg("x"), py::kw_only(), py::arg("threads") = 1,
           R"doc(

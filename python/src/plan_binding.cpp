@@ -13,6 +13,7 @@
 #include <chrono>
 #include <cmath>
 #include <exception>
+#include <limits>
 #include <optional>
 #include <string>
 
@@ -82,26 +83,43 @@ py::dict planDict(const Problem& problem, const std::string& strategy, std::uint
   return doc;
 }
 
-// Strategy options from keyword arguments: each key an option of the registry that the strategy
-// reads, each value one of the option's values (StrategyOption::parse, the CLI's messages).
-StrategyOptions strategyOptions(const StrategyInfo& strategy, const py::kwargs& given) {
-  StrategyOptions options;
+// Keyword arguments: a parameter of the configuration (configParameters(): "step", "n_s", ...,
+// over the problem's own) or an option of the strategy (each value one of the option's values,
+// StrategyOption::parse: the CLI's messages).
+void keywordArguments(const StrategyInfo& strategy, const py::kwargs& given,
+                      frontend::PlanRequest& request) {
   for (const auto& [key, value] : given) {
     const std::string name = py::str(key);
+    const ConfigParameter* parameter = nullptr;
+    for (const ConfigParameter& c : configParameters())
+      if (c.name == name) parameter = &c;
+    if (parameter) {
+      const py::handle v = value;
+      if (parameter->integer) {
+        request.parameters[name] = double(
+            intArgument(v, name.c_str(), std::numeric_limits<std::int64_t>::min(), kNoMaximum));
+      } else {
+        if (!PyFloat_Check(v.ptr()) && !PyLong_Check(v.ptr()))
+          throw py::type_error(name + ": expected a number");
+        request.parameters[name] = v.cast<double>();
+      }
+      parameter->checkValue(input::Reporter("plan"), request.parameters[name]);
+      continue;
+    }
     const StrategyOption* option = nullptr;
     for (const StrategyOption& o : strategyOptionTable())
       if (o.key == name) option = &o;
     if (!option) {
       std::string known;
-      for (const StrategyOption& o : strategyOptionTable())
-        known += (known.empty() ? "" : ", ") + std::string(o.key);
+      for (const ConfigParameter& c : configParameters())
+        known += (known.empty() ? "" : ", ") + std::string(c.name);
+      for (const StrategyOption& o : strategyOptionTable()) known += ", " + o.key;
       throw py::type_error("plan() got an unexpected keyword argument '" + name +
-                           "' (strategy options: " + known + ")");
+                           "' (parameters and strategy options: " + known + ")");
     }
     if (!strategy.reads(option->key)) fail(strategy.lacksOption(*option));
-    option->set(options, optionArgument(*option, value));
+    request.options.set(*option, optionArgument(*option, value));
   }
-  return options;
 }
 
 // What the planner's callbacks need while the GIL is released: the Python error that ended the
@@ -134,27 +152,23 @@ struct PythonHooks {
   }
 };
 
-py::dict plan(const std::shared_ptr<Problem>& problem, const std::string& strategy,
+py::dict plan(const std::shared_ptr<ProblemFile>& file, const std::string& strategy,
               std::optional<double> time, const std::optional<py::object>& iterations,
               py::handle seed, py::handle threads, py::handle batch,
-              const std::optional<py::object>& directions,
-              const std::optional<py::function>& progress, const py::kwargs& options) {
+              const std::optional<py::function>& progress, const py::kwargs& keywords) {
+  const Problem& problem = file->problem;
   frontend::PlanRequest request;
   request.strategy = strategy;
-  request.options = strategyOptions(findStrategy(strategy), options);
+  keywordArguments(findStrategy(strategy), keywords, request);
   if (time && iterations) fail("give time or iterations, not both");
-  if (time && !(std::isfinite(*time) && *time > 0.0)) {
-    fail("time: must be > 0 and finite (seconds), got " + input::numberText(*time));
-  }
-  request.time = time;
+  if (time) request.time = limits::kSeconds.check(*time, "time");
   if (iterations)
-    request.iterations = std::uint64_t(intArgument(*iterations, "iterations", 1, kNoMaximum));
+    request.iterations = std::uint64_t(intArgument(*iterations, "iterations", limits::kIterations));
   request.seed = seedArgument(seed);
-  request.threads = int(intArgument(threads, "threads", 1, 256));
-  request.batch = int(intArgument(batch, "batch", 1, 1 << 16));
-  if (directions) request.directions = int(intArgument(*directions, "directions", 0, 1 << 16));
+  request.threads = int(intArgument(threads, "threads", limits::kThreads));
+  request.batch = int(intArgument(batch, "batch", limits::kBatch));
 
-  PlanSetup setup = frontend::makePlanSetup(*problem, request);
+  PlanSetup setup = frontend::makePlanSetup(problem, file->config, request);
   PythonHooks hooks{progress, nullptr, {}};
   setup.settings().stop = [&hooks] { return hooks.stop(); };
   PlanResult result;
@@ -165,25 +179,27 @@ py::dict plan(const std::shared_ptr<Problem>& problem, const std::string& strate
     result = setup.solve();
   }
   if (hooks.error) std::rethrow_exception(hooks.error);
-  return planDict(*problem, strategy, request.seed, result);
+  return planDict(problem, strategy, request.seed, result);
 }
 
 py::dict strategies() {
   py::dict out;
   for (const StrategyInfo& s : strategyTable()) {
     py::dict options;
-    for (const StrategyOption& o : strategyOptionTable()) {
-      if (!s.reads(o.key)) continue;
+    for (const StrategyOption& o : s.options) {
       py::list values;
-      for (const std::string_view v : o.values) values.append(py::str(std::string(v)));
+      for (const std::string& v : o.values) values.append(py::str(v));
       py::dict option;
-      option["description"] = std::string(o.description);
+      option["description"] = o.description;
       option["values"] = values;
-      option["default"] = std::string(o.values.front());
-      options[py::str(std::string(o.key))] = option;
+      option["default"] = o.defaultValue();
+      options[py::str(o.key)] = option;
     }
     py::dict info;
     info["description"] = s.description;
+    info["sampling"] = s.sampling;
+    info["inclusion"] = s.inclusion;
+    info["propagation"] = s.propagation;
     info["uses_library"] = s.uses_library;
     info["options"] = options;
     out[py::str(s.name)] = info;
@@ -196,14 +212,14 @@ py::dict strategies() {
 void addPlan(py::module_& m) {
   m.def("plan", &plan, py::arg("problem"), py::arg("strategy"), py::kw_only(),
         py::arg("time") = py::none(), py::arg("iterations") = py::none(), py::arg("seed") = 1,
-        py::arg("threads") = 1, py::arg("batch") = 1, py::arg("directions") = py::none(),
-        py::arg("progress") = py::none(), R"doc(
+        py::arg("threads") = 1, py::arg("batch") = 1, py::arg("progress") = py::none(), R"doc(
 Plans with the batch-aware SST and the exploration strategy `strategy` (tie.strategies()), like
 `tie plan PROBLEM --strategy strategy ...`. The budget is `time` seconds or `iterations` samples
 (one of them; neither: 5 s). For a fixed seed and iterations the plan is the CLI's, for every
-`threads`. batch: samples per round (1 = classic SST); directions: the library's direction-tight
-ellipsoids (default: the problem's). Strategy options are keyword arguments with the CLI's values,
-e.g. tau_grid="paper", tree_recheck="off". progress(seconds, best_cost), if given, is called at
+`threads`. batch: samples per round (1 = classic SST). Any parameter of the configuration
+(problem.config: step, ..., n_s, horizon, directions) is a keyword argument over the problem's
+own, and so are the strategy's options, with the CLI's values, e.g. tau_grid="paper",
+tree_recheck="off". progress(seconds, best_cost), if given, is called at
 every improvement; an exception it raises ends the plan and propagates.
 
 Returns `tie plan`'s JSON document as a dict: "problem", "strategy", "seed", "solved", "cost"

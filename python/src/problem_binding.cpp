@@ -16,6 +16,7 @@
 #include "bindings.hpp"
 #include "tie/engine/input_reporter.hpp"
 #include "tie/engine/problem_file.hpp"
+#include "tie/frontend/input_files.hpp"
 
 namespace tie::python {
 namespace {
@@ -70,7 +71,7 @@ void emit(YAML::Emitter& out, py::handle value, const std::string& path) {
   }
 }
 
-Problem problemFromKeywords(const py::args& args, const py::kwargs& fields) {
+ProblemFile problemFromKeywords(const py::args& args, const py::kwargs& fields) {
   if (!args.empty()) {
     throw py::type_error(
         "Problem() takes keyword arguments only: the keys of a problem file (name, dynamics, "
@@ -82,7 +83,7 @@ Problem problemFromKeywords(const py::args& args, const py::kwargs& fields) {
   out.SetSeqFormat(YAML::Flow);
   emit(out, fields, "");
   if (!out.good()) throw std::runtime_error("tie.Problem: YAML emitter: " + out.GetLastError());
-  return parseGeneratedProblem(out.c_str(), kSource);
+  return parseGeneratedProblemFile(out.c_str(), kSource);
 }
 
 py::dict boxDict(const Eigen::VectorXd& lower, const Eigen::VectorXd& upper) {
@@ -94,7 +95,8 @@ py::dict boxDict(const Eigen::VectorXd& lower, const Eigen::VectorXd& upper) {
 
 // The problem as the keyword arguments of tie.Problem (the problem file's schema, every default
 // filled in).
-py::dict toDict(const Problem& p) {
+py::dict toDict(const ProblemFile& file) {
+  const Problem& p = file.problem;
   py::dict d;
   d["name"] = p.name;
   d["description"] = p.description;
@@ -167,29 +169,37 @@ py::dict toDict(const Problem& p) {
     obstacles["workspace3d"] = ws;
   }
   if (!obstacles.empty()) d["obstacles"] = obstacles;
-  py::dict planner;
-  planner["step"] = p.planner.step;
-  planner["min_steps"] = p.planner.min_steps;
-  planner["max_steps"] = p.planner.max_steps;
-  planner["selection_radius"] = p.planner.selection_radius;
-  planner["pruning_radius"] = p.planner.pruning_radius;
-  planner["goal_bias"] = p.planner.goal_bias;
+  // The suggested configuration, section by section, with the parameter table's names.
+  py::dict planner, tie;
+  for (const ConfigParameter& c : configParameters()) {
+    py::dict& section = c.section == "planner" ? planner : tie;
+    const double v = c.get(file.config);
+    section[py::str(std::string(c.name))] =
+        c.integer ? py::object(py::int_(static_cast<long long>(v))) : py::object(py::float_(v));
+  }
   d["planner"] = planner;
-  py::dict tie;
-  tie["delta"] = p.tie.delta;
-  tie["n_s"] = p.tie.n_s;
-  tie["horizon"] = p.tie.horizon;
-  tie["directions"] = p.tie.directions;
   d["tie"] = tie;
   return d;
 }
 
-// tie.load_problem: the reader's message; FileNotFoundError when there is no such file.
-Problem loadProblemFile(const py::object& path_like) {
+// The suggested configuration by parameter name ({"step": 0.05, ..., "n_s": 10, ...}).
+py::dict configDict(const ProblemFile& file) {
+  py::dict d;
+  for (const ConfigParameter& c : configParameters()) {
+    const double v = c.get(file.config);
+    d[py::str(std::string(c.name))] =
+        c.integer ? py::object(py::int_(static_cast<long long>(v))) : py::object(py::float_(v));
+  }
+  return d;
+}
+
+// tie.load_problem: a path or the name of a shipped problem; the reader's message,
+// FileNotFoundError when there is no such file.
+ProblemFile loadProblemArgument(const py::object& path_like) {
   const std::string path = py::str(py::module_::import("os").attr("fspath")(path_like));
   try {
     py::gil_scoped_release released;
-    return loadProblem(path);
+    return frontend::loadProblemArgument(path, "load_problem");
   } catch (const InputError& e) {
     std::error_code ec;
     if (!std::filesystem::exists(path, ec)) {
@@ -203,9 +213,10 @@ Problem loadProblemFile(const py::object& path_like) {
 }  // namespace
 
 void addProblem(py::module_& m) {
-  py::class_<Problem, std::shared_ptr<Problem>>(m, "Problem", R"doc(
+  py::class_<ProblemFile, std::shared_ptr<ProblemFile>>(m, "Problem", R"doc(
 A planning problem: the linear model x' = A x + B u + c with its control set, state bounds,
-start, goal ball, obstacles and the planner / TIE parameters (docs/problem-files.md).
+start, goal ball and obstacles (docs/problem-files.md), with the planner / TIE parameters its file
+suggests (`config`; tie.plan and ReachLibrary.build take any of them as keywords).
 
 Problem(**fields) takes the keys of a problem file as keyword arguments, with numpy arrays (or
 lists) for vectors and matrices and dicts for the mappings, and checks them exactly like the
@@ -221,28 +232,37 @@ the fields back, every default filled in, so tie.Problem(**p.to_dict()) is the s
 )doc")
       .def(py::init(&problemFromKeywords))
       .def_property_readonly(
-          "name", [](const Problem& p) { return p.name; }, "The problem's name.")
+          "name", [](const ProblemFile& f) { return f.problem.name; }, "The problem's name.")
       .def_property_readonly(
-          "description", [](const Problem& p) { return p.description; }, "Its description.")
+          "description", [](const ProblemFile& f) { return f.problem.description; },
+          "Its description.")
       .def_property_readonly(
-          "source", [](const Problem& p) { return p.source; },
+          "source", [](const ProblemFile& f) { return f.problem.source; },
           "The file it was read from ('' for a problem given as values).")
-      .def_property_readonly("dimension", &Problem::dimension, "The state dimension n.")
       .def_property_readonly(
-          "control_dimension", [](const Problem& p) { return p.system.controlDimension(); },
+          "dimension", [](const ProblemFile& f) { return f.problem.dimension(); },
+          "The state dimension n.")
+      .def_property_readonly(
+          "control_dimension",
+          [](const ProblemFile& f) { return f.problem.system.controlDimension(); },
           "The control dimension m.")
       .def_property_readonly(
-          "start", [](const Problem& p) { return toArray(p.start); }, "The start state, (n,).")
+          "start", [](const ProblemFile& f) { return toArray(f.problem.start); },
+          "The start state, (n,).")
+      .def_property_readonly("config", &configDict,
+                             "The planner and TIE parameters the problem suggests, by name.")
       .def("to_dict", &toDict,
            "The problem as the keyword arguments of Problem(...): the problem file's schema, "
            "every default filled in, vectors and matrices as float64 numpy arrays.")
-      .def("__repr__", [](const Problem& p) {
+      .def("__repr__", [](const ProblemFile& f) {
+        const Problem& p = f.problem;
         return "<tie.Problem '" + p.name + "': n=" + std::to_string(p.dimension()) +
                ", m=" + std::to_string(p.system.controlDimension()) + ">";
       });
 
-  m.def("load_problem", &loadProblemFile, py::arg("path"), R"doc(
-Reads and checks a problem file (YAML, docs/problem-files.md), like every tie subcommand.
+  m.def("load_problem", &loadProblemArgument, py::arg("path"), R"doc(
+Reads and checks a problem file (YAML, docs/problem-files.md), like every tie subcommand: a path,
+or the name of a shipped problem ("toy2d").
 
 Raises FileNotFoundError if there is no such file and ValueError for a bad file, with the
 reader's one-line message "<file>:<line>: <field.path>: <what is wrong>".

@@ -65,8 +65,8 @@ Snapshot snapshotOf(const PlanStats& s, double best) {
   out.vertices = s.vertices;
   out.candidates = s.candidates;
   out.rejected_by_inclusion = s.rejected_by_inclusion;
-  out.sampler_calls = s.sampler_calls;
-  out.fallbacks = s.fallbacks;
+  out.sampler_calls = s.counter("sampler_calls");
+  out.fallbacks = s.counter("fallbacks");
   return out;
 }
 
@@ -76,28 +76,27 @@ std::string str(double x) {
   return o.str();
 }
 
-void commonSettings(const Problem& p, TrialRecord& r) {
-  r.settings = {{"selection_radius", str(p.planner.selection_radius)},
-                {"pruning_radius", str(p.planner.pruning_radius)},
-                {"goal_bias", str(p.planner.goal_bias)},
-                {"step", str(p.planner.step)},
-                {"min_steps", std::to_string(p.planner.min_steps)},
-                {"max_steps", std::to_string(p.planner.max_steps)}};
+void commonSettings(const PlannerParams& p, TrialRecord& r) {
+  r.settings = {{"selection_radius", str(p.selection_radius)},
+                {"pruning_radius", str(p.pruning_radius)},
+                {"goal_bias", str(p.goal_bias)},
+                {"step", str(p.step)},
+                {"min_steps", std::to_string(p.min_steps)},
+                {"max_steps", std::to_string(p.max_steps)}};
 }
 
-void reachSettings(const Problem& p, const ReachOptions& o, TrialRecord& r) {
-  r.settings.emplace_back("n_s", std::to_string(p.tie.n_s));
-  r.settings.emplace_back("delta", str(o.delta));
-  r.settings.emplace_back("directions", std::to_string(o.directions));
+void reachSettings(const TieParams& t, TrialRecord& r) {
+  r.settings.emplace_back("n_s", std::to_string(t.n_s));
+  r.settings.emplace_back("delta", str(t.delta));
+  r.settings.emplace_back("directions", std::to_string(t.directions));
 }
 
 // Our SST through PlanSetup; the library (if the strategy needs one) is built by setup(), before
 // the budget starts, and counted in the trial's setup time.
-void runOurs(const Problem& p, const ReachOptions& reach, const TrialSpec& spec,
+void runOurs(const Problem& p, const PlanConfig& config, const TrialSpec& spec,
              const TrialSettings& settings, TrialRecord& r, const std::function<void()>& set_up) {
   const PlannerConfig& c = spec.planner;
-  PlanSetup setup(p);
-  setup.setReachOptions(reach);
+  PlanSetup setup(p, config);
   setup.setStrategy(c.base, c.options);
   SstSettings& s = setup.settings();
   s.batch = c.batch.value_or(1);
@@ -109,10 +108,8 @@ void runOurs(const Problem& p, const ReachOptions& reach, const TrialSpec& spec,
   r.settings.emplace_back("strategy", c.base);
   r.settings.emplace_back("batch", std::to_string(s.batch));
   r.settings.emplace_back("threads", std::to_string(s.threads));
-  for (const StrategyOption& o : strategyOptionTable()) {
-    if (setup.strategyInfo().reads(o.key))
-      r.settings.emplace_back(std::string(o.key), std::string(o.format(c.options)));
-  }
+  for (const StrategyOption& o : setup.strategyInfo().options)
+    r.settings.emplace_back(o.key, c.options.value(o));
   setup.setup();
   set_up();
   BatchSST& sst = setup.planner();
@@ -145,22 +142,23 @@ class ObservedSst : public oc::SST {
   }
 };
 
-void runOmpl(const Problem& p, const std::shared_ptr<const ReachLibrary>& library,
-             const TrialSpec& spec, const TrialSettings& settings, TrialRecord& r) {
+void runOmpl(const Problem& p, const PlanConfig& config,
+             const std::shared_ptr<const ReachLibrary>& library, const TrialSpec& spec,
+             const TrialSettings& settings, TrialRecord& r) {
   // OMPL draws every seed from one global generator: seeded before the first OMPL object exists.
   ompl::RNG::setSeed(spec.seed);
   ompl::msg::setLogLevel(ompl::msg::LOG_WARN);
-  auto setup = tie::ompl_adapter::makeSimpleSetup(p);
+  auto setup = tie::ompl_adapter::makeSimpleSetup(p, config.planner);
   const oc::SpaceInformationPtr& si = setup->getSpaceInformation();
   double best = kNoSolution;
   std::shared_ptr<tie::ompl_adapter::SamplerCounters> counters;
   if (spec.planner.base == "ompl-sst+tie-sampler") {
     counters = std::make_shared<tie::ompl_adapter::SamplerCounters>();
     si->getStateSpace()->setStateSamplerAllocator(tie::ompl_adapter::timeInformedSamplerAllocator(
-        library, p.state_bounds, p.tie.n_s, [&best] { return best; }, spec.seed, counters));
+        library, p.state_bounds, config.tie.n_s, [&best] { return best; }, spec.seed, counters));
   }
   auto sst = std::make_shared<ObservedSst>(si);
-  tie::ompl_adapter::configureOmplSst(*sst, p);
+  tie::ompl_adapter::configureOmplSst(*sst, config.planner);
   setup->setPlanner(sst);
   setup->setup();
 
@@ -230,24 +228,26 @@ TrialRecord runTrial(const TrialSpec& spec, const TrialSettings& settings) {
   if (r.problem_sha256 != spec.problem_sha256)
     throw InputError(spec.problem_file + ": changed since the study was set up (SHA-256 " +
                      r.problem_sha256 + ", the study's is " + spec.problem_sha256 + ")");
-  Problem p = parseProblem(text, spec.problem_file);
+  ProblemFile file = parseProblemFile(text, spec.problem_file);
+  const Problem& p = file.problem;
+  PlanConfig& config = file.config;
   if (p.name != spec.problem)
     throw InputError(spec.problem_file + ": names its problem '" + p.name + "', not '" +
                      spec.problem + "'");
   r.problem = p.name;
-  if (spec.planner.n_s) p.tie.n_s = *spec.planner.n_s;
-  commonSettings(p, r);
-  ReachOptions options = ReachOptions::fromProblem(p);
-  if (spec.planner.directions) options.directions = *spec.planner.directions;
-  if (spec.planner.usesReachLibrary()) reachSettings(p, options, r);
+  if (spec.planner.n_s) config.tie.n_s = *spec.planner.n_s;
+  if (spec.planner.directions) config.tie.directions = *spec.planner.directions;
+  commonSettings(config.planner, r);
+  if (spec.planner.usesReachLibrary()) reachSettings(config.tie, r);
   if (spec.planner.isOmpl()) {
     std::shared_ptr<const ReachLibrary> library;
     if (spec.planner.usesReachLibrary())
-      library = std::make_shared<const ReachLibrary>(ReachLibrary::build(p, options));
+      library = std::make_shared<const ReachLibrary>(
+          ReachLibrary::build(p, ReachOptions::fromParams(config.tie)));
     r.setup_seconds = std::chrono::duration<double>(Wall::now() - start).count();
-    runOmpl(p, library, spec, settings, r);
+    runOmpl(p, config, library, spec, settings, r);
   } else {
-    runOurs(p, options, spec, settings, r,
+    runOurs(p, config, spec, settings, r,
             [&] { r.setup_seconds = std::chrono::duration<double>(Wall::now() - start).count(); });
   }
   r.wall_seconds = std::chrono::duration<double>(Wall::now() - start).count();

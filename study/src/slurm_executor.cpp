@@ -7,6 +7,7 @@
 #include <thread>
 
 #include "tie/engine/input_error.hpp"
+#include "tie/engine/limits.hpp"
 #include "tie/frontend/subprocess.hpp"
 #include "tie/study/batch_scripts.hpp"
 #include "tie/study/local_executor.hpp"
@@ -21,7 +22,7 @@ using nlohmann::ordered_json;
 namespace {
 
 // A job array has at most this many tasks by default (Slurm's MaxArraySize is 1001).
-constexpr std::size_t kMaxTasks = 1000;
+constexpr auto kMaxTasks = std::size_t(limits::kSlurmTasks.max);
 
 // Follows the array and the collection job with squeue until both have left the queue; returns
 // the number of failed trials (each reported on stderr with its task's output file).

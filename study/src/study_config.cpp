@@ -29,7 +29,7 @@ std::string PlannerConfig::label() const {
   if (threads) s += " threads=" + std::to_string(*threads);
   for (const StrategyOption& o : strategyOptionTable()) {
     if (std::find(varied.begin(), varied.end(), o.key) != varied.end())
-      s += " " + std::string(o.label) + "=" + std::string(o.format(options));
+      s += " " + o.label + "=" + options.value(o);
   }
   return s;
 }
@@ -88,8 +88,7 @@ nlohmann::ordered_json toJson(const PlannerConfig& c) {
   ordered_json options = ordered_json::object();
   if (!c.isOmpl()) {
     for (const StrategyOption& o : strategyOptionTable())
-      if (findStrategy(c.base).reads(o.key))
-        options[std::string(o.key)] = std::string(o.format(c.options));
+      if (findStrategy(c.base).reads(o.key)) options[o.key] = c.options.value(o);
   }
   return {{"base", c.base},
           {"n_s", optional(c.n_s)},
@@ -114,8 +113,7 @@ PlannerConfig plannerConfigFromJson(const nlohmann::json& j) {
     const json& options = field(j, "options");
     if (!options.is_object()) throw std::runtime_error("field 'options': not an object");
     for (const auto& [key, value] : options.items()) {
-      const StrategyOption& o = findStrategyOption(key);
-      o.set(c.options, o.parse(textValue(value, "option " + key)));
+      c.options.set(findStrategyOption(key), textValue(value, "option " + key));
     }
     for (const json& key : arrayValue(field(j, "varied"), fieldName("varied")))
       c.varied.push_back(textValue(key, "varied option"));
@@ -188,9 +186,9 @@ std::vector<PlannerConfig> expandPlanners(const std::vector<std::string>& bases,
         continue;
       std::vector<PlannerConfig> expanded;
       for (const PlannerConfig& c : configs)
-        for (const int value : it->second) {
+        for (const std::string& value : it->second) {
           PlannerConfig v = c;
-          option.set(v.options, value);
+          v.options.set(option, value);
           v.varied.emplace_back(option.key);
           expanded.push_back(v);
         }

@@ -83,7 +83,7 @@ class UserChecker : public ob::StateValidityChecker {
 class UserPropagator : public oc::StatePropagator {
  public:
   UserPropagator(const oc::SpaceInformationPtr& si, const Problem& p)
-      : oc::StatePropagator(si), p_(p), step_(p.system, p.planner.step) {}
+      : oc::StatePropagator(si), p_(p), step_(p.system, test::shippedConfig(p.name).planner.step) {}
   void propagate(const ob::State* state, const oc::Control* control, double duration,
                  ob::State* result) const override {
     const int n = p_.dimension(), m = p_.system.controlDimension();
@@ -110,7 +110,9 @@ struct UserSetup {
   std::shared_ptr<tie::ompl_adapter::TimeInformedSST> planner;
 };
 
+// (p is a shipped problem, planned with its file's configuration.)
 UserSetup userSetup(const Problem& p, const std::string& strategy, bool record = false) {
+  const PlanConfig c = test::shippedConfig(p.name);
   const int n = p.dimension(), m = p.system.controlDimension();
   auto space = std::make_shared<ob::RealVectorStateSpace>(n);
   ob::RealVectorBounds sb(n);
@@ -128,8 +130,8 @@ UserSetup userSetup(const Problem& p, const std::string& strategy, bool record =
   u.checker = std::make_shared<UserChecker>(si, p, record);
   si->setStateValidityChecker(u.checker);
   si->setStatePropagator(std::make_shared<UserPropagator>(si, p));
-  si->setPropagationStepSize(p.planner.step);
-  si->setMinMaxControlDuration(p.planner.min_steps, p.planner.max_steps);
+  si->setPropagationStepSize(c.planner.step);
+  si->setMinMaxControlDuration(c.planner.min_steps, c.planner.max_steps);
   ob::ScopedState<> start(space), goal(space);
   for (int i = 0; i < n; ++i) start[i] = p.start[i], goal[i] = p.goal.center[i];
   u.ss->setStartState(start);
@@ -139,13 +141,13 @@ UserSetup userSetup(const Problem& p, const std::string& strategy, bool record =
   u.ss->setGoal(g);
   u.planner =
       std::make_shared<tie::ompl_adapter::TimeInformedSST>(si, p.system.A, p.system.B, p.system.c);
-  u.planner->setSelectionRadius(p.planner.selection_radius);
-  u.planner->setPruningRadius(p.planner.pruning_radius);
-  u.planner->setGoalBias(p.planner.goal_bias);
-  u.planner->setNs(p.tie.n_s);
-  u.planner->setDelta(p.tie.delta);
-  u.planner->setDirections(p.tie.directions);
-  u.planner->setHorizon(p.tie.horizon);
+  u.planner->setSelectionRadius(c.planner.selection_radius);
+  u.planner->setPruningRadius(c.planner.pruning_radius);
+  u.planner->setGoalBias(c.planner.goal_bias);
+  u.planner->setNs(c.tie.n_s);
+  u.planner->setDelta(c.tie.delta);
+  u.planner->setDirections(c.tie.directions);
+  u.planner->setHorizon(c.tie.horizon);
   u.planner->setStrategy(strategy);
   u.ss->setPlanner(u.planner);
   u.ss->setup();
@@ -175,7 +177,8 @@ NativeRun nativePlan(const Problem& p, const std::string& strategy, std::uint64_
                      std::uint64_t seed, int batch = 1, int threads = 1) {
   const CountingValidity validity(p);
   NativeRun run;
-  run.result = test::planWith(p, validity, strategy, iterations, seed, batch, threads);
+  run.result = test::planWith(p, test::shippedConfig(p.name), validity, strategy, iterations, seed,
+                              batch, threads);
   run.calls = validity.calls;
   return run;
 }
@@ -194,8 +197,9 @@ void expectValidOmplPath(const Problem& p, UserSetup& u) {
   ASSERT_TRUE(u.ss->haveExactSolutionPath());
   oc::PathControl& path = u.ss->getSolutionPath();
   const int n = p.dimension(), m = p.system.controlDimension();
-  const ZeroOrderHold zoh(p.system, p.planner.step);
-  const LinearPropagator planner_step(p.system, p.planner.step);
+  const PlannerParams c = test::shippedConfig(p.name).planner;
+  const ZeroOrderHold zoh(p.system, c.step);
+  const LinearPropagator planner_step(p.system, c.step);
   ASSERT_GE(path.getStateCount(), 2u);
   ASSERT_EQ(path.getControlCount() + 1, path.getStateCount());
   EXPECT_LT((modelOf(path.getState(0), n) - p.start).norm(), 1e-12);
@@ -205,10 +209,10 @@ void expectValidOmplPath(const Problem& p, UserSetup& u) {
     const Eigen::VectorXd uc = controlOf(path.getControl(i), m);
     EXPECT_TRUE(p.system.controls.contains(uc, 1e-12)) << "control outside U";
     const double d = path.getControlDuration(i);
-    const int steps = static_cast<int>(std::lround(d / p.planner.step));
-    EXPECT_NEAR(d, steps * p.planner.step, 1e-12);
-    EXPECT_GE(steps, p.planner.min_steps);
-    EXPECT_LE(steps, p.planner.max_steps);
+    const int steps = static_cast<int>(std::lround(d / c.step));
+    EXPECT_NEAR(d, steps * c.step, 1e-12);
+    EXPECT_GE(steps, c.min_steps);
+    EXPECT_LE(steps, c.max_steps);
     for (int s = 0; s < steps; ++s) {
       x = zoh.apply(x, uc);
       EXPECT_TRUE(test::independentlyValid(p, x)) << "invalid state in segment " << i;
@@ -312,8 +316,9 @@ TEST(TimeInformedSST, ParametersAndProgressPropertiesAreDeclared) {
   const PlanResult r = u.planner->lastResult();
   EXPECT_EQ(props.at("vertices INTEGER")(), std::to_string(r.stats.vertices));
   const double ratio = std::stod(props.at("fallback ratio REAL")());
-  EXPECT_GT(r.stats.sampler_calls, 0u);
-  EXPECT_DOUBLE_EQ(ratio, double(r.stats.fallbacks) / double(r.stats.sampler_calls));
+  EXPECT_GT(r.stats.counter("sampler_calls"), 0u);
+  EXPECT_DOUBLE_EQ(ratio,
+                   double(r.stats.counter("fallbacks")) / double(r.stats.counter("sampler_calls")));
   u.planner->clear();
   EXPECT_EQ(props.at("best cost REAL")(), "inf");
   EXPECT_EQ(props.at("vertices INTEGER")(), "0");
@@ -464,6 +469,7 @@ TEST(TimeInformedSST, ANonThreadSafeCheckerIsSerialised) {
 
 TEST(TimeInformedSST, PlannerDataHoldsTheTreeWithControlEdges) {
   const Problem p = test::shippedProblem("toy2d");
+  const PlanConfig config = test::shippedConfig("toy2d");
   // Uniform exploration keeps worse solutions' goal vertices (TIE's tree recheck removes them), so
   // the tree has goal vertices to label.
   UserSetup u = userSetup(p, "uniform");
@@ -477,14 +483,14 @@ TEST(TimeInformedSST, PlannerDataHoldsTheTreeWithControlEdges) {
   EXPECT_EQ(data.numEdges(), r.stats.vertices - 1) << "a tree";
   EXPECT_EQ(data.numStartVertices(), 1u);
   EXPECT_LT((modelOf(data.getStartVertex(0).getState(), 2) - p.start).norm(), 1e-15);
-  const ZeroOrderHold zoh(p.system, p.planner.step);
+  const ZeroOrderHold zoh(p.system, config.planner.step);
   std::size_t checked = 0;
   for (unsigned v = 0; v < data.numVertices(); ++v) {
     std::vector<unsigned> children;
     data.getEdges(v, children);
     for (unsigned c : children) {
       const auto& edge = static_cast<const oc::PlannerDataEdgeControl&>(data.getEdge(v, c));
-      const int steps = static_cast<int>(std::lround(edge.getDuration() / p.planner.step));
+      const int steps = static_cast<int>(std::lround(edge.getDuration() / config.planner.step));
       Eigen::VectorXd x = modelOf(data.getVertex(v).getState(), 2);
       for (int s = 0; s < steps; ++s) x = zoh.apply(x, controlOf(edge.getControl(), 1));
       EXPECT_LT((x - modelOf(data.getVertex(c).getState(), 2)).norm(), 1e-9);
@@ -504,9 +510,10 @@ TEST(TimeInformedSST, PlannerDataHoldsTheTreeWithControlEdges) {
 
 // tie's own makeSimpleSetup space has a time coordinate (n + 1): the path carries elapsed time.
 TEST(TimeInformedSST, WorksOnASpaceWithATimeCoordinate) {
-  const Problem p = test::shippedProblem("toy2d");
-  auto ss = tie::ompl_adapter::makeSimpleSetup(p);
-  auto planner = tie::ompl_adapter::makeTimeInformedSST(ss->getSpaceInformation(), p, "tie");
+  const ProblemFile f = test::shippedFile("toy2d");
+  auto ss = tie::ompl_adapter::makeSimpleSetup(f.problem, f.config.planner);
+  auto planner =
+      tie::ompl_adapter::makeTimeInformedSST(ss->getSpaceInformation(), f.problem, f.config, "tie");
   planner->setSeed(1);
   planner->setIterationLimit(30000);
   ss->setPlanner(planner);

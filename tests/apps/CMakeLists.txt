@@ -29,3 +29,5 @@ add_test(NAME layers COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/tools/checks
 add_test(NAME docs_api_snippets
          COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/tools/checks/check_api_doc.py
                  ${PROJECT_SOURCE_DIR}/docs/api.md)
+# One table of limits: no front end writes a limit of its own (tools/checks/check_limits.py).
+add_test(NAME limits_table COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/tools/checks/check_limits.py)

@@ -135,21 +135,22 @@ void expectUsageError(const Result& r) {
 // tie reach
 
 TEST(CliReach, Toy2dDocumentShape) {
-  const tie::Problem problem = tie::loadProblem(problemPath("toy2d"));
+  const tie::ProblemFile file = tie::loadProblemFile(problemPath("toy2d"));
+  const tie::Problem& problem = file.problem;
   const json doc = parseStdout(runTie({"reach", problemPath("toy2d")}));
   EXPECT_EQ(keysOf(doc), (std::set<std::string>{"problem", "dimension", "delta", "method",
                                                 "goal_inflation", "forward", "backward"}));
   EXPECT_EQ(doc["problem"], problem.name);
   EXPECT_EQ(doc["dimension"], 2);
-  EXPECT_EQ(doc["delta"].get<double>(), problem.tie.delta);
+  EXPECT_EQ(doc["delta"].get<double>(), file.config.tie.delta);
   EXPECT_EQ(doc["method"], "ellipsoid");
   EXPECT_GT(doc["goal_inflation"].get<double>(), 0.0);
 
   const int grid_points =
-      static_cast<int>(std::lround(problem.tie.horizon / problem.tie.delta)) + 1;
-  const std::size_t members = 1 + static_cast<std::size_t>(problem.tie.directions);
-  checkSetList(doc["forward"], "t", grid_points, problem.tie.delta, 2, members);
-  checkSetList(doc["backward"], "h", grid_points, problem.tie.delta, 2, members);
+      static_cast<int>(std::lround(file.config.tie.horizon / file.config.tie.delta)) + 1;
+  const std::size_t members = 1 + static_cast<std::size_t>(file.config.tie.directions);
+  checkSetList(doc["forward"], "t", grid_points, file.config.tie.delta, 2, members);
+  checkSetList(doc["backward"], "h", grid_points, file.config.tie.delta, 2, members);
 
   // F(0) is about the start and B(0) about the goal centre, whose radius is inflated.
   EXPECT_TRUE(toVector(doc["forward"][0]["ellipsoids"][0]["center"]).isApprox(problem.start));
@@ -160,25 +161,25 @@ TEST(CliReach, Toy2dDocumentShape) {
 }
 
 TEST(CliReach, DirectionsOptionSetsMemberCount) {
-  const tie::Problem problem = tie::loadProblem(problemPath("toy2d"));
+  const tie::ProblemFile file = tie::loadProblemFile(problemPath("toy2d"));
   const int grid_points =
-      static_cast<int>(std::lround(problem.tie.horizon / problem.tie.delta)) + 1;
+      static_cast<int>(std::lround(file.config.tie.horizon / file.config.tie.delta)) + 1;
   for (int directions : {0, 3}) {
     const json doc = parseStdout(
         runTie({"reach", problemPath("toy2d"), "--directions", std::to_string(directions)}));
-    checkSetList(doc["forward"], "t", grid_points, problem.tie.delta, 2, 1 + directions);
-    checkSetList(doc["backward"], "h", grid_points, problem.tie.delta, 2, 1 + directions);
+    checkSetList(doc["forward"], "t", grid_points, file.config.tie.delta, 2, 1 + directions);
+    checkSetList(doc["backward"], "h", grid_points, file.config.tie.delta, 2, 1 + directions);
   }
 }
 
 TEST(CliReach, SphereHasOneBallPerGridPoint) {
-  const tie::Problem problem = tie::loadProblem(problemPath("toy2d"));
+  const tie::ProblemFile file = tie::loadProblemFile(problemPath("toy2d"));
   const json doc = parseStdout(runTie({"reach", problemPath("toy2d"), "--method", "sphere"}));
   EXPECT_EQ(doc["method"], "sphere");
   const int grid_points =
-      static_cast<int>(std::lround(problem.tie.horizon / problem.tie.delta)) + 1;
-  checkSetList(doc["forward"], "t", grid_points, problem.tie.delta, 2, 1);
-  checkSetList(doc["backward"], "h", grid_points, problem.tie.delta, 2, 1);
+      static_cast<int>(std::lround(file.config.tie.horizon / file.config.tie.delta)) + 1;
+  checkSetList(doc["forward"], "t", grid_points, file.config.tie.delta, 2, 1);
+  checkSetList(doc["backward"], "h", grid_points, file.config.tie.delta, 2, 1);
   const Eigen::MatrixXd Q = toMatrix(doc["forward"][10]["ellipsoids"][0]["shape"]);
   EXPECT_EQ(Q(0, 1), 0.0);
   EXPECT_EQ(Q(0, 0), Q(1, 1));
@@ -210,7 +211,8 @@ TEST(CliReach, MissingProblemFile) {
 // tie sample
 
 TEST(CliSample, SeededRunsAreIdenticalAndInsideTheSets) {
-  const tie::Problem problem = tie::loadProblem(problemPath("toy2d"));
+  const tie::ProblemFile file = tie::loadProblemFile(problemPath("toy2d"));
+  const tie::Problem& problem = file.problem;
   const std::vector<std::string> args = {
       "sample", problemPath("toy2d"), "--cost", "10", "--count", "50", "--seed", "3"};
   const Result first = runTie(args), second = runTie(args);
@@ -279,8 +281,10 @@ TEST(CliSample, BadOptionsExitTwo) {
 }
 
 TEST(CliSample, EverySamplerAndProposalPrintsItsReferenceSamples) {
-  const tie::Problem problem = tie::loadProblem(problemPath("moonlander"));
-  const tie::ReachLibrary lib = tie::ReachLibrary::build(problem);
+  const tie::ProblemFile file = tie::loadProblemFile(problemPath("moonlander"));
+  const tie::Problem& problem = file.problem;
+  const tie::ReachLibrary lib =
+      tie::ReachLibrary::build(problem, tie::ReachOptions::fromParams(file.config.tie));
   for (const char* sampler : {"paper", "uniform"}) {
     for (const char* proposal : {"member", "fused"}) {
       SCOPED_TRACE(std::string(sampler) + " " + proposal);
@@ -296,7 +300,7 @@ TEST(CliSample, EverySamplerAndProposalPrintsItsReferenceSamples) {
           {.sampler = uniform ? tie::SamplerKind::uniform : tie::SamplerKind::paper,
            .proposal = std::string(proposal) == "fused" ? tie::ProposalKind::fused
                                                         : tie::ProposalKind::member,
-           .n_s = problem.tie.n_s});
+           .n_s = file.config.tie.n_s});
       std::uint64_t candidates = 0;
       for (std::uint64_t i = 0; i < 40; ++i) {
         const tie::InformedSample s = reference->sample(6.0, 9, i);
@@ -324,7 +328,8 @@ TEST(CliSample, EverySamplerAndProposalPrintsItsReferenceSamples) {
 // tie inside
 
 TEST(CliInside, GoalCentreInsideFarLatePointOutside) {
-  const tie::Problem problem = tie::loadProblem(problemPath("toy2d"));
+  const tie::ProblemFile file = tie::loadProblemFile(problemPath("toy2d"));
+  const tie::Problem& problem = file.problem;
   const std::string g0 = std::to_string(problem.goal.center[0]);
   const std::string g1 = std::to_string(problem.goal.center[1]);
   const std::string goal_row = "0," + g0 + "," + g1 + "\n";

@@ -521,8 +521,6 @@ inline const std::vector<InCodeCase> kInCodeErrors = {
        q.obstacles.state_boxes.push_back({Eigen::Vector2d(-4, -1), Eigen::Vector2d(-2, 1)});
      },
      "problem: start: lies inside the state-space obstacle obstacles.state_boxes[0]"},
-    {"HorizonBelowDelta", [](tie::Problem& q) { q.tie.horizon = 0.05; },
-     "problem: tie.horizon: must be greater than tie.delta = 0.1, got 0.05"},
     {"EllipsoidNotPositiveDefinite",
      [](tie::Problem& q) {
        q.system.controls.kind = tie::ControlSet::Kind::ellipsoid;

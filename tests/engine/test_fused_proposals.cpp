@@ -60,7 +60,8 @@ TEST(FusedProposal, ContainsEveryPairIntersectionOfTheShippedProblems) {
   for (const std::string& name : test::kShippedProblems) {
     SCOPED_TRACE(name);
     const Problem p = test::shippedProblem(name);
-    const ReachLibrary lib = ReachLibrary::build(p);
+    const PlanConfig config = test::shippedConfig(name);
+    const ReachLibrary lib = ReachLibrary::build(p, ReachOptions::fromParams(config.tie));
     const int k = lowerBoundSteps(lib, p.start);
     ASSERT_GT(k, 0);
     for (const double factor : {1.05, 1.5}) {
@@ -77,7 +78,7 @@ TEST(FusedProposal, ContainsEveryPairIntersectionOfUnseenProblems) {
   for (std::uint64_t seed = 1; seed <= 12; ++seed) {
     const Problem p = test::randomProblem(seed);
     SCOPED_TRACE(p.name);
-    const ReachLibrary lib = ReachLibrary::build(p);
+    const ReachLibrary lib = ReachLibrary::build(p, test::randomReachOptions());
     const int k = lowerBoundSteps(lib, p.start);
     if (k <= 0) continue;  // the goal is out of the horizon's reach
     const Checked c = checkContainment(lib, p.state_bounds, 1.3 * k * lib.delta(), 300, seed);
@@ -106,7 +107,8 @@ TEST(FusedProposal, TwoBallsFuseToTheirLens) {
 
 TEST(GridPairs, AreThePairsAlgorithmOneDraws) {
   const Problem p = test::shippedProblem("moonlander");
-  const ReachLibrary lib = ReachLibrary::build(p);
+  const PlanConfig config = test::shippedConfig("moonlander");
+  const ReachLibrary lib = ReachLibrary::build(p, ReachOptions::fromParams(config.tie));
   for (const double T : {0.37, 5.0, 6.05, 2.0 * lib.horizon()}) {
     const std::vector<GridPair> pairs = gridPairs(lib, T);
     ASSERT_FALSE(pairs.empty());

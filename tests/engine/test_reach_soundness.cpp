@@ -75,13 +75,15 @@ class ShippedSoundness : public ::testing::TestWithParam<std::string> {};
 
 TEST_P(ShippedSoundness, EllipsoidLibraryContainsEverySimulatedState) {
   const Problem p = test::shippedProblem(GetParam());
+  const PlanConfig config = test::shippedConfig(GetParam());
   // 60 trajectories x (horizon/delta + 1) grid states >= 1.2e4 states each way.
-  expectSound(p, ReachOptions::fromProblem(p), 60);
+  expectSound(p, ReachOptions::fromParams(config.tie), 60);
 }
 
 TEST_P(ShippedSoundness, TraceOnlyAndSphereLibrariesAreSoundToo) {
   const Problem p = test::shippedProblem(GetParam());
-  ReachOptions opt = ReachOptions::fromProblem(p);
+  const PlanConfig config = test::shippedConfig(GetParam());
+  ReachOptions opt = ReachOptions::fromParams(config.tie);
   opt.directions = 0;
   expectSound(p, opt, 60);
   opt.method = ReachMethod::sphere;
@@ -94,7 +96,7 @@ class UnseenSoundness : public ::testing::TestWithParam<int> {};
 
 TEST_P(UnseenSoundness, RandomSystemsHaveNoEscapes) {
   const Problem p = test::randomProblem(static_cast<std::uint64_t>(GetParam()));
-  ReachOptions opt = ReachOptions::fromProblem(p);
+  ReachOptions opt = test::randomReachOptions();
   opt.directions = 1 + GetParam() % 6;
   // horizon 5 s, delta 0.1: 51 grid states per trajectory.
   expectSound(p, opt, 200);
@@ -111,13 +113,15 @@ TEST(ReachLibrary, GoalInflationMatchesTheDocumentedMoonLanderValue) {
 TEST(ReachLibrary, InflatedGoalContainsEveryShortMotionFromTheGoal) {
   for (const auto& name : test::kShippedProblems) {
     const Problem p = test::shippedProblem(name);
-    const double rho = goalInflation(p.system, p.goal, p.tie.delta);
+    const PlanConfig config = test::shippedConfig(name);
+    const double rho = goalInflation(p.system, p.goal, config.tie.delta);
     for (int i = 0; i < 300; ++i) {
       RandomStream rng(5, i);
       Eigen::VectorXd z = sampleUnitBall(rng, p.dimension());
       if (i % 2) z.normalize();
       const Eigen::VectorXd y = p.goal.center + p.goal.radius * z;
-      const auto xs = test::simulateOnGrid(p.system, +1.0, y, p.tie.delta / 7, 7, true, rng, 0.03);
+      const auto xs =
+          test::simulateOnGrid(p.system, +1.0, y, config.tie.delta / 7, 7, true, rng, 0.03);
       for (const auto& x : xs) EXPECT_LE((x - p.goal.center).norm(), p.goal.radius + rho) << name;
     }
   }
@@ -149,7 +153,7 @@ TEST(ReachLibrary, AnOverflowingSystemIsRefusedBeforeTheBuild) {
     FAIL() << "the build should have been refused";
   } catch (const InputError& e) {
     EXPECT_STREQ(e.what(),
-                 "reach: the reachable sets over the horizon 30 may reach a radius of inf "
+                 "reach: horizon: the reachable sets over 30 s may reach a radius of inf "
                  "(Gronwall bound, ||A|| = 40), above the maximum of 1e+130");
   }
 }

@@ -24,8 +24,13 @@ Problem singleIntegrator(int n, double umax) {
   p.goal.radius = 0.05;
   p.state_bounds.lower = Eigen::VectorXd::Constant(n, -10);
   p.state_bounds.upper = Eigen::VectorXd::Constant(n, 10);
-  p.tie.horizon = 10.0;
   return p;
+}
+
+ReachOptions tenSeconds() {
+  ReachOptions o;
+  o.horizon = 10.0;
+  return o;
 }
 
 class SingleIntegrator : public ::testing::TestWithParam<int> {};
@@ -34,7 +39,7 @@ TEST_P(SingleIntegrator, ForwardSetIsTheBallOfRadiusUmaxT) {
   const int n = GetParam();
   const double umax = 0.8;
   const Problem p = singleIntegrator(n, umax);
-  const ReachLibrary lib = ReachLibrary::build(p);
+  const ReachLibrary lib = ReachLibrary::build(p, tenSeconds());
   double worst = 0.0;
   for (int k = 1; k <= lib.lastIndex(); ++k) {
     const double t = k * lib.delta();
@@ -55,7 +60,7 @@ TEST_P(SingleIntegrator, TimeInformedSetIsTheProlateSpheroid) {
   const int n = GetParam();
   const double umax = 1.0, T = 5.0;
   const Problem p = singleIntegrator(n, umax);
-  const ReachLibrary lib = ReachLibrary::build(p);
+  const ReachLibrary lib = ReachLibrary::build(p, tenSeconds());
   const VertexInclusion inclusion(lib);
   // The grid TIS lies between the spheroid and the spheroid grown by 2 delta + r + rho_delta
   // (one grid step each way and the inflated goal), so classify only points away from that band.

@@ -75,10 +75,15 @@ tie::Problem toy2d() {
   p.state_bounds = {vec({-5, -3}), vec({5, 3})};
   p.start = vec({-3, 0});
   p.goal = {vec({3, 0}), 0.5};
-  p.tie.delta = 0.1;
-  p.tie.n_s = 10;
-  p.tie.horizon = 30.0;
   return p;
+}
+
+// Its library options: delta 0.1, horizon 30 s (the file's tie section).
+tie::ReachOptions toy2dOptions() {
+  tie::TieParams t;
+  t.delta = 0.1;
+  t.horizon = 30.0;
+  return tie::ReachOptions::fromParams(t);
 }
 
 // ---------------------------------------------------------------- (1) closed forms
@@ -292,7 +297,7 @@ void expectContainsExact(const tie::ReachSet& set, const ExactReachSupport& exac
 TEST(Soundness, StoredForwardSetsContainTheExactSet) {
   const tie::Problem problem = toy2d();
   for (int directions : {0, 4, tie::kDefaultDirections, 16}) {
-    tie::ReachOptions options = tie::ReachOptions::fromProblem(problem);
+    tie::ReachOptions options = toy2dOptions();
     options.directions = directions;
     const tie::ReachLibrary lib = tie::ReachLibrary::build(problem, options);
     for (int k : {1, 2, 3, 5, 10, 17, 20, 33, 50, 64, 80, 101, 150, 200, 250, 300}) {
@@ -307,7 +312,7 @@ TEST(Soundness, StoredForwardSetsContainTheExactSet) {
 
 TEST(Soundness, StoredBackwardSetsContainTheExactSet) {
   const tie::Problem problem = toy2d();
-  const tie::ReachLibrary lib = tie::ReachLibrary::build(problem);
+  const tie::ReachLibrary lib = tie::ReachLibrary::build(problem, toy2dOptions());
   const LinearSystem reversed = ExactReachSupport::reversed(problem.system);
   const tie::GoalRegion& goal = lib.inflatedGoal();
   for (int k : {0, 1, 4, 10, 25, 50, 80, 120, 200, 300}) {
@@ -319,7 +324,7 @@ TEST(Soundness, StoredBackwardSetsContainTheExactSet) {
 
 TEST(Soundness, SphereContainsTheExactSet) {
   const tie::Problem problem = toy2d();
-  tie::ReachOptions options = tie::ReachOptions::fromProblem(problem);
+  tie::ReachOptions options = toy2dOptions();
   options.method = tie::ReachMethod::sphere;
   const tie::ReachLibrary lib = tie::ReachLibrary::build(problem, options);
   for (int k : {1, 10, 50, 80, 200}) {
@@ -332,14 +337,14 @@ TEST(Soundness, SphereContainsTheExactSet) {
 
 std::vector<tie::TightnessRow> measure(tie::ReachMethod method, int directions) {
   const tie::Problem problem = toy2d();
-  tie::ReachOptions options = tie::ReachOptions::fromProblem(problem);
+  tie::ReachOptions options = toy2dOptions();
   options.method = method;
   options.directions = directions;
   return tie::measureTightness(problem, options, {2.0, 5.0, 8.0});
 }
 
 TEST(Tightness, DefaultLibraryIsWithinTenPercentOnToy2d) {
-  EXPECT_EQ(tie::ReachOptions::fromProblem(toy2d()).directions, tie::kDefaultDirections);
+  EXPECT_EQ(toy2dOptions().directions, tie::kDefaultDirections);
   const auto rows = measure(tie::ReachMethod::ellipsoid, tie::kDefaultDirections);
   ASSERT_EQ(rows.size(), 3u);
   const double times[] = {2.0, 5.0, 8.0};
@@ -376,7 +381,8 @@ TEST(Tightness, MoreDirectionsAreTighter) {
 TEST(Tightness, ProblemFileIsTheToy2dOfThisTest) {
   const std::string path = std::string(TIE_SOURCE_DIR) + "/problems/toy2d.yaml";
   if (!std::filesystem::exists(path)) GTEST_SKIP() << path << " does not exist";
-  const tie::Problem file = tie::loadProblem(path);
+  const tie::ProblemFile f = tie::loadProblemFile(path);
+  const tie::Problem& file = f.problem;
   const tie::Problem code = toy2d();
   EXPECT_EQ(file.system.A, code.system.A);
   EXPECT_EQ(file.system.B, code.system.B);
@@ -385,9 +391,10 @@ TEST(Tightness, ProblemFileIsTheToy2dOfThisTest) {
   EXPECT_EQ(file.system.controls.lower, code.system.controls.lower);
   EXPECT_EQ(file.system.controls.upper, code.system.controls.upper);
   EXPECT_EQ(file.start, code.start);
-  EXPECT_DOUBLE_EQ(file.tie.delta, code.tie.delta);
-  const tie::ReachOptions a = tie::ReachOptions::fromProblem(file);
-  const tie::ReachOptions b = tie::ReachOptions::fromProblem(code);
+  const tie::ReachOptions a = tie::ReachOptions::fromParams(f.config.tie);
+  const tie::ReachOptions b = toy2dOptions();
+  EXPECT_DOUBLE_EQ(a.delta, b.delta);
+  EXPECT_DOUBLE_EQ(a.horizon, b.horizon);
   EXPECT_EQ(a.directions, b.directions);
   EXPECT_EQ(a.substeps, b.substeps);
   EXPECT_EQ(a.start_radius, b.start_radius);
@@ -395,17 +402,14 @@ TEST(Tightness, ProblemFileIsTheToy2dOfThisTest) {
 
 TEST(Tightness, RejectsNonPlanarProblemsAndBadTimes) {
   tie::Problem problem = toy2d();
-  EXPECT_THROW(tie::measureTightness(problem, tie::ReachOptions::fromProblem(problem), {0.0}),
-               tie::InputError);
-  EXPECT_THROW(tie::measureTightness(problem, tie::ReachOptions::fromProblem(problem), {}),
-               tie::InputError);
+  EXPECT_THROW(tie::measureTightness(problem, toy2dOptions(), {0.0}), tie::InputError);
+  EXPECT_THROW(tie::measureTightness(problem, toy2dOptions(), {}), tie::InputError);
   problem.system.A = Eigen::MatrixXd::Zero(3, 3);
   problem.system.B = Eigen::MatrixXd::Identity(3, 1);
   problem.system.c = Eigen::VectorXd::Zero(3);
   problem.start = Eigen::VectorXd::Zero(3);
   problem.goal.center = Eigen::VectorXd::Zero(3);
-  EXPECT_THROW(tie::measureTightness(problem, tie::ReachOptions::fromProblem(problem), {2.0}),
-               tie::InputError);
+  EXPECT_THROW(tie::measureTightness(problem, toy2dOptions(), {2.0}), tie::InputError);
 }
 
 }  // namespace

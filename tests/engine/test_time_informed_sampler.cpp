@@ -13,8 +13,9 @@ class ShippedSampler : public ::testing::TestWithParam<std::string> {};
 
 TEST_P(ShippedSampler, NonFallbackSamplesAreInBothSetsAndTheBounds) {
   const Problem p = test::shippedProblem(GetParam());
-  const ReachLibrary lib = ReachLibrary::build(p);
-  TimeInformedSampler sampler(lib, p.state_bounds, p.tie.n_s);
+  const PlanConfig config = test::shippedConfig(GetParam());
+  const ReachLibrary lib = ReachLibrary::build(p, ReachOptions::fromParams(config.tie));
+  TimeInformedSampler sampler(lib, p.state_bounds, config.tie.n_s);
   // A cost a little above the straight-line time scale of the problem.
   const double T = 12.0;
   int fallbacks = 0;
@@ -38,7 +39,8 @@ INSTANTIATE_TEST_SUITE_P(Problems, ShippedSampler, ::testing::ValuesIn(test::kSh
 
 TEST(TimeInformedSampler, SeededRunsAreReproducibleSampleBySample) {
   const Problem p = test::shippedProblem("quadrotor_free");
-  const ReachLibrary lib = ReachLibrary::build(p);
+  const PlanConfig config = test::shippedConfig("quadrotor_free");
+  const ReachLibrary lib = ReachLibrary::build(p, ReachOptions::fromParams(config.tie));
   // Sampler a draws indices in order; b draws them in reverse, after other samples: sample i
   // depends on (seed, i) only.
   TimeInformedSampler a(lib, p.state_bounds, 10), b(lib, p.state_bounds, 10);
@@ -58,7 +60,8 @@ TEST(TimeInformedSampler, FallsBackWhenTheSetsDoNotMeet) {
   // Below the minimum time F(t) and B(T - t) are disjoint (toy2d: the start and goal are 6 apart
   // and the speed is bounded), so every call must fall back to a uniform state.
   const Problem p = test::shippedProblem("toy2d");
-  const ReachLibrary lib = ReachLibrary::build(p);
+  const PlanConfig config = test::shippedConfig("toy2d");
+  const ReachLibrary lib = ReachLibrary::build(p, ReachOptions::fromParams(config.tie));
   TimeInformedSampler sampler(lib, p.state_bounds, 5);
   for (std::uint64_t i = 0; i < 200; ++i) EXPECT_TRUE(sampler.sample(1.0, 3, i).fallback);
   EXPECT_EQ(sampler.fallbacks(), 200u);
@@ -69,7 +72,8 @@ TEST(TimeInformedSampler, SamplesAreUniformOverTheIntersection) {
   // Lines 3-13 at fixed sets (toy2d, t = 5, T = 10) against plain accept-reject from the state
   // box: the two sample clouds have the same mean and spread on each axis.
   const Problem p = test::shippedProblem("toy2d");
-  const ReachLibrary lib = ReachLibrary::build(p);
+  const PlanConfig config = test::shippedConfig("toy2d");
+  const ReachLibrary lib = ReachLibrary::build(p, ReachOptions::fromParams(config.tie));
   const ReachSet& F = lib.forward(50);
   const ReachSet& B = lib.backward(50);
   const int N = 20000;

@@ -70,14 +70,20 @@ Problem oscillator() {
   p.start = Eigen::Vector2d(-2.0, 0.0);
   p.goal.center = Eigen::Vector2d(2.0, 0.0);
   p.goal.radius = 0.3;
-  p.tie.horizon = 12.0;
   return p;
 }
 
-void expectUniformOverSupport(const Problem& p, double T) {
-  const ReachLibrary lib = ReachLibrary::build(p);
+// The oscillator's library: a 12 s horizon.
+ReachOptions oscillatorOptions() {
+  ReachOptions o;
+  o.horizon = 12.0;
+  return o;
+}
+
+void expectUniformOverSupport(const Problem& p, const ReachOptions& options, double T) {
+  const ReachLibrary lib = ReachLibrary::build(p, options);
   UniformTimeInformedSampler uniform(lib, p.state_bounds, ProposalKind::fused);
-  TimeInformedSampler paper(lib, p.state_bounds, p.tie.n_s);
+  TimeInformedSampler paper(lib, p.state_bounds, TieParams{}.n_s);
   const UniformPairTable& table = uniform.table(T);
   const int pairs = int(table.pairs().size());
   constexpr std::size_t kCount = 3000;
@@ -104,20 +110,21 @@ void expectUniformOverSupport(const Problem& p, double T) {
 }
 
 TEST(UniformSampler, IsUniformOverTheSupportOfAlgorithmOneOnToy2d) {
-  expectUniformOverSupport(test::shippedProblem("toy2d"), 20.0);
+  expectUniformOverSupport(test::shippedProblem("toy2d"), test::shippedReachOptions("toy2d"), 20.0);
 }
 
 TEST(UniformSampler, IsUniformOverTheSupportOfAlgorithmOneOnAnOscillator) {
   const Problem p = oscillator();
-  const ReachLibrary lib = ReachLibrary::build(p);
+  const ReachLibrary lib = ReachLibrary::build(p, oscillatorOptions());
   const double T = 1.4 * lib.lowerBound(p.start);
   ASSERT_GT(T, 0.0);
-  expectUniformOverSupport(p, T);
+  expectUniformOverSupport(p, oscillatorOptions(), T);
 }
 
 TEST(UniformSampler, SampleIDependsOnlyOnTheCostTheSeedAndI) {
   const Problem p = test::shippedProblem("moonlander");
-  const ReachLibrary lib = ReachLibrary::build(p);
+  const PlanConfig config = test::shippedConfig("moonlander");
+  const ReachLibrary lib = ReachLibrary::build(p, ReachOptions::fromParams(config.tie));
   UniformTimeInformedSampler a(lib, p.state_bounds, ProposalKind::fused);
   UniformTimeInformedSampler b(lib, p.state_bounds, ProposalKind::fused);
   for (std::uint64_t i = 0; i < 50; ++i) a.sample(7.0, 3, i);  // a different history

@@ -38,8 +38,8 @@ std::vector<HeldOut> statesThatReachTheGoal(const Problem& p, double max_h, int 
 
 class ShippedInclusion : public ::testing::TestWithParam<std::string> {};
 
-void expectKeepsEveryImprovingState(const Problem& p, int count) {
-  const ReachLibrary lib = ReachLibrary::build(p);
+void expectKeepsEveryImprovingState(const Problem& p, const ReachOptions& options, int count) {
+  const ReachLibrary lib = ReachLibrary::build(p, options);
   const VertexInclusion inclusion(lib);
   const auto states = statesThatReachTheGoal(p, lib.horizon() - 1.0, count, 41);
   RandomStream rng(43, 0);
@@ -55,7 +55,8 @@ void expectKeepsEveryImprovingState(const Problem& p, int count) {
 }
 
 TEST_P(ShippedInclusion, KeepsEveryStateThatCanReachTheGoalInTime) {
-  expectKeepsEveryImprovingState(test::shippedProblem(GetParam()), 3000);
+  expectKeepsEveryImprovingState(test::shippedProblem(GetParam()),
+                                 test::shippedReachOptions(GetParam()), 3000);
 }
 
 TEST_P(ShippedInclusion, RejectsStatesThatProvablyCannot) {
@@ -64,7 +65,8 @@ TEST_P(ShippedInclusion, RejectsStatesThatProvablyCannot) {
   // the inflated goal, so a state farther than that from the inflated goal cannot be in any of
   // the exact sets Alg. 2 tests.
   const Problem p = test::shippedProblem(GetParam());
-  const ReachLibrary lib = ReachLibrary::build(p);
+  const PlanConfig config = test::shippedConfig(GetParam());
+  const ReachLibrary lib = ReachLibrary::build(p, ReachOptions::fromParams(config.tie));
   const VertexInclusion inclusion(lib);
   const double normA = spectralNorm(p.system.A);
   const Eigen::VectorXd mid = p.system.controls.middle();
@@ -89,16 +91,17 @@ INSTANTIATE_TEST_SUITE_P(Problems, ShippedInclusion, ::testing::ValuesIn(test::k
 
 TEST(VertexInclusion, UnseenProblemsKeepEveryImprovingState) {
   for (std::uint64_t seed = 1; seed <= 10; ++seed) {
-    expectKeepsEveryImprovingState(test::randomProblem(seed), 1000);
+    expectKeepsEveryImprovingState(test::randomProblem(seed), test::randomReachOptions(), 1000);
   }
 }
 
 TEST(VertexInclusion, ThePapersLiteralGridDropsImprovingStatesAndOursDoesNot) {
   const Problem p = test::shippedProblem("toy2d");
-  ReachOptions literal_options = ReachOptions::fromProblem(p);
+  const PlanConfig config = test::shippedConfig("toy2d");
+  ReachOptions literal_options = ReachOptions::fromParams(config.tie);
   literal_options.inflate_goal = false;
   const ReachLibrary literal_lib = ReachLibrary::build(p, literal_options);
-  const ReachLibrary sound_lib = ReachLibrary::build(p);
+  const ReachLibrary sound_lib = ReachLibrary::build(p, ReachOptions::fromParams(config.tie));
   const VertexInclusion paper(literal_lib, TauGrid::paper), ours(sound_lib, TauGrid::sound);
   const auto states = statesThatReachTheGoal(p, 12.0, 4000, 53);
   int paper_drops = 0, our_drops = 0;
@@ -114,7 +117,8 @@ TEST(VertexInclusion, ThePapersLiteralGridDropsImprovingStatesAndOursDoesNot) {
 
 TEST(VertexInclusion, RejectsCostToComeAboveTheBestCost) {
   const Problem p = test::shippedProblem("toy2d");
-  const ReachLibrary lib = ReachLibrary::build(p);
+  const PlanConfig config = test::shippedConfig("toy2d");
+  const ReachLibrary lib = ReachLibrary::build(p, ReachOptions::fromParams(config.tie));
   const VertexInclusion inclusion(lib);
   EXPECT_FALSE(inclusion.include(p.goal.center, 10.0001, 10.0));
   EXPECT_TRUE(inclusion.include(p.goal.center, 10.0, 10.0));  // k = 0: the inflated goal itself
@@ -122,7 +126,8 @@ TEST(VertexInclusion, RejectsCostToComeAboveTheBestCost) {
 
 TEST(VertexInclusion, HorizonsBeyondTheLibraryAreKept) {
   const Problem p = test::shippedProblem("toy2d");
-  const ReachLibrary lib = ReachLibrary::build(p);
+  const PlanConfig config = test::shippedConfig("toy2d");
+  const ReachLibrary lib = ReachLibrary::build(p, ReachOptions::fromParams(config.tie));
   const VertexInclusion inclusion(lib);
   int first = 0, last = 0;
   bool beyond = false;
@@ -138,7 +143,8 @@ TEST(VertexInclusion, HorizonsBeyondTheLibraryAreKept) {
 TEST(ReachLibraryLowerBound, IsTheFirstBackwardSetHoldingTheStart) {
   for (const std::string name : {"toy2d", "eightd", "quadrotor"}) {
     const Problem p = test::shippedProblem(name);
-    const ReachLibrary lib = ReachLibrary::build(p);
+    const PlanConfig config = test::shippedConfig(name);
+    const ReachLibrary lib = ReachLibrary::build(p, ReachOptions::fromParams(config.tie));
     const double bound = lib.lowerBound(p.start);
     const int k = lib.nearestIndex(bound);
     ASSERT_GE(k, 2) << name;
@@ -150,7 +156,8 @@ TEST(ReachLibraryLowerBound, IsTheFirstBackwardSetHoldingTheStart) {
     EXPECT_FALSE(inclusion.include(p.start, 0.0, bound - 1.5 * lib.delta())) << name;
   }
   const Problem p = test::shippedProblem("toy2d");
-  const ReachLibrary lib = ReachLibrary::build(p);
+  const PlanConfig config = test::shippedConfig("toy2d");
+  const ReachLibrary lib = ReachLibrary::build(p, ReachOptions::fromParams(config.tie));
   Eigen::VectorXd far = p.state_bounds.upper;
   far.array() += 1e6;
   EXPECT_EQ(lib.lowerBound(far), -1.0);

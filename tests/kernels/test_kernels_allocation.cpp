@@ -112,10 +112,11 @@ struct KernelCounts {
 // with uniform cost-to-come (a planner's candidates: generic points, none within rounding distance
 // of a stored boundary), then, separately, the workload's vertices placed within 1e-12 of a
 // member's boundary, which the engine re-decides exactly.
-KernelCounts countKernelAllocations(const Problem& p, tbb::task_arena* arena, int rounds) {
-  const ReachLibrary lib = ReachLibrary::build(p);
+KernelCounts countKernelAllocations(const Problem& p, const ReachOptions& options,
+                                    tbb::task_arena* arena, int rounds) {
+  const ReachLibrary lib = ReachLibrary::build(p, options);
   const kernels::PackedLibrary packed(lib);
-  const kernels::BatchedSampler sampler(packed, p.state_bounds, p.tie.n_s);
+  const kernels::BatchedSampler sampler(packed, p.state_bounds, TieParams{}.n_s);
   const kernels::BatchedInclusion inclusion(packed);
   const int n = lib.dimension();
   const double lower = lib.lowerBound(p.start);
@@ -177,7 +178,8 @@ TEST_P(KernelAllocation, NoHeapAllocationPerCall) {
   ASSERT_EQ(p.dimension() % 2, 0) << "the shipped problems are even-dimensional";
   tbb::task_arena two(2);
   for (tbb::task_arena* arena : {static_cast<tbb::task_arena*>(nullptr), &two}) {
-    const KernelCounts run = countKernelAllocations(p, arena, 8);
+    const KernelCounts run =
+        countKernelAllocations(p, test::shippedReachOptions(GetParam()), arena, 8);
     // At most a per-thread scratch vector created after the warm-up (a thread's first exact
     // re-check), never one per call or per sample.
     const long threads = arena ? 2 : 1;
@@ -214,8 +216,9 @@ TEST(KernelAllocationOddDimension, AtMostOnePerAcceptedSample) {
   p.start = Eigen::Vector3d::Zero();
   p.goal.center = Eigen::Vector3d(4.0, 0.0, 0.0);
   p.goal.radius = 0.3;
-  p.tie.horizon = 12.0;
-  const KernelCounts run = countKernelAllocations(p, nullptr, 8);
+  ReachOptions options;
+  options.horizon = 12.0;
+  const KernelCounts run = countKernelAllocations(p, options, nullptr, 8);
   EXPECT_GT(run.accepted, 0u);
   EXPECT_LE(run.sampler, static_cast<long>(run.accepted) + 1);
   EXPECT_LE(run.inclusion, 1);

@@ -69,8 +69,9 @@ TEST(SampleOutputView, RefusesMismatchedSpans) {
 }
 
 TEST(BatchViews, KernelsRefuseViewsThatDoNotFit) {
-  const Problem p = test::shippedProblem("toy2d");  // n = 2
-  ReachOptions options = ReachOptions::fromProblem(p);
+  const Problem p = test::shippedProblem("toy2d");
+  const PlanConfig config = test::shippedConfig("toy2d");  // n = 2
+  ReachOptions options = ReachOptions::fromParams(config.tie);
   options.horizon = 1.0;
   const ReachLibrary lib = ReachLibrary::build(p, options);
   const kernels::PackedLibrary packed(lib);

@@ -34,15 +34,17 @@ struct Samples {
 class KernelDeterminism : public ::testing::TestWithParam<std::string> {};
 
 TEST_P(KernelDeterminism, SameBitsForAnyThreadCountAndBatchSize) {
-  const Problem p = loadProblem(std::string(TIE_SOURCE_DIR) + "/problems/" + GetParam() + ".yaml");
-  const ReachLibrary lib = ReachLibrary::build(p);
+  const ProblemFile f =
+      loadProblemFile(std::string(TIE_SOURCE_DIR) + "/problems/" + GetParam() + ".yaml");
+  const Problem& p = f.problem;
+  const ReachLibrary lib = ReachLibrary::build(p, ReachOptions::fromParams(f.config.tie));
   const kernels::PackedLibrary packed(lib);
   const int n = lib.dimension();
   const double T = 1.5 * lib.lowerBound(p.start);
   tbb::task_arena one(1), two(2);
   const std::size_t count = 64 * 96;
 
-  const kernels::BatchedSampler sampler(packed, p.state_bounds, p.tie.n_s);
+  const kernels::BatchedSampler sampler(packed, p.state_bounds, f.config.tie.n_s);
   Samples serial(count, n), par1(count, n), par2(count, n), pieces(count, n);
   const std::uint64_t seed = 2024, first = 77;
   const std::size_t fb = sampler.sample(T, seed, first, serial.view(0, count, n));

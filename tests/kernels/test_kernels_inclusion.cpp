@@ -76,7 +76,10 @@ void compare(const ReachLibrary& lib, const Problem& p, double T, std::size_t fu
 
 TEST_P(KernelInclusion, SameVerdictsAsVertexInclusion) {
   const Problem p = shipped(GetParam());
-  const ReachLibrary lib = ReachLibrary::build(p);
+  const ReachLibrary lib = ReachLibrary::build(
+      p, ReachOptions::fromParams(
+             loadProblemFile(std::string(TIE_SOURCE_DIR) + "/problems/" + GetParam() + ".yaml")
+                 .config.tie));
   const double lower = lib.lowerBound(p.start);
   ASSERT_GT(lower, 0.0);
   // A realistic bound (the benchmarks' T) and one whose horizons reach past the library.

@@ -18,8 +18,10 @@ const std::vector<std::string> kProblems = {"toy2d", "eightd", "moonlander", "qu
 class KernelMembership : public ::testing::TestWithParam<std::string> {};
 
 TEST_P(KernelMembership, SameAnswersAsEllipsoidContains) {
-  const Problem p = loadProblem(std::string(TIE_SOURCE_DIR) + "/problems/" + GetParam() + ".yaml");
-  const ReachLibrary lib = ReachLibrary::build(p);
+  const ProblemFile f =
+      loadProblemFile(std::string(TIE_SOURCE_DIR) + "/problems/" + GetParam() + ".yaml");
+  const Problem& p = f.problem;
+  const ReachLibrary lib = ReachLibrary::build(p, ReachOptions::fromParams(f.config.tie));
   const kernels::PackedLibrary packed(lib);
   const kernels::MembershipKernel kernel(packed);
   const int n = lib.dimension(), M = packed.members();

@@ -59,11 +59,13 @@ class KernelSampler : public ::testing::TestWithParam<std::string> {};
 
 TEST_P(KernelSampler, IdenticalToTimeInformedSampler) {
   const Problem p = test::shippedProblem(GetParam());
-  const ReachLibrary lib = ReachLibrary::build(p);
+  const PlanConfig config = test::shippedConfig(GetParam());
+  const ReachLibrary lib = ReachLibrary::build(p, ReachOptions::fromParams(config.tie));
   const double lower = lib.lowerBound(p.start);
   ASSERT_GT(lower, 0.0);
-  expectIdentical(lib, p.state_bounds, p.tie.n_s, 1.5 * lower, 60000, 7, p.name);
-  expectIdentical(lib, p.state_bounds, p.tie.n_s, 1.02 * lower, 20000, 8, p.name + " (tight T)");
+  expectIdentical(lib, p.state_bounds, config.tie.n_s, 1.5 * lower, 60000, 7, p.name);
+  expectIdentical(lib, p.state_bounds, config.tie.n_s, 1.02 * lower, 20000, 8,
+                  p.name + " (tight T)");
   expectIdentical(lib, p.state_bounds, 3, 0.5 * lower, 5000, 9, p.name + " (below the bound)");
 }
 

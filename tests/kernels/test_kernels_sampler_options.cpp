@@ -122,11 +122,12 @@ class KernelSamplerOptions : public ::testing::TestWithParam<std::string> {};
 
 TEST_P(KernelSamplerOptions, PaperFusedIdenticalToTimeInformedSampler) {
   const Problem p = test::shippedProblem(GetParam());
-  const ReachLibrary lib = ReachLibrary::build(p);
+  const PlanConfig config = test::shippedConfig(GetParam());
+  const ReachLibrary lib = ReachLibrary::build(p, ReachOptions::fromParams(config.tie));
   const double lower = lib.lowerBound(p.start);
   ASSERT_GT(lower, 0.0);
   SamplerOptions o = kPaperFused;
-  o.n_s = p.tie.n_s;
+  o.n_s = config.tie.n_s;
   expectIdentical(lib, p.state_bounds, o, 1.5 * lower, 20000, 7, p.name);
   expectIdentical(lib, p.state_bounds, o, 1.02 * lower, 6000, 8, p.name + " (tight T)");
   o.n_s = 3;
@@ -135,7 +136,8 @@ TEST_P(KernelSamplerOptions, PaperFusedIdenticalToTimeInformedSampler) {
 
 TEST_P(KernelSamplerOptions, UniformIdenticalToUniformTimeInformedSampler) {
   const Problem p = test::shippedProblem(GetParam());
-  const ReachLibrary lib = ReachLibrary::build(p);
+  const PlanConfig config = test::shippedConfig(GetParam());
+  const ReachLibrary lib = ReachLibrary::build(p, ReachOptions::fromParams(config.tie));
   const double lower = lib.lowerBound(p.start);
   ASSERT_GT(lower, 0.0);
   expectIdentical(lib, p.state_bounds, kUniformFused, 1.5 * lower, 3000, 7, p.name);
@@ -152,10 +154,11 @@ TEST_P(KernelSamplerOptions, UniformIdenticalToUniformTimeInformedSampler) {
 // engine is now compiled with EIGEN_UNALIGNED_VECTORIZE=0 (engine/CMakeLists.txt); this pins it.
 TEST_P(KernelSamplerOptions, FusedIdenticalAtLooseT) {
   const Problem p = test::shippedProblem(GetParam());
-  const ReachLibrary lib = ReachLibrary::build(p);
+  const PlanConfig config = test::shippedConfig(GetParam());
+  const ReachLibrary lib = ReachLibrary::build(p, ReachOptions::fromParams(config.tie));
   const double lower = lib.lowerBound(p.start);
   SamplerOptions o = kPaperFused;
-  o.n_s = p.tie.n_s;
+  o.n_s = config.tie.n_s;
   expectIdentical(lib, p.state_bounds, o, 3.3 * lower, 3000, 3, p.name + " (loose T)");
   expectIdentical(lib, p.state_bounds, kUniformFused, 3.3 * lower, 1000, 3, p.name + " (loose T)");
 }
@@ -184,7 +187,7 @@ TEST(KernelSamplerOptions, IdenticalInCompileTimeAndDynamicPaths) {
   } restore;
   for (const int n : {6, 8, 10, 12}) {
     const Problem p = bench::chainOfIntegrators(n);
-    const ReachLibrary lib = ReachLibrary::build(p);
+    const ReachLibrary lib = ReachLibrary::build(p, bench::chainReachOptions());
     const double lower = lib.lowerBound(p.start);
     ASSERT_GT(lower, 0.0) << p.name;
     for (const bool fixed : {true, false}) {
@@ -200,7 +203,8 @@ TEST(KernelSamplerOptions, IdenticalInCompileTimeAndDynamicPaths) {
 
 TEST(KernelSamplerOptions, RefusesNegativeBudgets) {
   const Problem p = test::shippedProblem("toy2d");
-  const ReachLibrary lib = ReachLibrary::build(p);
+  const PlanConfig config = test::shippedConfig("toy2d");
+  const ReachLibrary lib = ReachLibrary::build(p, ReachOptions::fromParams(config.tie));
   const kernels::PackedLibrary packed(lib);
   SamplerOptions o = kUniformFused;
   o.max_candidates = -1;

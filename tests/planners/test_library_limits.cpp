@@ -38,29 +38,31 @@ std::string buildError(const Problem& p, const ReachOptions& o) {
 
 TEST(LibraryLimits, ReachLibraryBuildRefusesValuesBeyondTheLimits) {
   const Problem toy = test::shippedProblem("toy2d");
-  const ReachOptions o = ReachOptions::fromProblem(toy);
+  const PlanConfig toy_config = test::shippedConfig("toy2d");
+  const ReachOptions o = ReachOptions::fromParams(toy_config.tie);
   Problem p = toy;
   p.system.A(0, 1) = 1e308;
   EXPECT_EQ(buildError(p, o),
-            "reach: A[0][1] = 1e+308 is not a finite number of magnitude at most 1e+15");
+            "reach: dynamics.A[0][1]: 1e+308 is above the maximum magnitude of 1e+15");
   p = toy;
   p.start[1] = std::numeric_limits<double>::quiet_NaN();
-  EXPECT_EQ(buildError(p, o),
-            "reach: the start[1] = nan is not a finite number of magnitude at most 1e+15");
+  EXPECT_EQ(buildError(p, o), "reach: start[1]: must be a finite number, got nan");
   p = toy;
   p.goal.radius = 1e308;
-  EXPECT_EQ(buildError(p, o), "reach: the goal radius 1e+308 is not a number from 0 to 1e+15");
+  EXPECT_EQ(buildError(p, o), "reach: goal.radius: 1e+308 is above the maximum magnitude of 1e+15");
   p = toy;
   p.start.resize(3);
   p.start.setZero();
-  EXPECT_EQ(buildError(p, o), "reach: the start has 3 entries, expected 2");
+  EXPECT_EQ(buildError(p, o),
+            "reach: start: has 3 entries, expected 2 (the state dimension, from dynamics.A)");
   p = toy;
   p.system.B.resize(3, 1);
-  EXPECT_EQ(buildError(p, o), "reach: B is 3 x 1; it must be n x m with n = 2 and m from 1 to 64");
+  EXPECT_EQ(buildError(p, o),
+            "reach: dynamics.B: has 3 rows, expected 2 (the state dimension, from dynamics.A)");
   p = toy;
   p.system.A(0, 1) = 20.0;  // ||A|| horizon = 600: e^600 is beyond what the library can square
   EXPECT_EQ(buildError(p, o).substr(0, 58),
-            "reach: the reachable sets over the horizon 30 may reach a ");
+            "reach: horizon: the reachable sets over 30 s may reach a r");
 
   ReachOptions big = o;
   big.directions = 100000;
@@ -81,13 +83,14 @@ TEST(LibraryLimits, ReachLibraryBuildRefusesValuesBeyondTheLimits) {
   EXPECT_EQ(buildError(toy, big), "reach: 100000000 substeps is above the maximum of 10000");
   big = o;
   big.delta = std::numeric_limits<double>::quiet_NaN();
-  EXPECT_EQ(buildError(toy, big), "reach: delta must be > 0 and finite");
+  EXPECT_EQ(buildError(toy, big), "reach: delta: must be a finite number, got nan");
 }
 
 TEST(LibraryLimits, PlannerRefusesSettingsAndProblemsBeyondTheLimits) {
   const Problem toy = test::shippedProblem("toy2d");
-  const auto setupError = [](const Problem& p, auto change) {
-    PlanSetup setup(p);
+  const PlanConfig config = test::shippedConfig("toy2d");
+  const auto setupError = [&config](const Problem& p, auto change, PlanConfig c = {}) {
+    PlanSetup setup(p, c.tie.horizon == TieParams{}.horizon ? config : c);
     setup.setStrategy("tie");
     setup.settings().iterations = 10;
     change(setup.settings());
@@ -95,29 +98,31 @@ TEST(LibraryLimits, PlannerRefusesSettingsAndProblemsBeyondTheLimits) {
   };
   const auto same = [](SstSettings&) {};
   EXPECT_EQ(setupError(toy, [](SstSettings& s) { s.batch = 100000; }),
-            "planner: the batch size must be from 1 to 65536, got 100000");
+            "batch: must be an integer from 1 to 65536, got 100000");
   EXPECT_EQ(setupError(toy, [](SstSettings& s) { s.threads = 1000; }),
-            "planner: the thread count must be from 1 to 256, got 1000");
+            "threads: must be an integer from 1 to 256, got 1000");
   EXPECT_EQ(setupError(toy,
                        [](SstSettings& s) {
                          s.iterations.reset();
                          s.time_limit = std::numeric_limits<double>::quiet_NaN();
                        }),
-            "planner: the time limit must be > 0 and finite, got nan");
+            "time limit: must be > 0 and at most 1e+06, got nan");
   Problem p = toy;
   p.start.resize(3);
   p.start.setZero();
   EXPECT_EQ(setupError(p, same),
-            "planner: the start, the goal centre and the state bounds must have 2 entries (the "
-            "state dimension)");
+            test::problemPath("toy2d") +
+                ": start: has 3 entries, expected 2 (the state dimension, from dynamics.A)");
+  PlanConfig big = config;
+  big.planner.max_steps = 1000000;
+  big.tie.horizon = 29.0;
+  EXPECT_EQ(setupError(toy, same, big),
+            "config: planner.max_steps: 1000000 is above the maximum of 100000");
   p = toy;
-  p.planner.max_steps = 1000000;
-  EXPECT_EQ(setupError(p, same),
-            "planner: steps per control must satisfy 1 <= min_steps <= max_steps <= 100000, got 1 "
-            "and 1000000");
-  p = toy;
-  p.goal.radius = 1e308;  // reaches the library (the planner's own checks pass)
-  EXPECT_EQ(setupError(p, same), "reach: the goal radius 1e+308 is not a number from 0 to 1e+15");
+  p.goal.radius = 1e308;  // the problem's own check, before the library
+  EXPECT_EQ(
+      setupError(p, same),
+      test::problemPath("toy2d") + ": goal.radius: 1e+308 is above the maximum magnitude of 1e+15");
   EXPECT_EQ(setupError(toy, same), "");
 }
 
@@ -125,7 +130,8 @@ TEST(LibraryLimits, PlannerRefusesSettingsAndProblemsBeyondTheLimits) {
 // sound grid keeps the vertex (it used to wrap to a negative index and reject it).
 TEST(LibraryLimits, InclusionBeyondIntRangeKeepsTheVertex) {
   const Problem toy = test::shippedProblem("toy2d");
-  const ReachLibrary library = ReachLibrary::build(toy);
+  const PlanConfig toy_config = test::shippedConfig("toy2d");
+  const ReachLibrary library = ReachLibrary::build(toy, ReachOptions::fromParams(toy_config.tie));
   const VertexInclusion inclusion(library);
   const Eigen::Vector2d far(4.9, 2.9);
   EXPECT_TRUE(inclusion.include(far, 0.0, 1e300));

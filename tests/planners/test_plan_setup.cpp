@@ -18,17 +18,17 @@ void expectSamePlan(const PlanResult& a, const PlanResult& b) {
   EXPECT_EQ(a.stats.vertices, b.stats.vertices);
   EXPECT_EQ(a.stats.candidates, b.stats.candidates);
   EXPECT_EQ(a.stats.rejected_by_inclusion, b.stats.rejected_by_inclusion);
-  EXPECT_EQ(a.stats.fallbacks, b.stats.fallbacks);
+  EXPECT_EQ(a.stats.counters, b.stats.counters);
 }
 
 // The run PlanSetup assembles, wired by hand.
-PlanResult handWired(const Problem& p, const std::string& strategy, const StrategyOptions& options,
-                     std::uint64_t iterations, int batch) {
-  const ReachLibrary library = ReachLibrary::build(p);
-  auto s = makeStrategy(strategy, p, &library, options);
+PlanResult handWired(const Problem& p, const PlanConfig& config, const std::string& strategy,
+                     const StrategyOptions& options, std::uint64_t iterations, int batch) {
+  const ReachLibrary library = ReachLibrary::build(p, ReachOptions::fromParams(config.tie));
+  auto s = test::makeStrategy(strategy, p, config, &library, options);
   const ProblemValidityChecker validity(p);
   SstSettings settings;
-  settings.planner = p.planner;
+  settings.planner = config.planner;
   settings.iterations = iterations;
   settings.batch = batch;
   settings.seed = 7;
@@ -37,22 +37,86 @@ PlanResult handWired(const Problem& p, const std::string& strategy, const Strate
 }
 
 TEST(PlanSetup, PlansExactlyWhatAHandWiredRunPlans) {
-  const Problem p = test::shippedProblem("quadrotor");
+  const auto [p, config] = test::shippedFile("quadrotor");
   for (const std::string& name : strategyNames()) {
     SCOPED_TRACE(name);
-    StrategyOptions options;
-    options.tie.recheck_tree = false;
-    PlanSetup setup(p);
+    const StrategyOptions options = findStrategy(name).reads("tree_recheck")
+                                        ? StrategyOptions{{"tree_recheck", "off"}}
+                                        : StrategyOptions{};
+    PlanSetup setup(p, config);
     setup.setStrategy(name, options);
     setup.settings().iterations = 8000;
     setup.settings().batch = 16;
     setup.settings().seed = 7;
-    expectSamePlan(setup.solve(), handWired(p, name, options, 8000, 16));
+    expectSamePlan(setup.solve(), handWired(p, config, name, options, 8000, 16));
+  }
+}
+
+// The configuration is the setup's, not the problem's: one problem planned with two
+// configurations, parameters set by name as OMPL's ParamSet does, each checked with the problem
+// file's message.
+TEST(PlanSetup, PlansOneProblemWithTwoConfigurations) {
+  const auto [p, config] = test::shippedFile("toy2d");
+  PlanSetup a(p, config), b(p, config);
+  b.setParameter("step", 0.1);
+  b.setParameter("max_steps", 10);
+  EXPECT_EQ(b.parameter("step"), 0.1);
+  EXPECT_EQ(b.config().planner.max_steps, 10);
+  EXPECT_EQ(a.config().planner.step, config.planner.step);
+  for (PlanSetup* s : {&a, &b}) {
+    s->setStrategy("uniform");
+    s->settings().iterations = 20000;
+  }
+  const PlanResult ra = a.solve(), rb = b.solve();
+  EXPECT_EQ(ra.step, config.planner.step);
+  EXPECT_EQ(rb.step, 0.1);
+  ASSERT_TRUE(rb.solved);
+  for (const PlanControl& c : rb.controls) EXPECT_LE(c.steps, 10);
+  try {
+    b.setParameter("stepp", 1.0);
+    FAIL() << "no exception";
+  } catch (const InputError& e) {
+    EXPECT_STREQ(e.what(), "unknown parameter 'stepp' (did you mean 'step'?)");
+  }
+  b.setParameter("goal_bias", 1.5);  // read when the next run starts
+  b.clear();
+  try {
+    b.setup();
+    FAIL() << "no exception";
+  } catch (const InputError& e) {
+    EXPECT_STREQ(e.what(), "config: planner.goal_bias: must be in [0, 1], got 1.5");
+  }
+}
+
+// Every parameter of the table reads and writes the field of its name, and its own range is the
+// problem file's.
+TEST(PlanSetup, ConfigParametersAreTheFieldsOfTheirNames) {
+  PlanConfig c;
+  for (const ConfigParameter& p : configParameters()) {
+    const double v = p.get(c) + 1;
+    p.set(c, v);
+    EXPECT_EQ(p.get(c), v) << p.name;
+  }
+  EXPECT_EQ(c.planner.step, PlannerParams{}.step + 1);
+  EXPECT_EQ(c.tie.n_s, TieParams{}.n_s + 1);
+  EXPECT_EQ(findConfigParameter("directions").path(), "tie.directions");
+  try {
+    findConfigParameter("n_s").checkValue(input::Reporter("x"), 2.5);
+    FAIL() << "no exception";
+  } catch (const InputError& e) {
+    EXPECT_STREQ(e.what(), "x: tie.n_s: must be an integer, got 2.5");
+  }
+  try {
+    findConfigParameter("directions").checkValue(input::Reporter("x"), 1001);
+    FAIL() << "no exception";
+  } catch (const InputError& e) {
+    EXPECT_STREQ(e.what(), "x: tie.directions: 1001 is above the maximum of 1000");
   }
 }
 
 TEST(PlanSetup, ANewRunAfterClearPlansTheSameAndKeepsTheLibrary) {
-  PlanSetup setup(test::shippedProblem("eightd"));
+  const ProblemFile f = test::shippedFile("eightd");
+  PlanSetup setup(f.problem, f.config);
   setup.setStrategy("tie");
   setup.settings().iterations = 5000;
   const PlanResult first = setup.solve();
@@ -63,19 +127,23 @@ TEST(PlanSetup, ANewRunAfterClearPlansTheSameAndKeepsTheLibrary) {
 }
 
 TEST(PlanSetup, TheLibraryIsRebuiltExactlyWhenItsInputsChange) {
-  Problem p = test::shippedProblem("toy2d");
-  PlanSetup setup(p);
+  auto [p, config] = test::shippedFile("toy2d");
+  PlanSetup setup(p, config);
   setup.setStrategy("tie");
   const auto library = setup.library();
-  p.planner.selection_radius *= 2;  // the planner's parameters are not an input of the library
-  p.obstacles.state_boxes.clear();  // nor are the obstacles
+  setup.config().planner.selection_radius *= 2;  // the planner's parameters are not its input
+  p.obstacles.state_boxes.clear();               // nor are the obstacles
   setup.setProblem(p);
   EXPECT_EQ(setup.library(), library);
   p.goal.radius *= 1.5;
   setup.setProblem(p);
   const auto other = setup.library();
   EXPECT_NE(other, library);
-  EXPECT_EQ(other->inflatedGoal().radius, ReachLibrary::build(p).inflatedGoal().radius);
+  EXPECT_EQ(other->inflatedGoal().radius,
+            ReachLibrary::build(p, ReachOptions::fromParams(config.tie)).inflatedGoal().radius);
+  setup.setParameter("directions", 3);  // the configuration's tie part is
+  EXPECT_NE(setup.library(), other);
+  EXPECT_EQ(setup.library()->options().directions, 3);
   ReachOptions o = setup.reachOptions();
   o.directions = 2;
   setup.setReachOptions(o);
@@ -85,20 +153,21 @@ TEST(PlanSetup, TheLibraryIsRebuiltExactlyWhenItsInputsChange) {
 
 TEST(PlanSetup, BuildsNoLibraryForAStrategyThatNeedsNone) {
   // Options no library can be built with: a strategy without one must not try.
-  PlanSetup setup(test::shippedProblem("toy2d"));
+  const ProblemFile f = test::shippedFile("toy2d");
+  PlanSetup setup(f.problem, f.config);
   ReachOptions o = setup.reachOptions();
   o.delta = -1.0;
   setup.setReachOptions(o);
   setup.setStrategy("ip");
   setup.settings().iterations = 100;
   EXPECT_EQ(setup.solve().stats.iterations, 100u);
-  EXPECT_EQ(setup.strategy().name(), "ip");
+  EXPECT_EQ(setup.strategyInfo().name, "ip");
   setup.setStrategy("tie");
   try {
     setup.setup();
     FAIL() << "no exception";
   } catch (const InputError& e) {
-    EXPECT_STREQ(e.what(), "reach: delta must be > 0 and finite");
+    EXPECT_STREQ(e.what(), "reach: delta: must be positive, got -1");
   }
 }
 
@@ -111,18 +180,22 @@ TEST(PlanSetup, UsesTheCallersValidityCheckerAndStrategy) {
     }
   };
   const auto checker = std::make_shared<Counting>();
-  PlanSetup setup(test::shippedProblem("toy2d"));
+  const ProblemFile f = test::shippedFile("toy2d");
+  PlanSetup setup(f.problem, f.config);
   int made = 0;
-  setup.setStrategy(StrategyInfo{
-      .name = "mine",
-      .description = "uniform, counted",
-      .uses_library = false,
-      .options = {},
-      .make = [&made](const Problem& p, const ReachLibrary* lib, const StrategyOptions&) {
-        EXPECT_EQ(lib, nullptr);
-        ++made;
-        return makeStrategy("uniform", p, nullptr);
-      }});
+  setup.setStrategy(StrategyInfo{.name = "mine",
+                                 .description = "uniform, counted",
+                                 .sampling = "uniform",
+                                 .inclusion = "every candidate",
+                                 .propagation = "unbounded",
+                                 .uses_library = false,
+                                 .options = {},
+                                 .make = [&made](const StrategyContext& c, const StrategyOptions&) {
+                                   EXPECT_EQ(c.library, nullptr);
+                                   ++made;
+                                   return test::makeStrategy("uniform", c.problem, c.config,
+                                                             nullptr);
+                                 }});
   setup.setValidityChecker(checker);
   setup.settings().iterations = 200;
   setup.solve();
@@ -134,24 +207,25 @@ TEST(PlanSetup, UsesTheCallersValidityCheckerAndStrategy) {
 }
 
 TEST(PlanSetup, RefusesAnInvalidStartAndBadSettingsWithTheValueNamed) {
-  Problem p = test::shippedProblem("toy2d");
+  auto [p, config] = test::shippedFile("toy2d");
   p.start = p.state_bounds.upper + Eigen::VectorXd::Ones(p.dimension());
-  PlanSetup setup(p);
+  PlanSetup setup(p, config);
   setup.settings().iterations = 10;
   try {
     setup.setup();
     FAIL() << "no exception";
   } catch (const InputError& e) {
-    EXPECT_STREQ(e.what(), "planner: the start state is invalid");
+    EXPECT_EQ(e.what(),
+              test::problemPath("toy2d") + ": start[0]: 6 is outside the state bounds [-5, 5]");
   }
-  PlanSetup bad(test::shippedProblem("toy2d"));
+  PlanSetup bad(test::shippedProblem("toy2d"), config);
   bad.settings().iterations = 10;
   bad.settings().batch = 0;
   try {
     bad.setup();
     FAIL() << "no exception";
   } catch (const InputError& e) {
-    EXPECT_STREQ(e.what(), "planner: the batch size must be from 1 to 65536, got 0");
+    EXPECT_STREQ(e.what(), "batch: must be an integer from 1 to 65536, got 0");
   }
 }
 
@@ -172,30 +246,38 @@ TEST(StrategyRegistry, NamesOptionsAndMessagesComeFromTheTable) {
   } catch (const InputError& e) {
     EXPECT_STREQ(e.what(), "tau_grid: unknown value 'coarse' (expected sound or paper)");
   }
-  // Every value of every option round-trips through the struct, and index 0 is the default.
-  for (const StrategyOption& o : strategyOptionTable()) {
-    EXPECT_EQ(o.get(StrategyOptions{}), 0) << o.key;
-    for (std::size_t v = 0; v < o.values.size(); ++v) {
-      StrategyOptions options;
-      o.set(options, int(v));
-      EXPECT_EQ(o.format(options), o.values[v]);
-    }
-  }
-  // The options a strategy reads are rows of the option table; makeStrategy honours them.
+  // Every option of a strategy is in the option table with the same values, its first value the
+  // default; StrategyOptions holds what is set and gives the default otherwise.
   for (const StrategyInfo& s : strategyTable())
-    for (const std::string& key : s.options) EXPECT_NO_THROW(findStrategyOption(key)) << key;
-  const Problem p = test::shippedProblem("toy2d");
-  const ReachLibrary lib = ReachLibrary::build(p);
-  StrategyOptions options;
-  findStrategyOption("tree_recheck").set(options, findStrategyOption("tree_recheck").parse("off"));
-  EXPECT_FALSE(makeStrategy("tie", p, &lib, options)->recheckTreeOnImprovement());
-  EXPECT_TRUE(makeStrategy("tie", p, &lib)->recheckTreeOnImprovement());
+    for (const StrategyOption& o : s.options) {
+      EXPECT_EQ(findStrategyOption(o.key).values, o.values) << o.key;
+      StrategyOptions options;
+      EXPECT_EQ(options.value(o), o.values.front());
+      for (const std::string& v : o.values) {
+        options.set(o, v);
+        EXPECT_EQ(options.value(o), v);
+      }
+    }
+  // makeStrategy honours the options and refuses what a strategy does not read.
+  const auto [p, config] = test::shippedFile("toy2d");
+  const ReachLibrary lib = ReachLibrary::build(p, ReachOptions::fromParams(config.tie));
+  EXPECT_FALSE(test::makeStrategy("tie", p, config, &lib, {{"tree_recheck", "off"}})
+                   ->recheckTreeOnImprovement());
+  EXPECT_TRUE(test::makeStrategy("tie", p, config, &lib)->recheckTreeOnImprovement());
   try {
-    makeStrategy("tie", p, nullptr);
+    test::makeStrategy("tie", p, config, nullptr);
     FAIL() << "no exception";
   } catch (const InputError& e) {
     EXPECT_STREQ(e.what(), "strategy 'tie' needs a reachability library");
   }
+  try {
+    test::makeStrategy("uniform", p, config, nullptr, {{"tau_grid", "paper"}});
+    FAIL() << "no exception";
+  } catch (const InputError& e) {
+    EXPECT_STREQ(e.what(), "strategy 'uniform' has no option tau_grid (it applies to tie)");
+  }
+  EXPECT_EQ(defaultStrategy(), "tie");
+  EXPECT_EQ(PlanSetup(p, config).strategyInfo().name, defaultStrategy());
 }
 
 }  // namespace

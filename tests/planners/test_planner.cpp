@@ -7,17 +7,18 @@
 
 #include "planner_support.hpp"
 #include "tie/engine/vertex_inclusion.hpp"
+#include "tie/planners/composed_strategy.hpp"
 #include "tie/planners/problem_validity_checker.hpp"
 #include "tie/planners/strategy_registry.hpp"
-#include "tie/planners/time_informed_exploration.hpp"
+#include "tie/planners/time_informed_sampling.hpp"
 
 namespace tie {
 namespace {
 
-PlanResult plan(const Problem& p, const std::string& strategy_name, std::uint64_t iterations,
-                int threads = 1, int batch = 1, std::uint64_t seed = 1) {
+PlanResult plan(const Problem& p, const PlanConfig& config, const std::string& strategy_name,
+                std::uint64_t iterations, int threads = 1, int batch = 1, std::uint64_t seed = 1) {
   const ProblemValidityChecker validity(p);
-  return test::planWith(p, validity, strategy_name, iterations, seed, batch, threads);
+  return test::planWith(p, config, validity, strategy_name, iterations, seed, batch, threads);
 }
 
 struct Case {
@@ -29,9 +30,10 @@ struct Case {
 class ShippedPlans : public ::testing::TestWithParam<Case> {};
 
 TEST_P(ShippedPlans, SolvesWithAValidResimulatedPath) {
-  const Problem p = test::shippedProblem(GetParam().problem);
-  const PlanResult r = plan(p, GetParam().strategy, GetParam().iterations, 2, GetParam().batch);
-  test::expectValidPlan(p, r);
+  const ProblemFile f = test::shippedFile(GetParam().problem);
+  const PlanResult r =
+      plan(f.problem, f.config, GetParam().strategy, GetParam().iterations, 2, GetParam().batch);
+  test::expectValidPlan(f.problem, f.config.planner, r);
 }
 
 std::vector<Case> allCases() {
@@ -57,10 +59,10 @@ INSTANTIATE_TEST_SUITE_P(TwelveD, ShippedPlans,
                          caseName);
 
 // A problem the project has never seen whose goal is reachable: the goal is where a random
-// admissible control takes the start, and two state-space boxes block parts of the space.
+// admissible control takes the start, and two state-space boxes block parts of the space. Planned
+// with the default configuration and a library horizon of 10 s.
 Problem unseenProblem(std::uint64_t seed) {
   Problem p = test::randomProblem(seed);
-  p.planner = PlannerParams{};
   RandomStream rng(seed, 77);
   const auto xs = test::simulateOnGrid(p.system, +1.0, p.start, 0.5, 6, false, rng, 0.7);
   p.goal.center = xs.back();
@@ -76,8 +78,13 @@ Problem unseenProblem(std::uint64_t seed) {
     if (!box.contains(p.start) && !box.contains(p.goal.center))
       p.obstacles.state_boxes.push_back(box);
   }
-  p.tie.horizon = 10.0;
   return p;
+}
+
+PlanConfig unseenConfig() {
+  PlanConfig c;
+  c.tie.horizon = 10.0;
+  return c;
 }
 
 TEST(BatchSST, UnseenProblemsGiveValidPathsForEveryStrategy) {
@@ -85,7 +92,7 @@ TEST(BatchSST, UnseenProblemsGiveValidPathsForEveryStrategy) {
     const Problem p = unseenProblem(seed);
     for (const std::string& s : strategyNames()) {
       SCOPED_TRACE(p.name + " " + s);
-      test::expectValidPlan(p, plan(p, s, 30000, 2, 8));
+      test::expectValidPlan(p, unseenConfig().planner, plan(p, unseenConfig(), s, 30000, 2, 8));
     }
   }
 }
@@ -95,7 +102,6 @@ class Recorder : public ExplorationStrategy {
  public:
   Recorder(std::unique_ptr<ExplorationStrategy> inner, const ReachLibrary* lib)
       : inner_(std::move(inner)), lib_(lib) {}
-  std::string name() const override { return inner_->name(); }
   void sampleBatch(double T, std::uint64_t seed, std::uint64_t first, StateBatch samples) override {
     inner_->sampleBatch(T, seed, first, samples);
   }
@@ -128,11 +134,11 @@ class Recorder : public ExplorationStrategy {
 };
 
 TEST(BatchSST, InformedPropagationNeverExpandsBeyondTheBestCost) {
-  const Problem p = test::shippedProblem("toy2d");
-  Recorder rec(makeStrategy("ip", p, nullptr), nullptr);
+  const auto [p, config] = test::shippedFile("toy2d");
+  Recorder rec(test::makeStrategy("ip", p, config, nullptr), nullptr);
   const ProblemValidityChecker validity(p);
   SstSettings s;
-  s.planner = p.planner;
+  s.planner = config.planner;
   s.iterations = 60000;
   BatchSST sst(p, validity, rec, s);
   const PlanResult r = sst.solve();
@@ -147,11 +153,11 @@ struct RecordedRun {
   std::unique_ptr<BatchSST> sst;
   PlanResult result;
 };
-std::unique_ptr<RecordedRun> planRecorded(const Problem& p, Recorder& rec,
+std::unique_ptr<RecordedRun> planRecorded(const Problem& p, const PlanConfig& config, Recorder& rec,
                                           std::uint64_t iterations) {
   auto run = std::make_unique<RecordedRun>(p);
   SstSettings s;
-  s.planner = p.planner;
+  s.planner = config.planner;
   s.iterations = iterations;
   s.batch = 8;
   run->sst = std::make_unique<BatchSST>(p, run->validity, rec, s);
@@ -160,13 +166,11 @@ std::unique_ptr<RecordedRun> planRecorded(const Problem& p, Recorder& rec,
 }
 
 TEST(BatchSST, TimeInformedExplorationNeverAddsAVertexAlgorithm2Rejects) {
-  const Problem p = test::shippedProblem("quadrotor");
-  const ReachLibrary lib = ReachLibrary::build(p);
+  const auto [p, config] = test::shippedFile("quadrotor");
+  const ReachLibrary lib = ReachLibrary::build(p, ReachOptions::fromParams(config.tie));
   // Candidates only (the paper's TIE): every state Alg. 2 ever rejected stays out of the tree.
-  Recorder rec(std::make_unique<TimeInformedExploration>(
-                   p, lib, TimeInformedExploration::Options{.recheck_tree = false}),
-               &lib);
-  const auto run = planRecorded(p, rec, 30000);
+  Recorder rec(test::makeStrategy("tie", p, config, &lib, {{"tree_recheck", "off"}}), &lib);
+  const auto run = planRecorded(p, config, rec, 30000);
   ASSERT_TRUE(run->result.solved);
   EXPECT_EQ(rec.mismatches, 0);
   EXPECT_GT(rec.rejected.size(), 0u) << "TIE should reject some candidates";
@@ -184,14 +188,15 @@ TEST(BatchSST, TimeInformedExplorationNeverAddsAVertexAlgorithm2Rejects) {
 TEST(BatchSST, TimeInformedExplorationKeepsOnlyVerticesInsideTheCurrentTis) {
   for (const std::string name : {"toy2d", "quadrotor"}) {
     SCOPED_TRACE(name);
-    const Problem p = test::shippedProblem(name);
-    const ReachLibrary lib = ReachLibrary::build(p);
-    Recorder rec(makeStrategy("tie", p, &lib), &lib);
+    const ProblemFile f = test::shippedFile(name);
+    const Problem& p = f.problem;
+    const ReachLibrary lib = ReachLibrary::build(p, ReachOptions::fromParams(f.config.tie));
+    Recorder rec(test::makeStrategy("tie", p, f.config, &lib), &lib);
     ASSERT_TRUE(rec.recheckTreeOnImprovement());
-    const auto run = planRecorded(p, rec, 40000);
+    const auto run = planRecorded(p, f.config, rec, 40000);
     const PlanResult& r = run->result;
     ASSERT_TRUE(r.solved);
-    test::expectValidPlan(p, r);
+    test::expectValidPlan(p, f.config.planner, r);
     EXPECT_EQ(rec.mismatches, 0);
     EXPECT_GT(r.stats.deactivated_by_inclusion, 0u) << "no vertex left the shrinking TIS";
     const SearchTree& tree = run->sst->tree();
@@ -215,10 +220,12 @@ TEST(BatchSST, TimeInformedExplorationKeepsOnlyVerticesInsideTheCurrentTis) {
 // B = 1 rounds are served from samples drawn 64 ahead: the samples and counters equal one call
 // for the whole range, also across a change of the best cost and of the seed.
 TEST(BatchSST, TimeInformedSamplesDrawnAheadEqualOneBatch) {
-  const Problem p = test::shippedProblem("quadrotor");
-  const ReachLibrary lib = ReachLibrary::build(p);
+  const auto [p, config] = test::shippedFile("quadrotor");
+  const ReachLibrary lib = ReachLibrary::build(p, ReachOptions::fromParams(config.tie));
   const int n = p.dimension();
-  TimeInformedExploration one(p, lib), whole(p, lib);
+  const auto packed = std::make_shared<const KernelLibrary>(lib);
+  const SamplerOptions options{.n_s = config.tie.n_s};
+  TimeInformedSampling one(p, packed, options), whole(p, packed, options);
   const std::uint64_t seed = 9, first = 1000;
   const Eigen::Index count = 300;
   Eigen::MatrixXd reference(n, count), got(n, count);
@@ -233,17 +240,17 @@ TEST(BatchSST, TimeInformedSamplesDrawnAheadEqualOneBatch) {
     one.sampleBatch(T(i), S(i), first + std::uint64_t(i),
                     StateBatch(got.col(i).data(), got.rows(), 1));
   EXPECT_EQ((got - reference).cwiseAbs().maxCoeff(), 0.0);
-  EXPECT_EQ(one.samplerCalls(), whole.samplerCalls());
+  EXPECT_EQ(one.calls(), whole.calls());
   EXPECT_EQ(one.fallbacks(), whole.fallbacks());
   EXPECT_GT(one.fallbacks(), 0u);
 }
 
 TEST(BatchSST, PruningKeepsTheTreeSparse) {
-  const Problem p = test::shippedProblem("toy2d");
-  auto strategy = makeStrategy("uniform", p, nullptr);
+  const auto [p, config] = test::shippedFile("toy2d");
+  auto strategy = test::makeStrategy("uniform", p, config, nullptr);
   const ProblemValidityChecker validity(p);
   SstSettings s;
-  s.planner = p.planner;
+  s.planner = config.planner;
   s.iterations = 100000;
   BatchSST sst(p, validity, *strategy, s);
   const PlanResult r = sst.solve();
@@ -267,11 +274,11 @@ TEST(BatchSST, PruningKeepsTheTreeSparse) {
 
 TEST(BatchSST, IdenticalPlansForOneAndTwoThreads) {
   for (const std::string name : {"toy2d", "quadrotor"}) {
-    const Problem p = test::shippedProblem(name);
+    const auto [p, config] = test::shippedFile(name);
     for (const std::string& strategy : strategyNames()) {
       for (int batch : {1, 16, 64}) {
-        const PlanResult a = plan(p, strategy, 20000, 1, batch, 7);
-        const PlanResult b = plan(p, strategy, 20000, 2, batch, 7);
+        const PlanResult a = plan(p, config, strategy, 20000, 1, batch, 7);
+        const PlanResult b = plan(p, config, strategy, 20000, 2, batch, 7);
         SCOPED_TRACE(name + " " + strategy + " batch " + std::to_string(batch));
         EXPECT_EQ(a.solved, b.solved);
         EXPECT_EQ(a.cost, b.cost);
@@ -280,7 +287,7 @@ TEST(BatchSST, IdenticalPlansForOneAndTwoThreads) {
         EXPECT_EQ(a.stats.vertices, b.stats.vertices);
         EXPECT_EQ(a.stats.candidates, b.stats.candidates);
         EXPECT_EQ(a.stats.rejected_by_inclusion, b.stats.rejected_by_inclusion);
-        EXPECT_EQ(a.stats.fallbacks, b.stats.fallbacks);
+        EXPECT_EQ(a.stats.counters, b.stats.counters);
       }
     }
   }

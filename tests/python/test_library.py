@@ -126,9 +126,12 @@ def test_lower_bound_is_the_first_backward_set_holding_the_start(toy2d):
     assert toy2d.lower_bound(start[0]) == lower
 
 
-def test_sample_of_nothing_is_empty(toy2d):
-    s = toy2d.sample(20, 0)
-    assert s["x"].shape == (0, 2) and s["t"].shape == (0,) and s["fallback"].shape == (0,)
+def test_sample_counts_are_the_clis(toy2d):
+    # the same limits as `tie sample --count` (the one limits table): none, or too many, is an error
+    assert message(lambda: toy2d.sample(20, 0)) == (
+        "count: must be an integer from 1 to 10000000, got 0")
+    assert message(lambda: toy2d.sample(20, 10**9)) == (
+        "count: must be an integer from 1 to 10000000, got 1000000000")
 
 
 def write_points(path, t, x):
@@ -170,17 +173,17 @@ def test_bad_arguments_raise_value_error_with_a_message(toy2d):
     assert message(lambda: toy2d.sample(-1, 10)) == "cost: must be > 0 and finite, got -1"
     assert message(lambda: toy2d.sample(float("inf"), 10)) == (
         "cost: must be > 0 and finite, got inf")
-    assert message(lambda: toy2d.sample(5, -1)) == "count: must be an integer >= 0, got -1"
+    assert message(lambda: toy2d.sample(5, -1)) == "count: must be an integer from 1 to 10000000, got -1"
     assert message(lambda: toy2d.sample(5, 1, seed=-1)) == (
         "seed: must be a non-negative 64-bit integer, got -1")
     assert message(lambda: toy2d.sample(5, 1, n_s=0)) == (
-        "n_s: must be an integer in [1, 100000], got 0")
+        "n_s: must be an integer from 1 to 100000, got 0")
     assert message(lambda: toy2d.sample(5, 1, sampler="exact")) == (
         "sampler: unknown value 'exact' (expected paper or uniform)")
     assert message(lambda: toy2d.sample(5, 1, proposal="best")) == (
         "proposal: unknown value 'best' (expected member or fused)")
     assert message(lambda: toy2d.sample(5, 1, threads=0)) == (
-        "threads: must be an integer in [1, 256], got 0")
+        "threads: must be an integer from 1 to 256, got 0")
     assert message(lambda: toy2d.inside(5, [0.0], [[0.0, 0.0, 1.0]])) == (
         "x: expected an array of shape (N, 2), got shape (1, 3)")
     assert message(lambda: toy2d.inside(5, [0.0, 1.0], [[0.0, 0.0]])) == (
@@ -190,15 +193,15 @@ def test_bad_arguments_raise_value_error_with_a_message(toy2d):
     assert message(lambda: toy2d.inside(5, [0.0], [[0.0, float("nan")]])) == (
         "x[0, 1]: must be a finite number, got nan")
     assert message(lambda: toy2d.forward(toy2d.size)) == (
-        f"k: must be an integer in [0, {toy2d.size - 1}], got {toy2d.size}")
+        f"k: must be an integer from 0 to {toy2d.size - 1}, got {toy2d.size}")
     problem = tie.load_problem(problem_path("toy2d"))
     assert message(lambda: tie.ReachLibrary.build(problem, method="box")) == (
         "method: unknown method 'box' (expected ellipsoid or sphere)")
     assert message(lambda: tie.ReachLibrary.build(problem, delta=-1)) == (
-        "reach: delta must be > 0 and finite")
+        "reach: delta: must be positive, got -1")
     assert message(lambda: tie.ReachLibrary.build(problem, horizon=float("inf"))) == (
         "horizon: must be a finite number, got inf")
     assert message(lambda: tie.ReachLibrary.build(problem, substeps=0)) == (
-        "substeps: must be an integer in [1, 65536], got 0")
+        "substeps: must be an integer from 1 to 10000, got 0")
     with pytest.raises(TypeError):
         toy2d.sample(5, 1.5)

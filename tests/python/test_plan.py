@@ -110,11 +110,11 @@ def test_bad_arguments_have_the_clis_messages(cli):
     assert value_error(lambda: tie.plan(toy, "tie", iterations=10, time=1)) == (
         "give time or iterations, not both")
     assert value_error(lambda: tie.plan(toy, "tie", iterations=0)) == (
-        "iterations: must be an integer >= 1, got 0")
+        "iterations: must be an integer from 1 to 1000000000000, got 0")
     assert value_error(lambda: tie.plan(toy, "tie", time=-2)) == (
-        "time: must be > 0 and finite (seconds), got -2")
+        "time: must be > 0 and at most 1e+06, got -2")
     assert value_error(lambda: tie.plan(toy, "tie", iterations=10, batch=0)) == (
-        "batch: must be an integer in [1, 65536], got 0")
+        "batch: must be an integer from 1 to 65536, got 0")
     with pytest.raises(TypeError) as raised:
         tie.plan(toy, "tie", iterations=10, tau_grids="paper")
     assert "unexpected keyword argument 'tau_grids'" in str(raised.value)

@@ -15,6 +15,7 @@
 #include "test_support.hpp"
 #include "tie/planners/batch_sst.hpp"
 #include "tie/planners/plan_setup.hpp"
+#include "tie/planners/strategy_registry.hpp"
 
 namespace tie::test {
 
@@ -118,13 +119,22 @@ inline bool independentlyValid(const Problem& p, const Eigen::VectorXd& x) {
   return true;
 }
 
+// A registry strategy made for `p` planned with `config` (the library, when it uses one, must
+// outlive it).
+inline std::unique_ptr<ExplorationStrategy> makeStrategy(const std::string& name, const Problem& p,
+                                                         const PlanConfig& config,
+                                                         const ReachLibrary* library,
+                                                         const StrategyOptions& options = {}) {
+  return tie::makeStrategy(findStrategy(name), StrategyContext{p, config, library}, options);
+}
+
 // Re-simulates the plan's controls from the start and checks every property a user relies on.
 // A PlanSetup run with strategy `strategy` (its library built when it needs one) and `validity`
 // (which must outlive the call), for a fixed iteration budget and seed.
-inline PlanResult planWith(const Problem& p, const StateValidityChecker& validity,
-                           const std::string& strategy, std::uint64_t iterations,
-                           std::uint64_t seed, int batch, int threads) {
-  PlanSetup setup(p);
+inline PlanResult planWith(const Problem& p, const PlanConfig& config,
+                           const StateValidityChecker& validity, const std::string& strategy,
+                           std::uint64_t iterations, std::uint64_t seed, int batch, int threads) {
+  PlanSetup setup(p, config);
   setup.setStrategy(strategy);
   setup.setValidityChecker(
       std::shared_ptr<const StateValidityChecker>(&validity, [](const StateValidityChecker*) {}));
@@ -135,7 +145,7 @@ inline PlanResult planWith(const Problem& p, const StateValidityChecker& validit
   return setup.solve();
 }
 
-inline void expectValidPlan(const Problem& p, const PlanResult& r) {
+inline void expectValidPlan(const Problem& p, const PlannerParams& planner, const PlanResult& r) {
   ASSERT_TRUE(r.solved) << p.name;
   const ZeroOrderHold zoh(p.system, r.step);
   Eigen::VectorXd x = p.start;
@@ -145,8 +155,8 @@ inline void expectValidPlan(const Problem& p, const PlanResult& r) {
   EXPECT_LT((r.states[0] - p.start).norm(), 1e-12);
   for (const auto& c : r.controls) {
     EXPECT_TRUE(p.system.controls.contains(c.u, 1e-12)) << "control outside U";
-    EXPECT_GE(c.steps, p.planner.min_steps);
-    EXPECT_LE(c.steps, p.planner.max_steps);
+    EXPECT_GE(c.steps, planner.min_steps);
+    EXPECT_LE(c.steps, planner.max_steps);
     for (int s = 0; s < c.steps; ++s) {
       x = zoh.apply(x, c.u);
       ++k;

@@ -27,8 +27,24 @@ inline std::string problemPath(const std::string& name) {
   return std::string(TIE_SOURCE_DIR) + "/problems/" + name + ".yaml";
 }
 
+// A shipped problem with the configuration its file suggests.
+inline ProblemFile shippedFile(const std::string& name) {
+  return loadProblemFile(problemPath(name));
+}
 inline Problem shippedProblem(const std::string& name) {
-  return loadProblem(problemPath(name));
+  return shippedFile(name).problem;
+}
+inline PlanConfig shippedConfig(const std::string& name) {
+  return shippedFile(name).config;
+}
+// The library options a shipped problem's file suggests.
+inline ReachOptions shippedReachOptions(const std::string& name) {
+  return ReachOptions::fromParams(shippedConfig(name).tie);
+}
+// The library of a shipped problem as its file suggests.
+inline ReachLibrary shippedLibrary(const std::string& name) {
+  const ProblemFile f = shippedFile(name);
+  return ReachLibrary::build(f.problem, ReachOptions::fromParams(f.config.tie));
 }
 
 // A control drawn from U: on a vertex of the box / the boundary of the ellipsoid when
@@ -78,8 +94,16 @@ inline std::vector<Eigen::VectorXd> simulateOnGrid(const LinearSystem& sys, doub
   return out;
 }
 
+// The library options of the random problems below: a short horizon (their sets grow fast).
+inline ReachOptions randomReachOptions() {
+  ReachOptions o;
+  o.horizon = 5.0;
+  return o;
+}
+
 // A random problem unlike the shipped ones: dimension 2..6, 1..3 inputs, a random (possibly
 // unstable, possibly defective) A, an affine term, an asymmetric box or an ellipsoidal control.
+// Plan it with randomReachOptions().
 inline Problem randomProblem(std::uint64_t seed) {
   RandomStream rng(seed, 999);
   const int n = 2 + static_cast<int>(rng.nextU64() % 5);
@@ -122,7 +146,6 @@ inline Problem randomProblem(std::uint64_t seed) {
     p.goal.center[i] = rng.uniform(-3.0, 3.0);
   }
   p.goal.radius = rng.uniform(0.2, 1.0);
-  p.tie.horizon = 5.0;
   return p;
 }
 
@@ -136,7 +159,7 @@ int forOddDimensionLibraries(int wanted, const Test& test) {
   for (std::uint64_t seed = 1; seed < 200 && tested < wanted; ++seed) {
     const Problem p = randomProblem(seed);
     if (p.dimension() % 2 == 0) continue;
-    ReachOptions opt = ReachOptions::fromProblem(p);
+    ReachOptions opt = randomReachOptions();
     opt.horizon = 8.0;
     opt.directions = 3;
     const ReachLibrary lib = ReachLibrary::build(p, opt);

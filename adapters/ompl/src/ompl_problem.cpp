@@ -37,12 +37,12 @@ class TimedStateSpace : public ob::RealVectorStateSpace {
 
 class LinearStatePropagator : public oc::StatePropagator {
  public:
-  LinearStatePropagator(const oc::SpaceInformationPtr& si, const Problem& p)
+  LinearStatePropagator(const oc::SpaceInformationPtr& si, const Problem& p, double step)
       : oc::StatePropagator(si),
         system_(p.system),
         n_(p.dimension()),
         m_(p.system.controlDimension()),
-        zoh_(p.system, p.planner.step) {}
+        zoh_(p.system, step) {}
   void propagate(const ob::State* state, const oc::Control* control, double duration,
                  ob::State* result) const override {
     const double* x = state->as<ob::RealVectorStateSpace::StateType>()->values;
@@ -125,7 +125,7 @@ Eigen::VectorXd modelState(const ob::State* state, int dimension) {
   return Eigen::Map<const Eigen::VectorXd>(x, dimension);
 }
 
-std::shared_ptr<oc::SimpleSetup> makeSimpleSetup(const Problem& p) {
+std::shared_ptr<oc::SimpleSetup> makeSimpleSetup(const Problem& p, const PlannerParams& planner) {
   const int n = p.dimension(), m = p.system.controlDimension();
   auto space = std::make_shared<TimedStateSpace>(n);
   ob::RealVectorBounds sb(n + 1);
@@ -149,10 +149,10 @@ std::shared_ptr<oc::SimpleSetup> makeSimpleSetup(const Problem& p) {
 
   auto setup = std::make_shared<oc::SimpleSetup>(cspace);
   const oc::SpaceInformationPtr& si = setup->getSpaceInformation();
-  si->setStatePropagator(std::make_shared<LinearStatePropagator>(si, p));
+  si->setStatePropagator(std::make_shared<LinearStatePropagator>(si, p, planner.step));
   si->setStateValidityChecker(std::make_shared<ModelValidityChecker>(si, p));
-  si->setPropagationStepSize(p.planner.step);
-  si->setMinMaxControlDuration(p.planner.min_steps, p.planner.max_steps);
+  si->setPropagationStepSize(planner.step);
+  si->setMinMaxControlDuration(planner.min_steps, planner.max_steps);
   ob::ScopedState<> start(space);
   for (int i = 0; i < n; ++i) start[i] = p.start[i];
   start[n] = 0.0;
@@ -162,15 +162,16 @@ std::shared_ptr<oc::SimpleSetup> makeSimpleSetup(const Problem& p) {
   return setup;
 }
 
-void configureOmplSst(oc::SST& sst, const Problem& p) {
-  sst.setSelectionRadius(p.planner.selection_radius);
-  sst.setPruningRadius(p.planner.pruning_radius);
-  sst.setGoalBias(p.planner.goal_bias);
+void configureOmplSst(oc::SST& sst, const PlannerParams& planner) {
+  sst.setSelectionRadius(planner.selection_radius);
+  sst.setPruningRadius(planner.pruning_radius);
+  sst.setGoalBias(planner.goal_bias);
 }
 
-ob::PlannerPtr makeOmplSst(const std::shared_ptr<oc::SimpleSetup>& setup, const Problem& p) {
+ob::PlannerPtr makeOmplSst(const std::shared_ptr<oc::SimpleSetup>& setup,
+                           const PlannerParams& planner) {
   auto sst = std::make_shared<oc::SST>(setup->getSpaceInformation());
-  configureOmplSst(*sst, p);
+  configureOmplSst(*sst, planner);
   return sst;
 }
 

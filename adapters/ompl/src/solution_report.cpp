@@ -50,11 +50,11 @@ std::shared_ptr<oc::PathControl> pathOf(const ob::SpaceInformationPtr& si,
 }
 
 // The tree path to vertex v as a plan (states at every step, re-simulated like the planner's).
-PlanResult planTo(const SearchTree& tree, const Problem& problem, VertexId v) {
+PlanResult planTo(const SearchTree& tree, const Problem& problem, double step, VertexId v) {
   std::vector<VertexId> chain;
   for (VertexId u = v; tree.parent(u) != kNoVertex; u = tree.parent(u)) chain.push_back(u);
   PlanResult plan;
-  plan.step = problem.planner.step;
+  plan.step = step;
   plan.states.push_back(problem.start);
   const LinearPropagator propagator(problem.system, plan.step);
   Eigen::VectorXd a = problem.start, b(a.size());
@@ -100,7 +100,7 @@ void SolutionReport::addSolution(const PlanResult& plan, bool approximate,
 }
 
 ob::PlannerStatus SolutionReport::report(const PlanResult& best, const SearchTree& tree,
-                                         const Problem& problem) {
+                                         const Problem& problem, double step) {
   const ob::ProblemDefinitionPtr& pdef = planner_->getProblemDefinition();
   const ob::Goal* goal = pdef->getGoal().get();
   if (best.solved) {
@@ -130,7 +130,7 @@ ob::PlannerStatus SolutionReport::report(const PlanResult& best, const SearchTre
   }
   if (nearest == kNoVertex) return ob::PlannerStatus::TIMEOUT;
   if (nearest_distance < reported_difference_ || pdef->getSolutionCount() == 0) {
-    addSolution(planTo(tree, problem, nearest), true, nearest_distance);
+    addSolution(planTo(tree, problem, step, nearest), true, nearest_distance);
     reported_difference_ = nearest_distance;
   }
   return {true, true};

@@ -25,8 +25,9 @@ class SolutionReport {
   void improved(const PlanResult& best) const;
   // The end of a solve() call: the best plan (exact when the user's goal accepts its end), or,
   // without one, the path to the tree vertex nearest the goal (approximate, as OMPL's SST).
+  // `step`: the planner's propagation step.
   ompl::base::PlannerStatus report(const PlanResult& best, const SearchTree& tree,
-                                   const Problem& problem);
+                                   const Problem& problem, double step);
 
  private:
   void addSolution(const PlanResult& plan, bool approximate, double difference) const;

@@ -10,6 +10,10 @@
 #include <algorithm>
 #include <cmath>
 
+#include "tie/engine/input_error.hpp"
+#include "tie/engine/limits.hpp"
+#include "tie/engine/problem_file.hpp"
+
 namespace ob = ompl::base;
 namespace oc = ompl::control;
 
@@ -61,11 +65,12 @@ Problem problemFromSpaces(const oc::SpaceInformation& si, const ProblemConfig& c
   auto fail = [&](const std::string& what) { throwPlannerError(planner_name, what); };
   if (!config.model) fail("no linear model: call setLinearModel(A, B, c)");
   const LinearModel& md = *config.model;
+  try {
+    validateDynamics(LinearSystem{md.A, md.B, md.c, {}}, planner_name);
+  } catch (const InputError& e) {
+    throw ompl::Exception(e.what());
+  }
   const int n = static_cast<int>(md.A.rows());
-  if (n < 1 || md.A.cols() != n) fail("A must be square");
-  if (md.B.rows() != n || md.B.cols() < 1) fail("B must have as many rows as A");
-  if (md.c.size() != n) fail("c must have as many entries as A has rows");
-  if (n > kMaxDimension) fail("at most " + std::to_string(kMaxDimension) + " model states");
   const auto* space = dynamic_cast<const ob::RealVectorStateSpace*>(si.getStateSpace().get());
   if (!space) fail("the state space must be a RealVectorStateSpace");
   const int dim = static_cast<int>(space->getDimension());
@@ -103,15 +108,22 @@ Problem problemFromSpaces(const oc::SpaceInformation& si, const ProblemConfig& c
       fail("control bounds must be finite with low <= high (control " + std::to_string(i) + ")");
   }
   p.system.controls = ControlSet::makeBox(lo, hi);
-  p.planner = config.planner_params;
-  p.planner.step = si.getPropagationStepSize();
-  p.planner.min_steps = static_cast<int>(si.getMinControlDuration());
-  p.planner.max_steps = static_cast<int>(si.getMaxControlDuration());
-  if (!(p.planner.step > 0.0)) fail("the propagation step size must be > 0");
-  if (p.planner.min_steps < 1 || p.planner.max_steps < p.planner.min_steps)
-    fail("control durations must satisfy 1 <= min <= max steps");
-  p.tie = config.tie_params;
   return p;
+}
+
+PlanConfig planConfigFromSpaces(const oc::SpaceInformation& si, const ProblemConfig& config,
+                                const std::string& planner_name) {
+  PlanConfig c = config.plan;
+  c.planner.step = si.getPropagationStepSize();
+  const unsigned lo = si.getMinControlDuration(), hi = si.getMaxControlDuration();
+  if (!(c.planner.step > 0.0))
+    throwPlannerError(planner_name, "the propagation step size must be > 0");
+  if (lo < 1 || hi < lo || hi > unsigned(limits::kStepsPerControl.max))
+    throwPlannerError(planner_name, "control durations must satisfy 1 <= min <= max <= " +
+                                        std::to_string(limits::kStepsPerControl.max) + " steps");
+  c.planner.min_steps = static_cast<int>(lo);
+  c.planner.max_steps = static_cast<int>(hi);
+  return c;
 }
 
 ob::PlannerStatus addQuery(const ob::ProblemDefinitionPtr& pdef, const oc::SpaceInformation& si,

@@ -17,6 +17,7 @@
 #include <optional>
 #include <string>
 
+#include "tie/engine/plan_config.hpp"
 #include "tie/engine/problem.hpp"
 #include "tie/planners/state_validity_checker.hpp"
 
@@ -65,14 +66,17 @@ struct LinearModel {
 struct ProblemConfig {
   std::optional<LinearModel> model;
   std::optional<Eigen::VectorXd> goal_center;
-  PlannerParams planner_params;  // step and durations are overwritten from the SpaceInformation
-  TieParams tie_params;
+  PlanConfig plan;  // the planner's step and durations come from the SpaceInformation
 };
 
 // The parts of the tie problem that come from the spaces and the configuration; throws
 // ompl::Exception (throwPlannerError) when they do not fit together.
 Problem problemFromSpaces(const ompl::control::SpaceInformation& si, const ProblemConfig& config,
                           const std::string& planner_name);
+// config.plan with the propagation step and control durations of the SpaceInformation (OMPL's to
+// set); ompl::Exception when they are out of range.
+PlanConfig planConfigFromSpaces(const ompl::control::SpaceInformation& si,
+                                const ProblemConfig& config, const std::string& planner_name);
 
 // Start and goal from the problem definition into `p` (a problemFromSpaces problem); a status
 // other than UNKNOWN is a failure. `log`: report failures (solve() does; setup()'s early attempt

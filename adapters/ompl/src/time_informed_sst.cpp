@@ -5,6 +5,7 @@
 #include <ompl/util/Exception.h>
 #include <ompl/util/RandomNumbers.h>
 
+#include <algorithm>
 #include <atomic>
 #include <cmath>
 #include <cstdio>
@@ -14,6 +15,8 @@
 #include "solution_report.hpp"
 #include "space_conversions.hpp"
 #include "tie/engine/input_error.hpp"
+#include "tie/engine/input_reporter.hpp"
+#include "tie/engine/limits.hpp"
 #include "tie/planners/plan_setup.hpp"
 
 namespace ob = ompl::base;
@@ -41,7 +44,7 @@ struct TimeInformedSST::Impl {
   std::optional<std::uint64_t> fixed_seed;
   std::uint64_t iteration_limit = 0;
   bool thread_safe = false;
-  std::string strategy_name = "tie";
+  std::string strategy_name = defaultStrategy();
   StrategyOptions strategy_options;
   int batch = 1, threads = 1;
   ompl::RNG rng;  // per-run seeds when none is fixed
@@ -87,12 +90,20 @@ struct TimeInformedSST::Impl {
   // The plan setup for `p` (kept from the previous run where it can be); builds the library
   // when the strategy needs one (ompl::Exception if that fails).
   PlanSetup& assemble(Problem p) {
+    const PlanConfig plan = planConfigFromSpaces(*siC, config, name());
     if (!setup) {
-      setup.emplace(std::move(p));
+      setup.emplace(std::move(p), plan);
     } else {
       setup->setProblem(std::move(p));
+      setup->setConfig(plan);
     }
-    setup->setStrategy(strategy_name, strategy_options);
+    // The options set for this strategy (options of other strategies may be set as well: every
+    // option is a declared parameter).
+    const StrategyInfo& strategy = findStrategy(strategy_name);
+    StrategyOptions own;
+    for (const auto& [key, value] : strategy_options.values())
+      if (const StrategyOption* option = strategy.option(key)) own.set(*option, value);
+    setup->setStrategy(strategy, own);
     if (setup->strategyInfo().uses_library) {
       try {
         library = setup->library();
@@ -138,9 +149,10 @@ struct TimeInformedSST::Impl {
   }
 
   void publish() {
-    ExplorationStrategy& strategy = setup->strategy();
-    const double calls = double(strategy.samplerCalls());
-    fallback_ratio.store(calls > 0 ? double(strategy.fallbacks()) / calls : 0.0,
+    PlanStats counters;
+    counters.counters = setup->strategy().counters();
+    const double calls = double(counters.counter("sampler_calls"));
+    fallback_ratio.store(calls > 0 ? double(counters.counter("fallbacks")) / calls : 0.0,
                          std::memory_order_relaxed);
     vertices.store(setup->planner().tree().size(), std::memory_order_relaxed);
   }
@@ -165,12 +177,22 @@ TimeInformedSST::TimeInformedSST(const oc::SpaceInformationPtr& si)
   specs_.multithreaded = true;
   specs_.canReportIntermediateSolutions = true;
 
-  declareParam<double>("selection_radius", this, &TimeInformedSST::setSelectionRadius,
-                       &TimeInformedSST::getSelectionRadius, "0.:.1:100");
-  declareParam<double>("pruning_radius", this, &TimeInformedSST::setPruningRadius,
-                       &TimeInformedSST::getPruningRadius, "0.:.1:100");
-  declareParam<double>("goal_bias", this, &TimeInformedSST::setGoalBias,
-                       &TimeInformedSST::getGoalBias, "0.:.05:1.");
+  // The configuration's parameters by name; the step and durations are the SpaceInformation's.
+  for (const ConfigParameter& p : configParameters()) {
+    if (p.section == "planner" && p.name != "selection_radius" && p.name != "pruning_radius" &&
+        p.name != "goal_bias")
+      continue;
+    const std::string key(p.name);
+    if (p.integer) {
+      params_.declareParam<int>(
+          key, [this, key](int v) { setPlanParameter(key, v); },
+          [this, key] { return int(getPlanParameter(key)); });
+    } else {
+      params_.declareParam<double>(
+          key, [this, key](double v) { setPlanParameter(key, v); },
+          [this, key] { return getPlanParameter(key); });
+    }
+  }
   // The strategy and its options, with their values from the registry.
   std::string names;
   for (const std::string& n : strategyNames()) names += (names.empty() ? "" : ",") + n;
@@ -186,17 +208,13 @@ TimeInformedSST::TimeInformedSST(const oc::SpaceInformationPtr& si)
         [this, key] { return getStrategyOption(key); });
     params_[key].setRangeSuggestion(values);
   }
-  declareParam<int>("n_s", this, &TimeInformedSST::setNs, &TimeInformedSST::getNs, "1:1:1000");
-  declareParam<double>("delta", this, &TimeInformedSST::setDelta, &TimeInformedSST::getDelta,
-                       "0.:.01:10.");
-  declareParam<int>("directions", this, &TimeInformedSST::setDirections,
-                    &TimeInformedSST::getDirections, "0:1:64");
-  declareParam<double>("horizon", this, &TimeInformedSST::setHorizon, &TimeInformedSST::getHorizon,
-                       "0.:1.:1000.");
+  const auto range = [](const IntegerLimit& l) {
+    return std::to_string(l.min) + ":1:" + std::to_string(l.max);
+  };
   declareParam<int>("batch", this, &TimeInformedSST::setBatch, &TimeInformedSST::getBatch,
-                    "1:1:65536");
+                    range(limits::kBatch));
   declareParam<int>("threads", this, &TimeInformedSST::setThreads, &TimeInformedSST::getThreads,
-                    "1:1:256");
+                    range(limits::kThreads));
 
   // Benchmark's collector thread calls these while solve() runs: atomics only.
   Impl* im = impl_.get();
@@ -240,26 +258,45 @@ void require(bool ok, const std::string& planner, const std::string& what) {
 }
 }  // namespace
 
+void TimeInformedSST::setPlanParameter(const std::string& name, double value) {
+  try {
+    const ConfigParameter& p = findConfigParameter(name);
+    p.checkValue(input::Reporter(getName()), value);
+    p.set(impl_->config.plan, value);
+  } catch (const InputError& e) {
+    throw ompl::Exception(e.what());
+  }
+}
+double TimeInformedSST::getPlanParameter(const std::string& name) const {
+  try {
+    return findConfigParameter(name).get(impl_->config.plan);
+  } catch (const InputError& e) {
+    throw ompl::Exception(e.what());
+  }
+}
+void TimeInformedSST::setPlanConfig(const PlanConfig& config) {
+  impl_->config.plan = config;
+}
+const PlanConfig& TimeInformedSST::getPlanConfig() const {
+  return impl_->config.plan;
+}
 void TimeInformedSST::setSelectionRadius(double radius) {
-  require(radius >= 0.0, getName(), "selection_radius must be >= 0");
-  impl_->config.planner_params.selection_radius = radius;
+  setPlanParameter("selection_radius", radius);
 }
 double TimeInformedSST::getSelectionRadius() const {
-  return impl_->config.planner_params.selection_radius;
+  return impl_->config.plan.planner.selection_radius;
 }
 void TimeInformedSST::setPruningRadius(double radius) {
-  require(radius >= 0.0, getName(), "pruning_radius must be >= 0");
-  impl_->config.planner_params.pruning_radius = radius;
+  setPlanParameter("pruning_radius", radius);
 }
 double TimeInformedSST::getPruningRadius() const {
-  return impl_->config.planner_params.pruning_radius;
+  return impl_->config.plan.planner.pruning_radius;
 }
 void TimeInformedSST::setGoalBias(double bias) {
-  require(bias >= 0.0 && bias <= 1.0, getName(), "goal_bias must be in [0, 1]");
-  impl_->config.planner_params.goal_bias = bias;
+  setPlanParameter("goal_bias", bias);
 }
 double TimeInformedSST::getGoalBias() const {
-  return impl_->config.planner_params.goal_bias;
+  return impl_->config.plan.planner.goal_bias;
 }
 void TimeInformedSST::setStrategy(std::string name) {
   try {
@@ -274,58 +311,59 @@ std::string TimeInformedSST::getStrategy() const {
 }
 void TimeInformedSST::setStrategyOption(const std::string& key, const std::string& value) {
   try {
-    const StrategyOption& option = findStrategyOption(key);
-    option.set(impl_->strategy_options, option.parse(value));
+    impl_->strategy_options.set(findStrategyOption(key), value);
   } catch (const InputError& e) {
     require(false, getName(), e.what());
   }
 }
 std::string TimeInformedSST::getStrategyOption(const std::string& key) const {
   try {
-    return std::string(findStrategyOption(key).format(impl_->strategy_options));
+    return impl_->strategy_options.value(findStrategyOption(key));
   } catch (const InputError& e) {
     require(false, getName(), e.what());
   }
   return {};
 }
 void TimeInformedSST::setNs(int n_s) {
-  require(n_s >= 1, getName(), "n_s must be >= 1");
-  impl_->config.tie_params.n_s = n_s;
+  setPlanParameter("n_s", n_s);
 }
 int TimeInformedSST::getNs() const {
-  return impl_->config.tie_params.n_s;
+  return impl_->config.plan.tie.n_s;
 }
 void TimeInformedSST::setDelta(double delta) {
-  require(delta > 0.0, getName(), "delta must be > 0");
-  impl_->config.tie_params.delta = delta;
+  setPlanParameter("delta", delta);
 }
 double TimeInformedSST::getDelta() const {
-  return impl_->config.tie_params.delta;
+  return impl_->config.plan.tie.delta;
 }
 void TimeInformedSST::setDirections(int directions) {
-  require(directions >= 0, getName(), "directions must be >= 0");
-  impl_->config.tie_params.directions = directions;
+  setPlanParameter("directions", directions);
 }
 int TimeInformedSST::getDirections() const {
-  return impl_->config.tie_params.directions;
+  return impl_->config.plan.tie.directions;
 }
 void TimeInformedSST::setHorizon(double horizon) {
-  require(horizon > 0.0, getName(), "horizon must be > 0");
-  impl_->config.tie_params.horizon = horizon;
+  setPlanParameter("horizon", horizon);
 }
 double TimeInformedSST::getHorizon() const {
-  return impl_->config.tie_params.horizon;
+  return impl_->config.plan.tie.horizon;
 }
 void TimeInformedSST::setBatch(int batch) {
-  require(batch >= 1, getName(), "batch must be >= 1");
-  impl_->batch = batch;
+  try {
+    impl_->batch = int(limits::kBatch.check(batch, getName() + ": batch"));
+  } catch (const InputError& e) {
+    throw ompl::Exception(e.what());
+  }
 }
 int TimeInformedSST::getBatch() const {
   return impl_->batch;
 }
 void TimeInformedSST::setThreads(int threads) {
-  require(threads >= 1, getName(), "threads must be >= 1");
-  impl_->threads = threads;
+  try {
+    impl_->threads = int(limits::kThreads.check(threads, getName() + ": threads"));
+  } catch (const InputError& e) {
+    throw ompl::Exception(e.what());
+  }
 }
 int TimeInformedSST::getThreads() const {
   return impl_->threads;
@@ -355,7 +393,8 @@ ob::PlannerStatus TimeInformedSST::solve(const ob::PlannerTerminationCondition& 
   } reset{impl_->ptc};
   r.result = impl_->setup->solve();
   impl_->publish();
-  return r.solutions.report(r.result, impl_->setup->planner().tree(), impl_->setup->problem());
+  return r.solutions.report(r.result, impl_->setup->planner().tree(), impl_->setup->problem(),
+                            impl_->setup->config().planner.step);
 }
 
 void TimeInformedSST::clear() {
@@ -374,16 +413,19 @@ void TimeInformedSST::getPlannerData(ob::PlannerData& data) const {
   if (!impl_->run) return;
   const Impl::Run& r = *impl_->run;
   const BatchSST& sst = impl_->setup->planner();
-  addTree(sst.tree(), impl_->setup->problem().planner.step,
-          pdef_ ? pdef_->getGoal().get() : nullptr, r.spaces, data, impl_->data_states,
-          impl_->data_controls);
+  addTree(sst.tree(), impl_->setup->config().planner.step, pdef_ ? pdef_->getGoal().get() : nullptr,
+          r.spaces, data, impl_->data_states, impl_->data_controls);
   // Extra per-run columns of a Benchmark log.
   const PlanStats stats = sst.stats();
   data.properties["iterations INTEGER"] = std::to_string(stats.iterations);
   data.properties["candidates INTEGER"] = std::to_string(stats.candidates);
   data.properties["rejected by inclusion INTEGER"] = std::to_string(stats.rejected_by_inclusion);
-  data.properties["sampler calls INTEGER"] = std::to_string(stats.sampler_calls);
-  data.properties["fallbacks INTEGER"] = std::to_string(stats.fallbacks);
+  // The strategy's own counters, by their names ("sampler_calls" -> "sampler calls INTEGER").
+  for (const auto& [key, value] : stats.counters) {
+    std::string column = key;
+    std::replace(column.begin(), column.end(), '_', ' ');
+    data.properties[column + " INTEGER"] = std::to_string(value);
+  }
   data.properties["witnesses INTEGER"] = std::to_string(stats.witnesses);
   data.properties["seed INTEGER"] = std::to_string(r.seed);
 }
@@ -406,20 +448,15 @@ const Problem* TimeInformedSST::problem() const {
 
 std::shared_ptr<TimeInformedSST> makeTimeInformedSST(const oc::SpaceInformationPtr& si,
                                                      const Problem& problem,
+                                                     const PlanConfig& config,
                                                      const std::string& strategy) {
   if (problem.system.controls.kind != ControlSet::Kind::box)
     throw ompl::Exception("makeTimeInformedSST: the control set must be a box");
   auto planner =
       std::make_shared<TimeInformedSST>(si, problem.system.A, problem.system.B, problem.system.c);
   planner->setGoalCenter(problem.goal.center);
-  planner->setSelectionRadius(problem.planner.selection_radius);
-  planner->setPruningRadius(problem.planner.pruning_radius);
-  planner->setGoalBias(problem.planner.goal_bias);
-  planner->setNs(problem.tie.n_s);
-  planner->setDelta(problem.tie.delta);
-  planner->setDirections(problem.tie.directions);
-  planner->setHorizon(problem.tie.horizon);
-  planner->setStrategy(strategy);
+  planner->setPlanConfig(config);
+  if (!strategy.empty()) planner->setStrategy(strategy);
   return planner;
 }
 

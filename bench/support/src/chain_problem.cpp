@@ -34,8 +34,13 @@ Problem chainOfIntegrators(int n) {
   p.goal.center = Eigen::VectorXd::Zero(n);
   p.goal.center[0] = 2.0;
   p.goal.radius = 1.0;
-  p.tie.horizon = 10.0;
   return p;
+}
+
+ReachOptions chainReachOptions() {
+  ReachOptions o;
+  o.horizon = 10.0;
+  return o;
 }
 
 }  // namespace tie::bench

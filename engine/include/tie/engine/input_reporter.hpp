@@ -6,6 +6,7 @@
 // known and the message reads "<source>: <field.path>: <what is wrong>".
 #include <Eigen/Core>
 #include <map>
+#include <optional>
 #include <string>
 #include <utility>
 #include <vector>
@@ -48,8 +49,20 @@ std::string countOf(Eigen::Index k, const char* one, const char* many);
 // User text made safe to quote in a one-line message: control characters are escaped, text
 // longer than 40 characters is cut ("...").
 std::string printable(const std::string& s);
+// "a", "a or b", "a, b or c".
+std::string orList(const std::vector<std::string>& names);
 // "a, b, c".
 std::string joinNames(const std::vector<std::string>& names);
+// `s` with A-Z as a-z.
+std::string asciiLower(std::string s);
+// The known name closest to `name`, for a "did you mean" suggestion: the same name in another
+// case, else the nearest by edit distance if at most 2 and less than the name's length.
+std::optional<std::string> suggestion(const std::string& name,
+                                      const std::vector<std::string>& known);
+// "unknown <what> '<name>'" with the suggestion, or the list of known names:
+// "unknown key 'horizn' (did you mean 'horizon'?)".
+std::string unknownName(const char* what, const std::string& name,
+                        const std::vector<std::string>& known);
 // "path[i]", "path[i][j]".
 std::string elementPath(const std::string& path, Eigen::Index i);
 std::string elementPath(const std::string& path, Eigen::Index i, Eigen::Index j);

@@ -1,6 +1,9 @@
 #pragma once
-// A planning problem as the problem files describe it (docs/problem-files.md): the linear model,
-// state bounds, start, goal ball, obstacles and the planner / TIE parameters.
+// A planning problem as the problem files describe it (docs/problem-files.md): the system and the
+// task, i.e. the linear model with its control set, the state bounds, start, goal ball and
+// obstacles. How it is planned (the planner's and the reachability library's parameters) is a
+// PlanConfig (plan_config.hpp), apart from the problem, so that one problem can be planned with
+// several configurations.
 #include <Eigen/Dense>
 #include <optional>
 #include <string>
@@ -50,26 +53,6 @@ struct Obstacles {
   std::optional<Workspace3d> workspace3d;
 };
 
-struct PlannerParams {
-  double step = 0.05;
-  int min_steps = 1;
-  int max_steps = 20;
-  double selection_radius = 0.2;
-  double pruning_radius = 0.1;
-  double goal_bias = 0.05;
-};
-
-// Extra direction-tight ellipsoids per grid point by default; chosen from the tightness/speed
-// measurements in docs/reachability.md.
-inline constexpr int kDefaultDirections = 8;
-
-struct TieParams {
-  double delta = 0.1;
-  int n_s = 10;
-  double horizon = 30.0;
-  int directions = kDefaultDirections;
-};
-
 struct Problem {
   std::string name;
   std::string description;
@@ -79,8 +62,6 @@ struct Problem {
   Eigen::VectorXd start;
   GoalRegion goal;
   Obstacles obstacles;
-  PlannerParams planner;
-  TieParams tie;
 
   int dimension() const { return system.stateDimension(); }
   // True iff x lies in one of the closed state-space boxes (obstacles.state_boxes); the state

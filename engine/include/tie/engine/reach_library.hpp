@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "tie/engine/linear_system.hpp"
+#include "tie/engine/plan_config.hpp"
 #include "tie/engine/problem.hpp"
 #include "tie/engine/reach_set.hpp"
 
@@ -32,7 +33,12 @@ struct ReachOptions {
   double start_radius = 1e-6;           // the start as a tiny ball (paper section VI)
   double weight_floor = 1e-3;           // direction weights floored at this * trace weight
 
-  static ReachOptions fromProblem(const Problem& problem);
+  // Throws InputError through `r` naming the first option out of range for an n-dimensional
+  // system, or the limit of limits.hpp the library would exceed.
+  void validate(int n, const input::Reporter& r) const;
+  // The grid and directions of a configuration's `tie` part (a problem file's `tie:` section),
+  // the other options at their defaults.
+  static ReachOptions fromParams(const TieParams& params);
 };
 
 // Gronwall radius of section 5: any admissible motion of duration <= delta from a point of the
@@ -44,9 +50,6 @@ class ReachLibrary {
   static ReachLibrary build(const LinearSystem& system, const Eigen::VectorXd& start,
                             const GoalRegion& goal, const ReachOptions& options);
   static ReachLibrary build(const Problem& problem, const ReachOptions& options);
-  static ReachLibrary build(const Problem& problem) {
-    return build(problem, ReachOptions::fromProblem(problem));
-  }
 
   int dimension() const { return dimension_; }
   double delta() const { return options_.delta; }

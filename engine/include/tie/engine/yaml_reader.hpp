@@ -85,10 +85,6 @@ class MapView {
   std::map<std::string, Field> children_;
 };
 
-// The known name closest to `name` by the rule above, if any.
-std::optional<std::string> suggestion(const std::string& name,
-                                      const std::vector<std::string>& known);
-
 // The elements of a list, each with its path ("path[i]") and line, noted with `r`; "expected
 // <expected>, got ..." unless `f` is a list.
 std::vector<Field> elements(Reporter& r, const Field& f, const std::string& expected);

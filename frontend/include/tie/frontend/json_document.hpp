@@ -22,8 +22,8 @@ nlohmann::ordered_json toJson(const Ellipsoid& e);        // {"center": [...], "
 //   {"problem", "strategy", "seed", "solved", "cost" (null if unsolved), "step",
 //    "controls": [{"u": [...], "steps": k}, ...], "states": [[...], ...],
 //    "progress": [[seconds, best_cost], ...],
-//    "stats": {"iterations", "vertices", "candidates", "rejected_by_inclusion", "sampler_calls",
-//              "fallbacks", "threads", "batch"}}
+//    "stats": {"iterations", "vertices", "candidates", "rejected_by_inclusion", then the
+//              strategy's own counters (tie: "sampler_calls", "fallbacks"), "threads", "batch"}}
 nlohmann::ordered_json planDocument(const Problem& problem, std::string_view strategy,
                                     std::uint64_t seed, const PlanResult& result);
 

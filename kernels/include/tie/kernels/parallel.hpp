@@ -10,16 +10,12 @@
 // bit-identical for any thread count, block size and batch size.
 //
 // In a ThreadSanitizer build the regions run on tie's instrumented std::thread pool instead of
-// oneTBB's scheduler (tie/engine/instrumented_threads.hpp), with the arena's thread count.
-#include <tbb/blocked_range.h>
-#include <tbb/parallel_for.h>
-#include <tbb/parallel_invoke.h>
-#include <tbb/partitioner.h>
+// oneTBB's scheduler (tie/engine/parallel_jobs.hpp), with the arena's thread count.
 #include <tbb/task_arena.h>
 
 #include <cstddef>
 
-#include "tie/engine/instrumented_threads.hpp"
+#include "tie/engine/parallel_jobs.hpp"
 
 namespace tie::kernels {
 
@@ -35,37 +31,10 @@ void inArena(tbb::task_arena* arena, const Region& region) {
   }
 }
 
-// Calls job(i) for every i in [0, jobs), in parallel within the current arena, `grain` jobs per
-// task. Jobs must be independent.
-template <class Job>
-void parallelJobs(std::size_t jobs, std::size_t grain, const Job& job) {
-  const int threads = tbb::this_task_arena::max_concurrency();
-  if (threads <= 1 || jobs <= 1) {
-    for (std::size_t i = 0; i < jobs; ++i) job(i);
-  } else if constexpr (kInstrumentedThreads) {
-    runOnInstrumentedThreads(jobs, threads, job);
-  } else {
-    tbb::parallel_for(
-        tbb::blocked_range<std::size_t>(0, jobs, grain),
-        [&](const tbb::blocked_range<std::size_t>& r) {
-          for (std::size_t i = r.begin(); i != r.end(); ++i) job(i);
-        },
-        tbb::simple_partitioner());
-  }
-}
-
-// a() and b() at once within the current arena.
-template <class A, class B>
-void parallelInvoke(const A& a, const B& b) {
-  if (tbb::this_task_arena::max_concurrency() <= 1) {
-    a();
-    b();
-  } else if constexpr (kInstrumentedThreads) {
-    runOnInstrumentedThreads(2, 2, [&](std::size_t i) { i == 0 ? a() : b(); });
-  } else {
-    tbb::parallel_invoke(a, b);
-  }
-}
+// The engine's parallelJobs and parallelInvoke (tie/engine/parallel_jobs.hpp): one implementation
+// for the library build, the kernels and the planner.
+using tie::parallelInvoke;
+using tie::parallelJobs;
 
 // Calls body(begin, end) for every block [begin, end) of [0, count), in parallel.
 template <class Body>

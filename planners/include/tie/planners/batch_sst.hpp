@@ -11,9 +11,11 @@
 #include <functional>
 #include <memory>
 #include <optional>
+#include <string_view>
 #include <utility>
 #include <vector>
 
+#include "tie/engine/plan_config.hpp"
 #include "tie/engine/problem.hpp"
 #include "tie/planners/exploration_strategy.hpp"
 #include "tie/planners/plan_clock.hpp"
@@ -23,14 +25,10 @@
 
 namespace tie {
 
-// The largest batch and thread count a planner accepts (README's CLI reference).
-inline constexpr int kMaxBatch = 1 << 16;
-inline constexpr int kMaxThreads = 256;
-
 struct SstSettings {
-  PlannerParams planner;
-  int batch = 1;
-  int threads = 1;
+  PlannerParams planner;  // PlanSetup sets it from its PlanConfig
+  int batch = 1;          // limits::kBatch
+  int threads = 1;        // limits::kThreads
   std::uint64_t seed = 1;
   std::optional<std::uint64_t> iterations;  // budget in samples; at least one budget is set
   std::optional<double> time_limit;         // seconds on `clock`
@@ -52,11 +50,17 @@ struct PlanStats {
   std::uint64_t candidates = 0;                // valid propagated candidate vertices
   std::uint64_t rejected_by_inclusion = 0;     // candidates the strategy refused
   std::uint64_t deactivated_by_inclusion = 0;  // tree vertices refused after an improvement
-  std::uint64_t sampler_calls = 0;
-  std::uint64_t fallbacks = 0;
   std::uint64_t witnesses = 0;
   int threads = 1;
   int batch = 1;
+  StrategyCounters counters;  // the strategy's own (ExplorationStrategy::counters)
+
+  // The strategy's counter of that name, 0 if it reports none.
+  std::uint64_t counter(std::string_view name) const {
+    for (const auto& [key, value] : counters)
+      if (key == name) return value;
+    return 0;
+  }
 };
 
 struct PlanResult {
@@ -72,8 +76,8 @@ struct PlanResult {
 class BatchSST {
  public:
   // The checks of the constructor that need no validity checker or strategy: the budget, batch
-  // and thread count (kMaxBatch, kMaxThreads), the problem's sizes and the planner parameters;
-  // InputError "planner: ..." describing the value.
+  // and thread count (limits.hpp), the problem (validateProblem) and the planner parameters
+  // (PlannerParams::validate); InputError naming the value.
   static void checkInputs(const Problem& problem, const SstSettings& settings);
   BatchSST(const Problem& problem, const StateValidityChecker& validity,
            ExplorationStrategy& strategy, SstSettings settings);

@@ -1,7 +1,9 @@
 #pragma once
 // How SST explores: where the samples come from, how far a vertex may be propagated, and which
-// candidate vertices may join the tree. One strategy object per run; users add their own by
-// deriving from ExplorationStrategy. Every call takes a whole batch.
+// candidate vertices may join the tree. One strategy object per run; every call takes a whole
+// batch. The shipped strategies are compositions of three parts (composed_strategy.hpp:
+// sampling, inclusion, propagation bound), named by the strategy registry; a user may compose
+// parts of their own or derive from ExplorationStrategy directly.
 //
 // best_cost is +infinity until the first solution; before it every shipped strategy behaves like
 // uniform exploration.
@@ -10,8 +12,8 @@
 #include <limits>
 #include <span>
 #include <string>
-
-#include "tie/engine/problem.hpp"
+#include <utility>
+#include <vector>
 
 namespace tie {
 
@@ -24,10 +26,14 @@ inline constexpr double kNoSolution = std::numeric_limits<double>::infinity();
 using StateBatch = Eigen::Map<Eigen::MatrixXd>;
 using ConstStateBatch = Eigen::Map<const Eigen::MatrixXd>;
 
+// A strategy's own counters by name ("sampler_calls", "fallbacks"), in the order it reports
+// them: the planner's stats and every front end's documents carry them as they are, so a new
+// strategy's counters need no change anywhere else.
+using StrategyCounters = std::vector<std::pair<std::string, std::uint64_t>>;
+
 class ExplorationStrategy {
  public:
   virtual ~ExplorationStrategy() = default;
-  virtual std::string name() const = 0;
 
   // Fills the columns of `samples` (n x B). Column i must depend only on (seed, first_index + i)
   // and best_cost, so that a run does not depend on the thread count.
@@ -53,8 +59,7 @@ class ExplorationStrategy {
   // spends its iterations on vertices that can still improve the solution.
   virtual bool recheckTreeOnImprovement() const { return false; }
 
-  virtual std::uint64_t samplerCalls() const { return 0; }
-  virtual std::uint64_t fallbacks() const { return 0; }
+  virtual StrategyCounters counters() const { return {}; }
 };
 
 }  // namespace tie

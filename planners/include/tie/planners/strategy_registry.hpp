@@ -1,12 +1,11 @@
 #pragma once
-// The one table of exploration strategies: name, one-line description, whether it needs the
-// reachability library, which options it reads, and how to make one. `tie plan --strategy`, the
-// labels and axes of `tie study`, the OMPL adapter's parameters, the --help texts and the message
-// for an unknown name are all generated from it, so a strategy added here appears everywhere.
-//
-// Options are values of one struct (StrategyOptions, one member per strategy that has options).
-// The option table describes each as a named choice ("tau_grid": sound | paper) so that front ends
-// can parse and print them; code that runs a strategy only ever sees the struct.
+// The one table of exploration strategies: name, one-line description, the parts it is composed
+// of, whether it needs the reachability library, its options, and how to make one. `tie plan
+// --strategy`, the labels and axes of `tie study`, the OMPL adapter's parameters, the Python
+// module's `tie.strategies()`, the --help texts and the message for an unknown name are all
+// generated from it, so a strategy added here appears everywhere. A strategy of a user's own is a
+// StrategyInfo given to PlanSetup::setStrategy (examples/api/custom_strategy.cpp): no header of
+// tie changes for it.
 #include <functional>
 #include <memory>
 #include <span>
@@ -14,67 +13,68 @@
 #include <string_view>
 #include <vector>
 
+#include "tie/engine/plan_config.hpp"
 #include "tie/engine/problem.hpp"
 #include "tie/engine/reach_library.hpp"
+#include "tie/engine/sampler_options.hpp"
 #include "tie/planners/exploration_strategy.hpp"
-#include "tie/planners/time_informed_exploration.hpp"
+#include "tie/planners/strategy_options.hpp"
 
 namespace tie {
 
-// Every shipped strategy's options; defaults are each strategy's defaults.
-struct StrategyOptions {
-  TimeInformedExploration::Options tie;
-};
-
-// One option as a named choice. `key` names it in trial records and OMPL parameters ("tau_grid";
-// on a command line "--tau-grid"), `label` in study labels ("tie grid=paper").
-struct StrategyOption {
-  std::string_view key, label, description;
-  std::vector<std::string_view> values;  // the default first
-  // The index into `values` of the option's value in `options`, and the inverse.
-  int (*get)(const StrategyOptions& options);
-  void (*set)(StrategyOptions& options, int value);
-
-  std::string flag() const;  // "--tau-grid"
-  // The index of `value` in `values`; InputError "tau_grid: unknown value 'x' (expected sound or
-  // paper)" otherwise.
-  int parse(std::string_view value) const;
-  // "" if `value` is one of `values`, else "unknown value 'x' (expected sound or paper)" (for a
-  // front end that names the option itself).
-  std::string check(std::string_view value) const;
-  std::string_view format(const StrategyOptions& options) const { return values[get(options)]; }
-  std::string valueList() const;  // "sound or paper"
-  std::string readers() const;    // the strategies that read it: "tie", "a, b"
+// What a strategy is made from.
+struct StrategyContext {
+  const Problem& problem;
+  const PlanConfig& config;
+  const ReachLibrary* library;  // non-null iff the strategy uses one; outlives the strategy
 };
 
 struct StrategyInfo {
   std::string name, description;
-  bool uses_library = false;         // it must be given a ReachLibrary
-  std::vector<std::string> options;  // keys of the StrategyOption rows it reads
-  // `library` is non-null iff uses_library; it outlives the strategy.
-  std::function<std::unique_ptr<ExplorationStrategy>(const Problem&, const ReachLibrary*,
+  // Its parts in words ("Alg. 1 (time-informed samples)"), for the help texts and the docs.
+  std::string sampling, inclusion, propagation;
+  bool uses_library = false;
+  std::vector<StrategyOption> options;  // the options it reads
+  std::function<std::unique_ptr<ExplorationStrategy>(const StrategyContext&,
                                                      const StrategyOptions&)>
       make;
 
-  bool reads(std::string_view option_key) const;
+  // Its option of that key, or null.
+  const StrategyOption* option(std::string_view key) const;
+  bool reads(std::string_view key) const { return option(key) != nullptr; }
   // Why `option` cannot be given to this strategy: "strategy 'uniform' has no option tau_grid (it
   // applies to tie)", for front ends' messages.
   std::string lacksOption(const StrategyOption& option) const;
+  // InputError for a key of `options` this strategy does not read (lacksOption) or a value not
+  // among its option's values.
+  void checkOptions(const StrategyOptions& options) const;
 };
 
-// The shipped strategies (uniform, ip, tie) and their options, in a fixed order.
+// The shipped strategies (uniform, ip, tie), in a fixed order.
 std::span<const StrategyInfo> strategyTable();
+// The strategy a front end plans with when none is named.
+const std::string& defaultStrategy();
+// Every option of the shipped strategies, each key once (a key names the same option, with the
+// same values, in every strategy that reads it), in table order.
 std::span<const StrategyOption> strategyOptionTable();
 
 // The row of `name`; InputError "unknown strategy 'x' (expected uniform, ip or tie)" otherwise.
 const StrategyInfo& findStrategy(std::string_view name);
+// The option of `key` in strategyOptionTable(); InputError "unknown strategy option 'x'".
 const StrategyOption& findStrategyOption(std::string_view key);
+// The shipped strategies that read `option`: "tie", "a, b".
+std::string optionReaders(const StrategyOption& option);
 std::vector<std::string> strategyNames();
 std::string strategyNameList();  // "uniform, ip or tie"
 
-// findStrategy(name).make(...), with the library checked against uses_library.
-std::unique_ptr<ExplorationStrategy> makeStrategy(std::string_view name, const Problem& problem,
-                                                  const ReachLibrary* library,
+// TIE's sampler from its option values (sampler, proposal) and Alg. 1's attempts: what `tie plan
+// --strategy tie`, `tie sample` and the Python module's sample() draw with.
+SamplerOptions timeInformedSamplerOptions(const StrategyOptions& options, int n_s);
+
+// findStrategy(name).make(context, options), with the library checked against uses_library and
+// the options against the strategy.
+std::unique_ptr<ExplorationStrategy> makeStrategy(const StrategyInfo& strategy,
+                                                  const StrategyContext& context,
                                                   const StrategyOptions& options = {});
 
 }  // namespace tie

@@ -6,11 +6,13 @@
 #include <nlohmann/json.hpp>
 #include <string>
 
+#include "tie/engine/limits.hpp"
+
 namespace tie::study {
 
 // Study files nest a few levels (a task list: tasks, chunk, task, planner, options); a deeper
-// document (more than this many arrays and objects inside each other) is refused.
-inline constexpr int kMaxJsonDepth = 32;
+// document (more than limits::kJsonDepth arrays and objects inside each other) is refused.
+inline constexpr int kMaxJsonDepth = int(limits::kJsonDepth);
 // The JSON text of one of the study's files. nlohmann's parser is iterative, but copying,
 // comparing and printing a document recurse once per level, so a document nested deeper than
 // kMaxJsonDepth levels is a std::runtime_error ("nested deeper than 32 levels") here instead of a

@@ -57,7 +57,7 @@ PlannerConfig plannerConfigFromJson(const nlohmann::json& j);
 struct StudyAxes {
   std::vector<int> n_s, directions, batch, threads;
   // Registry option key -> the values to vary it over (indices into StrategyOption::values).
-  std::map<std::string, std::vector<int>> options;
+  std::map<std::string, std::vector<std::string>> options;
 };
 
 // Every planner x every applicable combination of the axes, in command-line order.

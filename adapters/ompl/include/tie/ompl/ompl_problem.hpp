@@ -16,21 +16,23 @@
 
 #include <memory>
 
+#include "tie/engine/plan_config.hpp"
 #include "tie/engine/problem.hpp"
 
 namespace tie::ompl_adapter {
 
-// Builds the SimpleSetup (start, goal, propagation step and control durations from the
-// problem's planner parameters). The problem must outlive the setup.
-std::shared_ptr<ompl::control::SimpleSetup> makeSimpleSetup(const Problem& problem);
+// Builds the SimpleSetup (start, goal; propagation step and control durations from `planner`,
+// e.g. a problem file's suggested PlanConfig::planner). The problem must outlive the setup.
+std::shared_ptr<ompl::control::SimpleSetup> makeSimpleSetup(const Problem& problem,
+                                                            const PlannerParams& planner);
 
-// Gives an OMPL control::SST (or a subclass) the problem's selection radius, pruning radius and
-// goal bias.
-void configureOmplSst(ompl::control::SST& sst, const Problem& problem);
+// Gives an OMPL control::SST (or a subclass) the selection radius, pruning radius and goal bias
+// of `planner`.
+void configureOmplSst(ompl::control::SST& sst, const PlannerParams& planner);
 
 // OMPL's control::SST configured with configureOmplSst.
 ompl::base::PlannerPtr makeOmplSst(const std::shared_ptr<ompl::control::SimpleSetup>& setup,
-                                   const Problem& problem);
+                                   const PlannerParams& planner);
 
 // The model coordinates of an OMPL state of the setup's space (drops the time coordinate).
 Eigen::VectorXd modelState(const ompl::base::State* state, int dimension);

@@ -57,6 +57,7 @@
 #include <memory>
 #include <string>
 
+#include "tie/engine/plan_config.hpp"
 #include "tie/engine/problem.hpp"
 #include "tie/engine/reach_library.hpp"
 #include "tie/planners/batch_sst.hpp"
@@ -83,14 +84,23 @@ class TimeInformedSST : public ompl::base::Planner {
   void setIterationLimit(std::uint64_t iterations);
   void setValidityCheckerThreadSafe(bool thread_safe);
 
-  // Declared parameters (params(), Benchmark logs); defaults: PlannerParams and TieParams.
+  // Declared parameters (params(), Benchmark logs): every parameter of a tie PlanConfig by its
+  // name (configParameters(): selection_radius, pruning_radius, goal_bias, delta, n_s, horizon,
+  // directions; the step and control durations are the SpaceInformation's), checked as a problem
+  // file's (ompl::Exception naming the value), the strategy and its options, batch and threads.
+  // Defaults: PlannerParams and TieParams.
+  void setPlanParameter(const std::string& name, double value);
+  double getPlanParameter(const std::string& name) const;
+  // The whole configuration at once (its step and durations are ignored: the SpaceInformation's).
+  void setPlanConfig(const PlanConfig& config);
+  const PlanConfig& getPlanConfig() const;
   void setSelectionRadius(double radius);
   double getSelectionRadius() const;
   void setPruningRadius(double radius);
   double getPruningRadius() const;
   void setGoalBias(double bias);
   double getGoalBias() const;
-  void setStrategy(std::string name);  // a name of the strategy registry (default tie)
+  void setStrategy(std::string name);  // a name of the strategy registry (its default: tie)
   std::string getStrategy() const;
   // A strategy option of the registry by key ("tau_grid", "tree_recheck"), value as a string;
   // also declared as OMPL parameters of the same names.
@@ -132,9 +142,11 @@ class TimeInformedSST : public ompl::base::Planner {
 };
 
 // A TimeInformedSST for a tie Problem set up with makeSimpleSetup (or any setup of the same
-// spaces): the problem's model, goal centre, planner and TIE parameters, and `strategy`.
+// spaces): the problem's model and goal centre, the configuration `config` (e.g. a problem
+// file's), and `strategy` (empty: the registry's default).
 std::shared_ptr<TimeInformedSST> makeTimeInformedSST(const ompl::control::SpaceInformationPtr& si,
                                                      const Problem& problem,
-                                                     const std::string& strategy = "tie");
+                                                     const PlanConfig& config = {},
+                                                     const std::string& strategy = "");
 
 }  // namespace tie::ompl_adapter

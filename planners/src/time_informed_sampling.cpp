@@ -1,21 +1,16 @@
-// TIE through the batched kernels (see the header). The kernels and their buffers are private to
-// this file.
-#include "tie/planners/time_informed_exploration.hpp"
+// Alg. 1 through the batched kernels (see the header). The kernels and their buffers are private
+// to this file.
+#include "tie/planners/time_informed_sampling.hpp"
 
-#include <optional>
 #include <vector>
 
-#include "tie/kernels/batched_inclusion.hpp"
+#include "kernel_library_packed.hpp"
 #include "tie/kernels/batched_sampler.hpp"
-#include "tie/kernels/packed_library.hpp"
 
 namespace tie {
 
-struct TimeInformedExploration::Kernels {
-  kernels::PackedLibrary packed;
+struct TimeInformedSampling::Kernels {
   kernels::BatchedSampler sampler;
-  kernels::BatchedInclusion inclusion;
-  std::optional<VertexInclusion> paper_grid;  // set for TauGrid::paper only
 
   // Per-batch outputs of the sampler, grown once to the batch size.
   std::vector<double> t;
@@ -34,17 +29,10 @@ struct TimeInformedExploration::Kernels {
   double ahead_T = kNoSolution;
   std::uint64_t ahead_seed = 0, ahead_first = 0;
 
-  Kernels(const Problem& problem, const ReachLibrary& library, const Options& options)
-      : packed(library),
-        // Every sampler and proposal: the kernels reproduce the engine's scalar references
-        // (TimeInformedSampler, UniformTimeInformedSampler) bit for bit, on any thread count.
-        sampler(
-            packed, problem.state_bounds,
-            SamplerOptions{
-                .sampler = options.sampler, .proposal = options.proposal, .n_s = problem.tie.n_s}),
-        inclusion(packed) {
-    if (options.grid == TauGrid::paper) paper_grid.emplace(library, TauGrid::paper);
-  }
+  // Every sampler and proposal: the kernels reproduce the engine's scalar references
+  // (TimeInformedSampler, UniformTimeInformedSampler) bit for bit, on any thread count.
+  Kernels(const kernels::PackedLibrary& packed, const Box& bounds, const SamplerOptions& options)
+      : sampler(packed, bounds, options) {}
 
   // Whether samples [first, first + count) of (T, seed) are in the draw-ahead cache. ahead_T
   // starts at kNoSolution, which is never asked for: no hit before the first draw.
@@ -69,18 +57,20 @@ struct TimeInformedExploration::Kernels {
   }
 };
 
-TimeInformedExploration::TimeInformedExploration(const Problem& problem,
-                                                 const ReachLibrary& library, Options options)
-    : InformedPropagation(problem),
-      kernels_(std::make_unique<Kernels>(problem, library, options)),
-      options_(options) {}
+TimeInformedSampling::TimeInformedSampling(const Problem& problem,
+                                           std::shared_ptr<const KernelLibrary> library,
+                                           const SamplerOptions& options)
+    : uniform_(problem.state_bounds),
+      library_(std::move(library)),
+      kernels_(
+          std::make_unique<Kernels>(library_->packed().library, problem.state_bounds, options)) {}
 
-TimeInformedExploration::~TimeInformedExploration() = default;
+TimeInformedSampling::~TimeInformedSampling() = default;
 
-void TimeInformedExploration::sampleBatch(double best_cost, std::uint64_t seed,
-                                          std::uint64_t first_index, StateBatch samples) {
+void TimeInformedSampling::sampleBatch(double best_cost, std::uint64_t seed,
+                                       std::uint64_t first_index, StateBatch samples) {
   if (best_cost == kNoSolution) {
-    UniformExploration::sampleBatch(best_cost, seed, first_index, samples);
+    uniform_.sampleBatch(best_cost, seed, first_index, samples);
     return;
   }
   Kernels& k = *kernels_;
@@ -109,23 +99,9 @@ void TimeInformedExploration::sampleBatch(double best_cost, std::uint64_t seed,
   calls_ += count;
 }
 
-void TimeInformedExploration::includeBatch(double best_cost, ConstStateBatch states,
-                                           std::span<const double> costs,
-                                           std::span<std::uint8_t> keep) {
-  if (best_cost == kNoSolution) {
-    std::fill(keep.begin(), keep.end(), std::uint8_t{1});
-    return;
-  }
-  const Kernels& k = *kernels_;
-  if (k.paper_grid) {
-    for (std::size_t i = 0; i < costs.size(); ++i) {
-      keep[i] = k.paper_grid->include(states.col(Eigen::Index(i)), costs[i], best_cost);
-    }
-    return;
-  }
-  k.inclusion.includeParallel(
-      {std::span(states.data(), std::size_t(states.size())), int(states.rows()), costs.size()},
-      costs, best_cost, keep);
+void TimeInformedSampling::addCounters(StrategyCounters& counters) const {
+  counters.emplace_back("sampler_calls", calls_);
+  counters.emplace_back("fallbacks", fallbacks_);
 }
 
 }  // namespace tie
