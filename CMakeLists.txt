@@ -76,6 +76,10 @@ find_package(CLI11 REQUIRED)
 find_package(ompl REQUIRED)
 find_package(fcl REQUIRED)
 find_package(nanoflann REQUIRED)  # header-only, used in planners/ sources only
+# COIN-OR CLP, the LP solver of the engine's ZOH steering (docs/steering.md; EPL). Debian ships
+# pkg-config files only.
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(CLP REQUIRED IMPORTED_TARGET clp)
 
 list(APPEND CMAKE_MODULE_PATH ${PROJECT_SOURCE_DIR}/cmake)
 include(TieLibrary)

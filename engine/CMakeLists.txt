@@ -25,8 +25,14 @@ tie_add_library(engine
   src/ellipsoid_fusion.cpp
   src/pair_proposals.cpp
   src/uniform_time_informed_sampler.cpp
+  src/zoh_steering.cpp
+  src/steering_lp.cpp
+  src/reach_screen.cpp
+  src/norm_cone.cpp
 )
-target_link_libraries(tie_engine PUBLIC Eigen3::Eigen PRIVATE TBB::tbb yaml-cpp)
+# CLP is private: no CLP header is reachable from tie's public headers (the LP lives behind
+# ZohSteering's pointer to its implementation).
+target_link_libraries(tie_engine PUBLIC Eigen3::Eigen PRIVATE TBB::tbb yaml-cpp PkgConfig::CLP)
 # No implicit FMA contraction, here and in everything that includes our headers (PUBLIC): the
 # batched kernels reproduce the engine's samples bit for bit, which needs a * b + c to round the
 # same way in both, whatever the optimisation level or instrumentation (GCC contracts by default

@@ -32,5 +32,11 @@ inline constexpr std::int64_t kMaxRecursionSteps = 10'000'000;
 inline constexpr int kMaxAttempts = 100'000;
 // Propagation steps per control (planner.max_steps).
 inline constexpr int kMaxStepsPerControl = 100'000;
+// Steps of one ZohSteering search (max_steps, tie bound --max-steps): the search may solve an LP
+// for every N up to it.
+inline constexpr int kMaxSteerSteps = 5000;
+// Matrix entries of the steering LP at max_steps, max_steps x n x (n + 2 m + 1) (CLP keeps a
+// row and a column copy, about 24 bytes per entry: 100 MiB at the limit).
+inline constexpr std::int64_t kMaxSteerEntries = std::int64_t(1) << 22;
 
 }  // namespace tie
