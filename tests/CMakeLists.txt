@@ -121,3 +121,7 @@ if(TIE_BUILD_PYTHON)
   endforeach()
   set_tests_properties(python_concurrency PROPERTIES RUN_SERIAL ON)
 endif()
+# ZOH steering and the minimum-time bounds (docs/steering.md); GLPK (GPL, test-only) is the
+# independent LP reference of the brute-force comparisons.
+tie_add_test(test_zoh_steering)
+target_link_libraries(test_zoh_steering PRIVATE glpk)

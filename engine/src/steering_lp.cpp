@@ -8,8 +8,6 @@
 #include <CoinFinite.hpp>
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
-#include <cstdlib>
 #include <limits>
 
 namespace tie::steering {
@@ -18,7 +16,7 @@ namespace {
 const double kInf = COIN_DBL_MAX;
 // Feasibility tolerance of the simplex: far below the margins of docs/steering.md (1e-9 relative
 // and up), so that a solution CLP calls feasible re-simulates inside sets shrunk by them.
-constexpr double kPrimalTolerance = 1e-10;
+constexpr double kPrimalTolerance = 1e-9;
 // Levels of the norm cones: the target's ball within a factor 1 + 1.9e-5 per tree level, each
 // control piece's within 1 + 3e-4 (docs/steering.md, "The ball as a polytope").
 constexpr int kTargetLevels = 8;
@@ -106,10 +104,10 @@ void SteeringLp::setTarget(const Eigen::VectorXd& center, const std::vector<bool
   for (int i = 0; i < n_; ++i) {
     if (active_[i]) {
       model_->setRowBounds(i, -center[i], -center[i]);
-      model_->setColumnBounds(i, -kInf, kInf);
+      setColumn(i, -kInf, kInf);
     } else {
       model_->setRowBounds(i, -kInf, kInf);
-      model_->setColumnBounds(i, 0.0, 0.0);
+      setColumn(i, 0.0, 0.0);
     }
   }
 }
@@ -118,27 +116,34 @@ void SteeringLp::setTarget(const Eigen::VectorXd& center, const std::vector<bool
 // nonbasic column keeps a status that its new bounds allow; when the start moves, the old
 // start (nonbasic, fixed) and the new one (basic, a state until now) swap their statuses, so the
 // basis stays one of the same motion instead of a state jumping to a bound.
+void SteeringLp::setColumn(int c, double lo, double up, std::vector<int>* unfixed,
+                           std::vector<int>* fixed) {
+  ClpSimplex& lp = *model_;
+  lp.setColumnBounds(c, lo, up);
+  const ClpSimplex::Status st = lp.getColumnStatus(c);
+  if (st == ClpSimplex::basic) {
+    if (lo == up && fixed != nullptr) fixed->push_back(c);
+    return;
+  }
+  const bool has_lower = lo > -kInf, has_upper = up < kInf;
+  if (lo == up) {
+    lp.setColumnStatus(c, ClpSimplex::isFixed);
+    return;
+  }
+  if (st == ClpSimplex::isFixed && unfixed != nullptr) unfixed->push_back(c);
+  // A nonbasic status its bounds allow: at a finite bound (the one it was at if it still
+  // exists), else free.
+  if (st == ClpSimplex::atUpperBound && has_upper) return;
+  if (st == ClpSimplex::atLowerBound && has_lower) return;
+  lp.setColumnStatus(c, has_lower   ? ClpSimplex::atLowerBound
+                        : has_upper ? ClpSimplex::atUpperBound
+                                    : ClpSimplex::isFree);
+}
+
 void SteeringLp::applyStateBounds() {
   ClpSimplex& lp = *model_;
   std::vector<int> unfixed, fixed;  // nonbasic fixed columns now free to move; basic ones now fixed
-  const auto set = [&](int c, double lo, double up) {
-    lp.setColumnBounds(c, lo, up);
-    const ClpSimplex::Status st = lp.getColumnStatus(c);
-    if (st == ClpSimplex::basic) {
-      if (lo == up) fixed.push_back(c);
-      return;
-    }
-    if (lo == up) {
-      lp.setColumnStatus(c, ClpSimplex::isFixed);
-    } else if (st == ClpSimplex::isFixed) {
-      unfixed.push_back(c);
-      lp.setColumnStatus(c, lo > -kInf
-                                ? ClpSimplex::atLowerBound
-                                : (up < kInf ? ClpSimplex::atUpperBound : ClpSimplex::isFree));
-    } else if (lo <= -kInf && up >= kInf) {
-      lp.setColumnStatus(c, ClpSimplex::isFree);
-    }
-  };
+  const auto set = [&](int c, double lo, double up) { setColumn(c, lo, up, &unfixed, &fixed); };
   for (int i = 0; i <= capacity_; ++i) {
     const int y = y_col_[i];
     for (int r = 0; r < n_; ++r) {
@@ -160,9 +165,8 @@ void SteeringLp::applyStateBounds() {
 
 void SteeringLp::setSets(const LpSets& sets) {
   sets_ = sets;
-  model_->setColumnBounds(target_tree_.root, 0.0, std::max(0.0, sets_.target));
-  for (const int root : piece_root_)
-    model_->setColumnBounds(root, 0.0, std::max(0.0, sets_.control));
+  setColumn(target_tree_.root, 0.0, std::max(0.0, sets_.target));
+  for (const int root : piece_root_) setColumn(root, 0.0, std::max(0.0, sets_.control));
   applyStateBounds();
 }
 
@@ -176,6 +180,7 @@ void SteeringLp::setSteps(int steps) {
 
 void SteeringLp::trim(int steps) {
   if (capacity_ <= 2 * steps + 32) return;
+  dropWork();
   ClpSimplex& lp = *model_;
   std::vector<int> which;
   for (int r = step_row_[steps]; r < lp.getNumRows(); ++r) which.push_back(r);
@@ -195,7 +200,15 @@ void SteeringLp::trim(int steps) {
   applyStateBounds();
 }
 
+// The work areas and factorisation CLP kept for warm solves describe the old size: they go
+// before rows or columns are added or deleted (kept, they made later solves wrong).
+void SteeringLp::dropWork() {
+  model_->setWhatsChanged(0);
+  rebuilt_ = true;
+}
+
 void SteeringLp::appendSteps(int to) {
+  dropWork();
   ClpSimplex& lp = *model_;
   LpBlock block(lp);
   // Step by step: the piece's controls and norm tree (rows and columns), y_{i+1}, the step's
@@ -244,16 +257,18 @@ void SteeringLp::appendSteps(int to) {
   step_col_.push_back(lp.getNumCols());
   capacity_ = to;
   rebuilt_ = true;
-  for (const int root : piece_root_)
-    model_->setColumnBounds(root, 0.0, std::max(0.0, sets_.control));
+  for (const int root : piece_root_) setColumn(root, 0.0, std::max(0.0, sets_.control));
 }
 
 LpOutcome SteeringLp::solve() {
   ClpSimplex& lp = *model_;
   for (int attempt = 0; attempt < 2; ++attempt) {
     ++solves_;
-    if (attempt == 1) lp.allSlackBasis(true);  // no verdict from the warm start: from scratch
-    lp.dual(0, rebuilt_ || attempt == 1 ? kKeepWork : kWarm);
+    if (attempt == 1) {  // no verdict from the warm start: from scratch
+      dropWork();
+      lp.allSlackBasis(true);
+    }
+    lp.dual(0, rebuilt_ ? kKeepWork : kWarm);
     rebuilt_ = false;
     if (lp.status() == 0) return LpOutcome::feasible;
     if (lp.status() == 1) return LpOutcome::infeasible;

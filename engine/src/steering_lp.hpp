@@ -64,6 +64,11 @@ class SteeringLp {
  private:
   void appendSteps(int to);
   void applyStateBounds();
+  void dropWork();
+  // New bounds for column c and a nonbasic status they allow; lists the columns that stop or
+  // start being fixed when asked to.
+  void setColumn(int c, double lower, double upper, std::vector<int>* unfixed = nullptr,
+                 std::vector<int>* fixed = nullptr);
 
   int n_ = 0, m_ = 0, hold_ = 1;
   bool ellipsoid_ = false;

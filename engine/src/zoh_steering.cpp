@@ -20,10 +20,10 @@ namespace {
 
 // The outer polytopes are widened by this (relative) against round-off, so that an LP verdict
 // "infeasible" stays a proof for the exact sets.
-constexpr double kOuterMargin = 1e-9;
+constexpr double kOuterMargin = 1e-7;
 // The inner polytopes are shrunk by these in turn while a re-simulated candidate lands a hair
 // outside the exact sets (docs/steering.md, "Margins").
-constexpr double kInnerMargins[] = {1e-9, 1e-7, 1e-5};
+constexpr double kInnerMargins[] = {1e-7, 1e-6, 1e-5};
 
 std::string count(Eigen::Index k) {
   return std::to_string(k) + (k == 1 ? " entry" : " entries");
