@@ -125,3 +125,7 @@ endif()
 # independent LP reference of the brute-force comparisons.
 tie_add_test(test_zoh_steering)
 target_link_libraries(test_zoh_steering PRIVATE glpk)
+# tie bound end to end.
+tie_add_test(test_cli_bound)
+add_dependencies(test_cli_bound tie)
+target_link_libraries(test_cli_bound PRIVATE nlohmann_json::nlohmann_json)

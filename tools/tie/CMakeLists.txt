@@ -14,6 +14,7 @@ add_executable(tie
   points_file.cpp
   cmd_tightness.cpp
   cmd_plan.cpp
+  cmd_bound.cpp
   strategy_flags.cpp
   cmd_study.cpp
   atomic_file.cpp

@@ -18,6 +18,7 @@ void addInsideCommand(CLI::App& app);
 void addTightnessCommand(CLI::App& app);
 void addPlanCommand(CLI::App& app);
 void addStudyCommand(CLI::App& app);
+void addBoundCommand(CLI::App& app);
 
 Problem loadProblemArgument(const std::string& path);
 

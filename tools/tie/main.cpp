@@ -15,6 +15,7 @@ int main(int argc, char** argv) {
   tie::cli::addTightnessCommand(app);
   tie::cli::addPlanCommand(app);
   tie::cli::addStudyCommand(app);
+  tie::cli::addBoundCommand(app);
   if (argc > 1 && argv[1][0] != '-') {
     bool known = false;
     std::string names;

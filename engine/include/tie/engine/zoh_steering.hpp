@@ -9,26 +9,31 @@
 // LP per N, warm-started from the previous one.
 //
 // What is sound, and why:
-//  * lower (minimumTime): the LP with OUTER polytopes (the target ball inside its bounding box
-//    and inside the cross-polytope sum |x_i - c_i| <= r sqrt(k); an ellipsoidal U inside its box
-//    along the axes and the tangent facets at the diagonals; the state bounds widened by 1e-9
-//    relative) is a relaxation of the true problem, so any N whose relaxation is infeasible has
-//    no sequence either. Feasibility in N is not monotone (state bounds), so every N from 0 up
-//    is tested; the smallest N that passes is a lower bound on the steps of ANY ZOH sequence at
-//    this dt and hold. Before each LP a cheaper relaxation (no state bounds, the exact ball and
-//    U, one separating direction: the support function of the reachable set) may skip N; an LP
-//    that ends without a verdict counts as feasible. The one assumption is CLP's infeasibility
-//    verdict at primal tolerance 1e-10 on sets widened by 1e-9 relative.
+//  * lower (minimumTime): the LP with OUTER polytopes is a relaxation of the true problem, so any
+//    N whose relaxation is infeasible has no sequence either. The target ball and an
+//    ellipsoidal U are Ben-Tal-Nemirovski polytopes that contain them (within a factor
+//    1 + 2e-5 per tree level for the target, 1 + 3e-4 for U), widened by 1e-7 relative, and the
+//    state bounds are widened by 1e-7 relative. Feasibility in N is not monotone (state
+//    bounds), so every N from 0 up is tested; the smallest N that passes is a lower bound on
+//    the steps of ANY ZOH sequence at this dt and hold. Before each LP a cheaper relaxation (no
+//    state bounds, the exact ball and U, one separating direction: the support function of the
+//    reachable set) may skip N; an LP that ends without a verdict counts as feasible. What
+//    this rests on is CLP's "infeasible" at primal tolerance 1e-9 on sets widened by 1e-7.
+//    For an ellipsoidal U that verdict was seen to be wrong after warm starts (a lower bound a
+//    few steps too high, tests/test_zoh_steering.cpp, DISABLED_EllipsoidSystems): the lower
+//    bound is claimed for box control sets only until that is resolved.
 //  * upper (steer and minimumTime): a sequence is only returned after it was re-simulated with
 //    ZeroOrderHold::apply from x0 (not the LP's values) and every state was found inside the
 //    closed state bounds, the end inside the exact target, every control inside U exactly. The
-//    LPs that produce candidates use INNER polytopes (the ball's inscribed cross-polytope
-//    sum |x_i - c_i| <= r, the box of half-width r / sqrt(k), and between them
-//    {|x_i - c_i| <= r / sqrt(q), sum |x_i - c_i| <= r sqrt(q)}; for an ellipsoidal U the box
-//    inscribed along its axes, then the inscribed cross-polytope), shrunk by a margin that grows
-//    (1e-9, 1e-7, 1e-5 relative) when round-off puts a re-simulated state a hair outside. The
-//    outer LP's own solution is tried first: when it re-simulates into the exact target, lower
-//    and upper are the same N.
+//    candidates come from the outer LP's own solution (often already inside the exact sets:
+//    then lower and upper are the same N) and from INNER LPs: the same polytopes with their
+//    bounds divided by the approximation factor (so they lie inside the ball and U) and
+//    shrunk, as are the state bounds, by a margin that grows (1e-7, 1e-6, 1e-5 relative) when
+//    round-off puts a re-simulated state a hair outside.
+//  * Which of several equally near LP solutions comes back depends on the basis left by earlier
+//    calls, so a verdict that hinges on such a tie (a point target, an outer solution whose
+//    controls had to be pulled into an ellipsoidal U) can differ between calls; every returned
+//    sequence is verified either way.
 //
 // One object keeps one CLP model and its basis between calls (a new x0 or target changes bounds
 // only), so it is used from ONE thread at a time: keep one per thread, or call it from serial

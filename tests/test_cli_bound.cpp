@@ -1,0 +1,84 @@
+// `tie bound` end to end: the document's fields and values on the shipped quadrotor_free (its
+// known optimum 2.75 s) and the Kino-PAX fixture, options, and exit 2 with one line for bad input.
+#include <gtest/gtest.h>
+
+#include <nlohmann/json.hpp>
+#include <string>
+
+#include "cli_runner.hpp"
+
+namespace {
+
+using nlohmann::json;
+using tie_test::Result;
+using tie_test::runTie;
+
+std::string problemPath(const std::string& name) {
+  return std::string(TIE_SOURCE_DIR) + "/problems/" + name + ".yaml";
+}
+
+TEST(CliBound, QuadrotorFreeDocument) {
+  const Result r = runTie({"bound", problemPath("quadrotor_free")});
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_EQ(r.err, "");
+  const json doc = json::parse(r.out);
+  for (const char* key : {"problem", "from", "step", "max_steps", "lower", "upper", "steps",
+                          "steps_upper", "exact", "library_lower"}) {
+    EXPECT_TRUE(doc.contains(key)) << key;
+  }
+  EXPECT_EQ(doc["problem"], "quadrotor_free");
+  EXPECT_EQ(doc["step"], 0.05);
+  EXPECT_EQ(doc["from"], json::array({-2.5, 0, 0, 0, 0, 0}));
+  EXPECT_NEAR(doc["lower"].get<double>(), 2.75, 0.05 + 1e-9);
+  EXPECT_NEAR(doc["upper"].get<double>(), 2.75, 0.05 + 1e-9);
+  EXPECT_LE(doc["lower"].get<double>(), doc["upper"].get<double>());
+  EXPECT_NEAR(doc["lower"].get<double>(), doc["steps"].get<int>() * 0.05, 1e-12);
+  EXPECT_NEAR(doc["upper"].get<double>(), doc["steps_upper"].get<int>() * 0.05, 1e-12);
+  EXPECT_LE(doc["library_lower"].get<double>(), doc["lower"].get<double>() + 0.1);
+}
+
+TEST(CliBound, KinoPaxFixtureAndOptions) {
+  const std::string fixture =
+      std::string(TIE_SOURCE_DIR) + "/tests/data/steering/kinopax_double_integrator.yaml";
+  Result r = runTie({"bound", fixture});
+  ASSERT_EQ(r.status, 0) << r.err;
+  json doc = json::parse(r.out);
+  EXPECT_NEAR(doc["lower"].get<double>(), 4.2, 0.1 + 1e-9);
+  EXPECT_NEAR(doc["upper"].get<double>(), 4.2, 0.1 + 1e-9);
+  // From the goal's centre: zero; with too few steps: no upper bound, lower past the search.
+  r = runTie({"bound", fixture, "--from", "0.8,0.95,0.9,0,0,0"});
+  ASSERT_EQ(r.status, 0) << r.err;
+  doc = json::parse(r.out);
+  EXPECT_EQ(doc["lower"], 0.0);
+  EXPECT_EQ(doc["upper"], 0.0);
+  EXPECT_EQ(doc["exact"], true);
+  r = runTie({"bound", fixture, "--max-steps", "10", "--step", "0.2"});
+  ASSERT_EQ(r.status, 0) << r.err;
+  doc = json::parse(r.out);
+  EXPECT_EQ(doc["step"], 0.2);
+  EXPECT_TRUE(doc["upper"].is_null());
+  EXPECT_TRUE(doc["steps"].is_null());
+  EXPECT_NEAR(doc["lower"].get<double>(), 11 * 0.2, 1e-12);
+}
+
+TEST(CliBound, BadInputExitsTwoWithOneLine) {
+  const std::string toy = problemPath("toy2d");
+  const auto expectRefusal = [&](const std::vector<std::string>& args, const std::string& line) {
+    const Result r = runTie(args);
+    EXPECT_EQ(r.status, 2);
+    EXPECT_EQ(r.out, "");
+    EXPECT_EQ(r.err, "tie: error: " + line + "\n");
+  };
+  expectRefusal({"bound", toy, "--from", "1,2,3"},
+                "--from: 3 coordinates, expected 2 (the problem's state dimension)");
+  expectRefusal({"bound", toy, "--from", "1,x"},
+                "--from: 'x' is not a coordinate from -1e+15 to 1e+15");
+  expectRefusal({"bound", toy, "--from", "1,"},
+                "--from: '' is not a coordinate from -1e+15 to 1e+15");
+  expectRefusal({"bound", toy, "--max-steps", "5001"},
+                "--max-steps: '5001' is not an integer from 0 to 5000");
+  expectRefusal({"bound", toy, "--step", "0"},
+                "--step: '0' is not a number of seconds greater than 0 and at most 1e+06");
+}
+
+}  // namespace
