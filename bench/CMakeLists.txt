@@ -3,6 +3,7 @@ add_executable(tie_bench
   bench_main.cpp
   bench_library_build.cpp
   bench_planner.cpp
+  bench_steering.cpp
 )
 target_link_libraries(tie_bench PRIVATE tie::engine tie::planners tie::ompl benchmark::benchmark)
 target_compile_definitions(tie_bench PRIVATE TIE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

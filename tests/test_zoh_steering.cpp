@@ -188,15 +188,8 @@ TEST_P(RandomSteering, SteerIsValidAndLowerBoundIsSound) {
 INSTANTIATE_TEST_SUITE_P(Systems, RandomSteering,
                          ::testing::Values(Case{"box_1d", 1, 1, false}, Case{"box_2d", 2, 1, false},
                                            Case{"box_4d", 4, 2, false},
-                                           Case{"ellipsoid_3d", 3, 2, true}),
-                         [](const auto& info) { return std::string(info.param.name); });
-// OPEN DEFECT (kept visible, not deleted): with an ellipsoidal U of these sizes a minimumTime
-// call after other searches on the same object sometimes reports steps_lower one to three steps
-// above a sequence that a later steer call verifies (CLP ends a warm-started solve of the outer
-// LP in "infeasible" although a fresh object finds it feasible). Until that is understood the
-// lower bound is not claimed sound for ellipsoidal control sets (docs/steering.md).
-INSTANTIATE_TEST_SUITE_P(DISABLED_EllipsoidSystems, RandomSteering,
-                         ::testing::Values(Case{"ellipsoid_4d_1input", 4, 1, true},
+                                           Case{"ellipsoid_3d", 3, 2, true},
+                                           Case{"ellipsoid_4d_1input", 4, 1, true},
                                            Case{"ellipsoid_5d", 5, 3, true}),
                          [](const auto& info) { return std::string(info.param.name); });
 

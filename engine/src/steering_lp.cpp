@@ -271,7 +271,19 @@ LpOutcome SteeringLp::solve() {
     lp.dual(0, rebuilt_ ? kKeepWork : kWarm);
     rebuilt_ = false;
     if (lp.status() == 0) return LpOutcome::feasible;
-    if (lp.status() == 1) return LpOutcome::infeasible;
+    if (lp.status() == 1) {
+      // With an ellipsoidal U (a norm tree per piece) CLP's dual simplex was seen to end in
+      // "infeasible" on feasible LPs, from warm and from fresh starts alike, where its primal
+      // simplex finds the feasible point (tests/test_zoh_steering.cpp, EllipsoidSystems). The
+      // lower bound rests on this verdict, so there it needs both.
+      if (ellipsoid_) {
+        ++solves_;
+        lp.primal(0, kKeepWork);
+        if (lp.status() == 0) return LpOutcome::feasible;
+        if (lp.status() != 1) return LpOutcome::unknown;
+      }
+      return LpOutcome::infeasible;
+    }
   }
   return LpOutcome::unknown;
 }

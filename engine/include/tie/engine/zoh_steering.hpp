@@ -18,10 +18,9 @@
 //    the steps of ANY ZOH sequence at this dt and hold. Before each LP a cheaper relaxation (no
 //    state bounds, the exact ball and U, one separating direction: the support function of the
 //    reachable set) may skip N; an LP that ends without a verdict counts as feasible. What
-//    this rests on is CLP's "infeasible" at primal tolerance 1e-9 on sets widened by 1e-7.
-//    For an ellipsoidal U that verdict was seen to be wrong after warm starts (a lower bound a
-//    few steps too high, tests/test_zoh_steering.cpp, DISABLED_EllipsoidSystems): the lower
-//    bound is claimed for box control sets only until that is resolved.
+//    this rests on is CLP's "infeasible" at primal tolerance 1e-9 on sets widened by 1e-7; for
+//    an ellipsoidal U, where CLP's dual simplex was seen to call feasible LPs infeasible, the
+//    verdict is confirmed by its primal simplex.
 //  * upper (steer and minimumTime): a sequence is only returned after it was re-simulated with
 //    ZeroOrderHold::apply from x0 (not the LP's values) and every state was found inside the
 //    closed state bounds, the end inside the exact target, every control inside U exactly. The
