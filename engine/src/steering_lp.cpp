@@ -119,6 +119,8 @@ void SteeringLp::setTarget(const Eigen::VectorXd& center, const std::vector<bool
 void SteeringLp::setColumn(int c, double lo, double up, std::vector<int>* unfixed,
                            std::vector<int>* fixed) {
   ClpSimplex& lp = *model_;
+  // Unchanged bounds are left alone: every change costs CLP work at the next solve.
+  if (lp.getColLower()[c] == lo && lp.getColUpper()[c] == up) return;
   lp.setColumnBounds(c, lo, up);
   const ClpSimplex::Status st = lp.getColumnStatus(c);
   if (st == ClpSimplex::basic) {
