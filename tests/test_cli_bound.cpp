@@ -1,11 +1,13 @@
 // `tie bound` end to end: the document's fields and values on the shipped quadrotor_free (its
-// known optimum 2.75 s) and the Kino-PAX fixture, options, and exit 2 with one line for bad input.
+// known optimum 2.75 s) and the Kino-PAX fixture, and its options (the refusals of bad values
+// are in test_cli_limits.cpp with the other subcommands').
 #include <gtest/gtest.h>
 
 #include <nlohmann/json.hpp>
 #include <string>
 
 #include "cli_runner.hpp"
+#include "test_support.hpp"
 
 namespace {
 
@@ -13,9 +15,7 @@ using nlohmann::json;
 using tie_test::Result;
 using tie_test::runTie;
 
-std::string problemPath(const std::string& name) {
-  return std::string(TIE_SOURCE_DIR) + "/problems/" + name + ".yaml";
-}
+using tie::test::problemPath;
 
 TEST(CliBound, QuadrotorFreeDocument) {
   const Result r = runTie({"bound", problemPath("quadrotor_free")});
@@ -59,26 +59,6 @@ TEST(CliBound, KinoPaxFixtureAndOptions) {
   EXPECT_TRUE(doc["upper"].is_null());
   EXPECT_TRUE(doc["steps"].is_null());
   EXPECT_NEAR(doc["lower"].get<double>(), 11 * 0.2, 1e-12);
-}
-
-TEST(CliBound, BadInputExitsTwoWithOneLine) {
-  const std::string toy = problemPath("toy2d");
-  const auto expectRefusal = [&](const std::vector<std::string>& args, const std::string& line) {
-    const Result r = runTie(args);
-    EXPECT_EQ(r.status, 2);
-    EXPECT_EQ(r.out, "");
-    EXPECT_EQ(r.err, "tie: error: " + line + "\n");
-  };
-  expectRefusal({"bound", toy, "--from", "1,2,3"},
-                "--from: 3 coordinates, expected 2 (the problem's state dimension)");
-  expectRefusal({"bound", toy, "--from", "1,x"},
-                "--from: 'x' is not a coordinate from -1e+15 to 1e+15");
-  expectRefusal({"bound", toy, "--from", "1,"},
-                "--from: '' is not a coordinate from -1e+15 to 1e+15");
-  expectRefusal({"bound", toy, "--max-steps", "5001"},
-                "--max-steps: '5001' is not an integer from 0 to 5000");
-  expectRefusal({"bound", toy, "--step", "0"},
-                "--step: '0' is not a number of seconds greater than 0 and at most 1e+06");
 }
 
 }  // namespace

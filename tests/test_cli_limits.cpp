@@ -94,6 +94,20 @@ TEST(CliLimits, PlanNumbersAreStrict) {
                 "--directions: '-2' is not an integer from 0 to 1000");
 }
 
+TEST(CliLimits, BoundOptionsAreStrict) {
+  const std::string toy = problemPath("toy2d");
+  expectRefused({"bound", toy, "--from", "1,2,3"},
+                "--from: 3 coordinates, expected 2 (the problem's state dimension)");
+  expectRefused({"bound", toy, "--from", "1,x"},
+                "--from: 'x' is not a coordinate from -1e+15 to 1e+15");
+  expectRefused({"bound", toy, "--from", "1,"},
+                "--from: '' is not a coordinate from -1e+15 to 1e+15");
+  expectRefused({"bound", toy, "--max-steps", "5001"},
+                "--max-steps: '5001' is not an integer from 0 to 5000");
+  expectRefused({"bound", toy, "--step", "0"},
+                "--step: '0' is not a number of seconds greater than 0 and at most 1e+06");
+}
+
 TEST(CliLimits, ReachSampleTightnessNumbersAreStrict) {
   const std::string p = problemPath("toy2d");
   expectRefused({"reach", p, "--directions", "100000"},
