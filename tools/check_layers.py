@@ -13,7 +13,8 @@ headers its public headers may pull in:
     everything else    anything (tools/, bench/, tests/, examples/, python/, fuzz/)
 
 and no public header of engine/ or planners/ includes oneTBB (targets link it privately; the
-kernels take a tbb::task_arena, so kernels' public headers may).
+kernels take a tbb::task_arena, so kernels' public headers may), and no public header at all
+includes COIN-OR CLP (the engine links it privately, behind ZohSteering's implementation).
 """
 import pathlib
 import re
@@ -29,6 +30,8 @@ RULES = {
     "adapters/ompl": ({"engine", "planners", "ompl"}, {"engine", "planners", "ompl"}),
 }
 NO_TBB_IN_PUBLIC = {"engine", "planners"}
+# COIN-OR headers: Clp*.hpp, Coin*.hpp (Debian puts them in include/coin, on the include path).
+CLP_HEADER = re.compile(r"^(coin/)?(Clp|Coin|Osi)")
 
 
 def main():
@@ -53,6 +56,8 @@ def main():
                         errors.append(f"{where}: a {folder} {kind} includes {target}")
                 elif target.startswith(("tbb/", "oneapi/")) and is_public and folder in NO_TBB_IN_PUBLIC:
                     errors.append(f"{where}: a public {folder} header includes oneTBB ({target})")
+                elif CLP_HEADER.match(target) and is_public:
+                    errors.append(f"{where}: a public {folder} header includes CLP ({target})")
     for e in errors:
         print(e, file=sys.stderr)
     if not errors:
