@@ -49,7 +49,7 @@ void LpBlock::appendTo(ClpSimplex& model) const {
 
 namespace {
 
-const double kInf = COIN_DBL_MAX;
+const double kNoBound = COIN_DBL_MAX;
 
 struct Input {
   int column;
@@ -58,25 +58,25 @@ struct Input {
 
 // xi >= |x| as one or two rows.
 void addAbove(LpBlock& block, int xi, Input x) {
-  block.addRow(0.0, kInf, {{xi, 1.0}, {x.column, -1.0}});
-  if (!x.nonnegative) block.addRow(0.0, kInf, {{xi, 1.0}, {x.column, 1.0}});
+  block.addRow(0.0, kNoBound, {{xi, 1.0}, {x.column, -1.0}});
+  if (!x.nonnegative) block.addRow(0.0, kNoBound, {{xi, 1.0}, {x.column, 1.0}});
 }
 
 int addCone(LpBlock& block, Input a, Input b, int levels) {
-  int xi = block.addColumn(0.0, kInf), eta = block.addColumn(0.0, kInf);
+  int xi = block.addColumn(0.0, kNoBound), eta = block.addColumn(0.0, kNoBound);
   addAbove(block, xi, a);
   addAbove(block, eta, b);
   for (int j = 1; j <= levels; ++j) {
     const double theta = std::numbers::pi / std::ldexp(1.0, j + 1);
     const double c = std::cos(theta), s = std::sin(theta);
-    const int next_xi = block.addColumn(0.0, kInf), next_eta = block.addColumn(0.0, kInf);
+    const int next_xi = block.addColumn(0.0, kNoBound), next_eta = block.addColumn(0.0, kNoBound);
     block.addRow(0.0, 0.0, {{next_xi, 1.0}, {xi, -c}, {eta, -s}});
-    block.addRow(0.0, kInf, {{next_eta, 1.0}, {xi, s}, {eta, -c}});
-    block.addRow(0.0, kInf, {{next_eta, 1.0}, {xi, -s}, {eta, c}});
+    block.addRow(0.0, kNoBound, {{next_eta, 1.0}, {xi, s}, {eta, -c}});
+    block.addRow(0.0, kNoBound, {{next_eta, 1.0}, {xi, -s}, {eta, c}});
     xi = next_xi;
     eta = next_eta;
   }
-  block.addRow(-kInf, 0.0,
+  block.addRow(-kNoBound, 0.0,
                {{eta, 1.0}, {xi, -std::tan(std::numbers::pi / std::ldexp(1.0, levels + 1))}});
   return xi;
 }
@@ -88,7 +88,7 @@ NormTree addNormTree(LpBlock& block, const std::vector<int>& columns, int levels
   for (const int c : columns) layer.push_back({c, false});
   NormTree tree;
   if (layer.size() == 1) {
-    tree.root = block.addColumn(0.0, kInf);
+    tree.root = block.addColumn(0.0, kNoBound);
     addAbove(block, tree.root, layer[0]);
     return tree;
   }

@@ -25,11 +25,11 @@ constexpr double kOuterMargin = 1e-7;
 // outside the exact sets (docs/steering.md, "Margins").
 constexpr double kInnerMargins[] = {1e-7, 1e-6, 1e-5};
 
-std::string count(Eigen::Index k) {
+std::string entryCount(Eigen::Index k) {
   return std::to_string(k) + (k == 1 ? " entry" : " entries");
 }
 
-void checkFinite(const Eigen::VectorXd& v, const std::string& field) {
+void checkFiniteEntries(const Eigen::VectorXd& v, const std::string& field) {
   for (Eigen::Index i = 0; i < v.size(); ++i) {
     if (!std::isfinite(v[i]))
       throw InputError(field + ": entry " + std::to_string(i) + " is " + numberText(v[i]) +
@@ -37,13 +37,14 @@ void checkFinite(const Eigen::VectorXd& v, const std::string& field) {
   }
 }
 
-void checkControls(const ControlSet& u, Eigen::Index m) {
+void checkSteeringControls(const ControlSet& u, Eigen::Index m) {
   if (u.kind == ControlSet::Kind::box) {
     if (u.lower.size() != m || u.upper.size() != m)
-      throw InputError("controls: the box has " + count(u.lower.size()) + " and " +
-                       count(u.upper.size()) + ", the system " + std::to_string(m) + " inputs");
-    checkFinite(u.lower, "controls.lower");
-    checkFinite(u.upper, "controls.upper");
+      throw InputError("controls: the box has " + entryCount(u.lower.size()) + " and " +
+                       entryCount(u.upper.size()) + ", the system " + std::to_string(m) +
+                       " inputs");
+    checkFiniteEntries(u.lower, "controls.lower");
+    checkFiniteEntries(u.upper, "controls.upper");
     if ((u.lower.array() > u.upper.array()).any())
       throw InputError("controls: lower > upper in some coordinate");
     return;
@@ -51,7 +52,7 @@ void checkControls(const ControlSet& u, Eigen::Index m) {
   if (u.center.size() != m || u.shape.rows() != m || u.shape.cols() != m)
     throw InputError("controls: the ellipsoid is not of dimension " + std::to_string(m) +
                      " (the system's inputs)");
-  checkFinite(u.center, "controls.center");
+  checkFiniteEntries(u.center, "controls.center");
   if (!u.shape.allFinite() || Eigen::LLT<Eigen::MatrixXd>(u.shape).info() != Eigen::Success)
     throw InputError("controls.shape: not a finite positive definite matrix");
 }
@@ -112,9 +113,9 @@ struct ZohSteering::Impl {
 ZohSteering::Impl::Resolved ZohSteering::Impl::check(const Eigen::VectorXd& x0,
                                                      const SteerTarget& t, int max_steps) const {
   if (x0.size() != n())
-    throw InputError("x0: " + count(x0.size()) + ", expected " + std::to_string(n()) +
+    throw InputError("x0: " + entryCount(x0.size()) + ", expected " + std::to_string(n()) +
                      " (the state dimension)");
-  checkFinite(x0, "x0");
+  checkFiniteEntries(x0, "x0");
   Resolved r;
   r.active.assign(n(), false);
   if (t.indices.empty()) {
@@ -134,9 +135,9 @@ ZohSteering::Impl::Resolved ZohSteering::Impl::check(const Eigen::VectorXd& x0,
   }
   const auto k = static_cast<Eigen::Index>(r.indices.size());
   if (t.center.size() != k)
-    throw InputError("target.center: " + count(t.center.size()) + ", expected " +
+    throw InputError("target.center: " + entryCount(t.center.size()) + ", expected " +
                      std::to_string(k) + " (one per target coordinate)");
-  checkFinite(t.center, "target.center");
+  checkFiniteEntries(t.center, "target.center");
   if (!(t.radius >= 0.0) || !std::isfinite(t.radius))
     throw InputError("target.radius: " + numberText(t.radius) + " is not a finite number >= 0");
   if (max_steps < 0 || max_steps > kMaxSteerSteps)
@@ -260,12 +261,12 @@ ZohSteering::ZohSteering(const LinearSystem& system, double dt, const Box& state
     throw InputError("dt: " + numberText(dt) + " is not a finite number > 0");
   if (hold < 1) throw InputError("hold: " + std::to_string(hold) + " is less than 1");
   if (state_bounds.lower.size() != n || state_bounds.upper.size() != n)
-    throw InputError("state_bounds: " + count(state_bounds.lower.size()) + " and " +
-                     count(state_bounds.upper.size()) + ", expected " + std::to_string(n) +
+    throw InputError("state_bounds: " + entryCount(state_bounds.lower.size()) + " and " +
+                     entryCount(state_bounds.upper.size()) + ", expected " + std::to_string(n) +
                      " (the state dimension)");
   if ((state_bounds.lower.array() > state_bounds.upper.array()).any())
     throw InputError("state_bounds: lower > upper in some coordinate");
-  checkControls(system.controls, system.B.cols());
+  checkSteeringControls(system.controls, system.B.cols());
   impl_ = std::make_unique<Impl>(system, dt, state_bounds, hold);
 }
 
