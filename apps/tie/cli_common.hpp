@@ -24,6 +24,7 @@ void addInsideCommand(CLI::App& app);
 void addTightnessCommand(CLI::App& app);
 void addPlanCommand(CLI::App& app);
 void addStudyCommand(CLI::App& app);
+void addBoundCommand(CLI::App& app);
 
 // --cost: a finite number > 0 (InputError otherwise).
 double parseCost(const std::string& text);

@@ -2,6 +2,10 @@
 tie_add_test(test_cli)
 add_dependencies(test_cli tie)
 target_link_libraries(test_cli PRIVATE nlohmann_json::nlohmann_json)
+# tie bound end to end.
+tie_add_test(test_cli_bound)
+add_dependencies(test_cli_bound tie)
+target_link_libraries(test_cli_bound PRIVATE nlohmann_json::nlohmann_json)
 # The limits of every input (numbers, problem sizes, magnitudes) and the shell-free plot.
 tie_add_test(test_cli_limits)
 add_dependencies(test_cli_limits tie)

@@ -13,3 +13,7 @@ tie_add_test(test_uniform_sampler)
 tie_add_test(test_tightness)
 tie_add_test(test_shipped_problems)
 tie_add_test(test_problem_file_mutations)
+# ZOH steering and the minimum-time bounds (docs/steering.md); GLPK (GPL, test-only) is the
+# independent LP reference of the brute-force comparisons.
+tie_add_test(test_zoh_steering)
+target_link_libraries(test_zoh_steering PRIVATE glpk)

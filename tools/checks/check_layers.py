@@ -17,7 +17,8 @@ headers of other folders) and which external headers its public headers may pull
     bench/, tests/, examples/, fuzz/   anything
 
 No public header of engine/ or planners/ includes oneTBB (targets link it privately; the kernels
-take a tbb::task_arena, so kernels' public headers may), and no file includes a private header of
+take a tbb::task_arena, so kernels' public headers may), no public header includes COIN-OR CLP,
+and no file includes a private header of
 another folder (`../` out of its own folder) except tests and benchmarks of that folder's layer.
 
 Python files: the package (python/tie/) imports nothing of the repository's scripts; tools/ (CI
@@ -46,6 +47,9 @@ RULES = {
     "python/src": ({"engine", "kernels", "planners", "ompl", "frontend", "study"}, set()),
 }
 NO_TBB_IN_PUBLIC = {"engine", "planners"}
+# COIN-OR headers: Clp*.hpp, Coin*.hpp (Debian puts them in include/coin, on the include path):
+# no public header includes them (the engine links CLP privately, behind ZohSteering).
+CLP_HEADER = re.compile(r"^(coin/)?(Clp|Coin|Osi)")
 # Python: folder -> the repository's own modules it must not import.
 SCRIPT_NAMES = {p.stem for p in (ROOT / "scripts").glob("*.py")}
 PYTHON_RULES = {
@@ -76,6 +80,8 @@ def check_cpp(errors):
                         errors.append(f"{where}: a {folder} {kind} includes {target}")
                 elif target.startswith(("tbb/", "oneapi/")) and is_public and folder in NO_TBB_IN_PUBLIC:
                     errors.append(f"{where}: a public {folder} header includes oneTBB ({target})")
+                elif CLP_HEADER.match(target) and is_public:
+                    errors.append(f"{where}: a public {folder} header includes CLP ({target})")
                 elif '"' in line and target.startswith("../"):
                     resolved = (path.parent / target).resolve()
                     if ROOT / folder not in resolved.parents:

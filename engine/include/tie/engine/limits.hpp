@@ -89,6 +89,14 @@ inline constexpr IntegerLimit kIterations{1, 1'000'000'000'000};
 // Time budget of a run, seconds.
 inline constexpr RealLimit kSeconds{0.0, 1e6, true};
 
+// ---- steering (zoh_steering.hpp) ----
+// Steps of one ZohSteering search (max_steps, tie bound --max-steps): the search may solve an LP
+// for every N up to it.
+inline constexpr IntegerLimit kSteerSteps{0, 5000};
+// Matrix entries of the steering LP at max_steps, max_steps x n x (n + 2 m + 1) (CLP keeps a
+// row and a column copy, about 24 bytes per entry: 100 MiB at the limit).
+inline constexpr std::int64_t kSteerEntries = std::int64_t(1) << 22;
+
 // ---- studies ----
 // Arrays and objects nested inside each other in a study's JSON files (a task list nests five).
 inline constexpr std::int64_t kJsonDepth = 32;
@@ -119,5 +127,7 @@ inline constexpr std::int64_t kMaxLibraryEntries = limits::kLibraryEntries;
 inline constexpr std::int64_t kMaxRecursionSteps = limits::kRecursionSteps;
 inline constexpr int kMaxAttempts = int(limits::kAttempts.max);
 inline constexpr int kMaxStepsPerControl = int(limits::kStepsPerControl.max);
+inline constexpr int kMaxSteerSteps = int(limits::kSteerSteps.max);
+inline constexpr std::int64_t kMaxSteerEntries = limits::kSteerEntries;
 
 }  // namespace tie
