@@ -112,7 +112,8 @@ if(TIE_BUILD_TESTS)
   add_subdirectory(tests)
 endif()
 
-if(TIE_BUILD_FUZZERS)
+# The libFuzzer targets (TIE_BUILD_FUZZERS), or with the tests their corpus replay (fuzz/).
+if(TIE_BUILD_FUZZERS OR TIE_BUILD_TESTS)
   add_subdirectory(fuzz)
 endif()
 

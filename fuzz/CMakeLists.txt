@@ -1,41 +1,60 @@
-# libFuzzer targets (TIE_BUILD_FUZZERS, clang only; tools/ci/fuzz.sh builds and runs them). Each
-# reads arbitrary bytes with one of tie's input readers; fuzz/corpus/<target>/ holds its seeds.
-# The build is meant to be compiled with -fsanitize=address,undefined (TIE_SANITIZE: CI's ASan
-# build, tools/ci/asan_build.sh, which also runs the whole test suite); the targets add
-# libFuzzer's main.
-if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
-  message(FATAL_ERROR "TIE_BUILD_FUZZERS needs clang (libFuzzer); configure with "
-                      "-DCMAKE_CXX_COMPILER=clang++-14")
+# The fuzz targets, two ways.
+#  * TIE_BUILD_FUZZERS (clang only; tools/ci/fuzz.sh builds and runs them): libFuzzer targets. Each
+#    reads arbitrary bytes with one of tie's input readers; fuzz/corpus/<target>/ holds its seeds.
+#    That build is meant to be compiled with -fsanitize=address,undefined (TIE_SANITIZE: CI's ASan
+#    build, tools/ci/asan_build.sh, which also runs the whole test suite); the targets add
+#    libFuzzer's main.
+#  * Otherwise, with the tests (any compiler): the same targets with replay_main.cpp, and a CTest
+#    per target that replays its seed corpus and its regression inputs (tests/data/fuzz/), so
+#    that a target out of step with the readers' API breaks the ordinary build.
+if(TIE_BUILD_FUZZERS)
+  if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+    message(FATAL_ERROR "TIE_BUILD_FUZZERS needs clang (libFuzzer); configure with "
+                        "-DCMAKE_CXX_COMPILER=clang++-14")
+  endif()
+
+  # libFuzzer's coverage instrumentation (its guidance: a counter per edge and a callback per
+  # comparison) only in the sources the fuzzed bytes go through: the readers and validation below,
+  # and the targets' own sources (-fsanitize=fuzzer). Everywhere else it would slow the test suite
+  # that shares this build several times over (the planner's and kernels' hot loops) and guide
+  # nothing.
+  set(_tie_read_sources
+    engine/src/problem_file.cpp engine/src/problem_checks.cpp engine/src/problem_workspace3d.cpp
+    engine/src/problem.cpp engine/src/yaml_document.cpp engine/src/yaml_reader.cpp
+    engine/src/input_reporter.cpp engine/src/text_file.cpp)
+  list(TRANSFORM _tie_read_sources PREPEND ${PROJECT_SOURCE_DIR}/)
+  # (Each on its own in a unity build, CI's: a unity batch is compiled with the target's options
+  # only, so merged into one these sources would lose their coverage instrumentation.)
+  set_source_files_properties(${_tie_read_sources} TARGET_DIRECTORY tie_engine
+                              PROPERTIES COMPILE_OPTIONS -fsanitize=fuzzer-no-link
+                                         SKIP_UNITY_BUILD_INCLUSION ON)
+  set_source_files_properties(${PROJECT_SOURCE_DIR}/planners/src/strategy_registry.cpp
+                              TARGET_DIRECTORY tie_planners
+                              PROPERTIES COMPILE_OPTIONS -fsanitize=fuzzer-no-link
+                                         SKIP_UNITY_BUILD_INCLUSION ON)
 endif()
 
-# libFuzzer's coverage instrumentation (its guidance: a counter per edge and a callback per
-# comparison) only in the sources the fuzzed bytes go through: the readers and validation below,
-# and the targets' own sources (-fsanitize=fuzzer). Everywhere else it would slow the test suite
-# that shares this build several times over (the planner's and kernels' hot loops) and guide
-# nothing.
-set(_tie_read_sources
-  engine/src/problem_file.cpp engine/src/problem_checks.cpp engine/src/problem_workspace3d.cpp
-  engine/src/problem.cpp engine/src/yaml_document.cpp engine/src/yaml_reader.cpp
-  engine/src/input_reporter.cpp engine/src/text_file.cpp)
-list(TRANSFORM _tie_read_sources PREPEND ${PROJECT_SOURCE_DIR}/)
-# (Each on its own in a unity build, CI's: a unity batch is compiled with the target's options
-# only, so merged into one these sources would lose their coverage instrumentation.)
-set_source_files_properties(${_tie_read_sources} TARGET_DIRECTORY tie_engine
-                            PROPERTIES COMPILE_OPTIONS -fsanitize=fuzzer-no-link
-                                       SKIP_UNITY_BUILD_INCLUSION ON)
-set_source_files_properties(${PROJECT_SOURCE_DIR}/planners/src/strategy_registry.cpp
-                            TARGET_DIRECTORY tie_planners
-                            PROPERTIES COMPILE_OPTIONS -fsanitize=fuzzer-no-link
-                                       SKIP_UNITY_BUILD_INCLUSION ON)
-
+# tie_add_fuzzer(NAME SOURCES... [REGRESSIONS dir]): the target fuzz/NAME.cpp (+ SOURCES); in the
+# replay build also the CTest fuzz_replay_NAME over fuzz/corpus/NAME/ and tests/data/fuzz/<dir>/.
 function(tie_add_fuzzer name)
-  add_executable(${name} ${name}.cpp ${ARGN})
-  target_compile_options(${name} PRIVATE -fsanitize=fuzzer)
-  target_link_options(${name} PRIVATE -fsanitize=fuzzer)
+  cmake_parse_arguments(PARSE_ARGV 1 arg "" "REGRESSIONS" "")
+  if(TIE_BUILD_FUZZERS)
+    add_executable(${name} ${name}.cpp ${arg_UNPARSED_ARGUMENTS})
+    target_compile_options(${name} PRIVATE -fsanitize=fuzzer)
+    target_link_options(${name} PRIVATE -fsanitize=fuzzer)
+  else()
+    add_executable(${name} ${name}.cpp replay_main.cpp ${arg_UNPARSED_ARGUMENTS})
+    file(GLOB _inputs ${CMAKE_CURRENT_SOURCE_DIR}/corpus/${name}/*)
+    if(arg_REGRESSIONS)
+      file(GLOB _regressions ${PROJECT_SOURCE_DIR}/tests/data/fuzz/${arg_REGRESSIONS}/*)
+      list(APPEND _inputs ${_regressions})
+    endif()
+    add_test(NAME fuzz_replay_${name} COMMAND ${name} ${_inputs})
+  endif()
 endfunction()
 
 # The problem-file reader: YAML text -> parse -> validate.
-tie_add_fuzzer(problem_file_fuzzer)
+tie_add_fuzzer(problem_file_fuzzer REGRESSIONS problem_file)
 target_link_libraries(problem_file_fuzzer PRIVATE tie::engine)
 
 # The points CSV of `tie inside`.
@@ -45,7 +64,7 @@ target_link_libraries(points_file_fuzzer PRIVATE tie::engine)
 
 # The study folder's records, header, task list entries and planner configurations.
 set(_tie_study ${PROJECT_SOURCE_DIR}/study/src)
-tie_add_fuzzer(study_files_fuzzer
+tie_add_fuzzer(study_files_fuzzer REGRESSIONS study_files
   ${_tie_study}/trial_record.cpp
   ${_tie_study}/study_header.cpp
   ${_tie_study}/study_config.cpp

@@ -11,7 +11,7 @@
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   const std::string text(reinterpret_cast<const char*>(data), size);
   try {
-    tie::parseProblem(text, "fuzz.yaml");
+    tie::parseProblemFile(text, "fuzz.yaml");
   } catch (const tie::InputError&) {
   }
   return 0;
