@@ -11,15 +11,15 @@ set(CMAKE_CXX_STANDARD_REQUIRED ON)
 set(CMAKE_CXX_EXTENSIONS OFF)
 set(CMAKE_POSITION_INDEPENDENT_CODE ON)
 set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
-# Our code is built for the host's ISA, Debian's OMPL and FCL for baseline x86-64, and both
-# instantiate the same Eigen inline templates. Hidden visibility keeps our instantiations out of
+# Our code and Debian's OMPL and FCL (built with other flags) instantiate the same Eigen inline
+# templates. Hidden visibility keeps our instantiations out of
 # the dynamic symbol table, so the shared libraries never bind to them (seen: OMPL freeing memory
 # with our AVX build of an Eigen allocator).
 set(CMAKE_CXX_VISIBILITY_PRESET hidden)
 set(CMAKE_VISIBILITY_INLINES_HIDDEN ON)
 
 option(TIE_WERROR "Treat warnings as errors" OFF)
-option(TIE_NATIVE "Compile for the host's vector ISA (-march=native)" ON)
+option(TIE_NATIVE "Tune the code for the host CPU (-mtune=native; the ISA stays baseline)" ON)
 option(TIE_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(TIE_BUILD_BENCH "Build the Google Benchmark binaries" ON)
 option(TIE_BUILD_EXAMPLES "Build the examples (examples/; the docs/api.md snippets)" ON)
@@ -58,14 +58,12 @@ endif()
 if(TIE_WERROR)
   add_compile_options(-Werror)
 endif()
+# Everything is compiled for the baseline ISA (x86-64: SSE2), so that a library, a sample and a plan
+# are the same bits on every CPU; the kernels' hot loops carry AVX2 and AVX-512 versions of
+# themselves and choose one at run time (kernels/CMakeLists.txt). TIE_NATIVE only tunes the
+# instruction scheduling for the host, which changes no result.
 if(TIE_NATIVE)
-  add_compile_options(-march=native)
-  # Eigen 3.4's AVX-512 code paths make GCC 12 report out-of-bounds and uninitialised reads inside
-  # its intrinsics headers (GCC bug 105593 and partial-packet loads on tiny fixed-size matrices),
-  # so the Eigen-based code is built for AVX2 + FMA on such hosts.
-  if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_LESS 13)
-    add_compile_options(-mno-avx512f)
-  endif()
+  add_compile_options(-mtune=native)
 endif()
 
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)

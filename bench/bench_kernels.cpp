@@ -18,7 +18,7 @@
 #include <span>
 #include <string>
 
-#include "../kernels/src/detail.hpp"  // detail::useFixedDimensions, for BM_SampleDim
+#include "../kernels/src/fixed_dimensions.hpp"  // detail::useFixedDimensions, for BM_SampleDim
 #include "tie/bench/chain_problem.hpp"
 #include "tie/bench/peak.hpp"
 #include "tie/bench/workload.hpp"

@@ -10,7 +10,7 @@
 #include <numbers>
 #include <string>
 
-#include "../kernels/src/detail.hpp"
+#include "../kernels/src/kernel_table.hpp"
 #include "sanitizer_build.hpp"
 #include "test_support.hpp"
 #include "tie/engine/time_informed_sampler.hpp"
@@ -89,7 +89,8 @@ TEST(KernelSampler, ApproximationsAreAccurate) {
     w[i] = i < 2 ? double(i) * 0x1.0p-53 : rng.uniform();
   }
   u1[4] = 1.0;
-  kernels::detail::approxBoxMuller(u1.data(), u2.data(), c.data(), s.data(), count);
+  kernels::detail::activeKernels().approx_box_muller(u1.data(), u2.data(), c.data(), s.data(),
+                                                     count);
   double worst = 0.0;
   for (std::size_t i = 0; i < count; ++i) {
     const double rho = std::sqrt(-2.0 * std::log(u1[i]));
@@ -100,7 +101,7 @@ TEST(KernelSampler, ApproximationsAreAccurate) {
   }
   EXPECT_LT(worst, 1e-13) << "Box-Muller approximation";
   for (int n : {1, 2, 3, 6, 8, 17, 64}) {
-    kernels::detail::approxRoot(w.data(), 1.0 / n, r.data(), count);
+    kernels::detail::activeKernels().approx_root(w.data(), 1.0 / n, r.data(), count);
     double err = 0.0;
     for (std::size_t i = 0; i < count; ++i) {
       err = std::max(err, std::abs(r[i] - std::pow(w[i], 1.0 / n)));

@@ -14,7 +14,7 @@
 #include <memory>
 #include <string>
 
-#include "../kernels/src/detail.hpp"
+#include "../kernels/src/fixed_dimensions.hpp"
 #include "sanitizer_build.hpp"
 #include "test_support.hpp"
 #include "tie/bench/chain_problem.hpp"

@@ -1,12 +1,11 @@
 // The size checks of the batch views (tie/kernels/batch.hpp), and the kernels' checks that the
-// views they are given fit their library and each other (detail.hpp).
+// views they are given fit their library and each other (batch_checks.hpp).
 #include "tie/kernels/batch.hpp"
 
-#include <atomic>
 #include <stdexcept>
 #include <string>
 
-#include "detail.hpp"
+#include "batch_checks.hpp"
 
 namespace tie::kernels {
 
@@ -52,19 +51,6 @@ SampleOutputView::SampleOutputView(std::span<double> x, int dimension, std::span
 }
 
 namespace detail {
-
-namespace {
-std::atomic<bool> fixed_dimensions{true};
-}  // namespace
-
-void useFixedDimensions(bool on) {
-  fixed_dimensions.store(on, std::memory_order_relaxed);
-}
-
-int dispatchedDimension(const PackedLibrary& lib) {
-  const bool dynamic_ok = lib.paddedDimension() % 8 == 0;
-  return fixed_dimensions.load(std::memory_order_relaxed) || !dynamic_ok ? lib.dimension() : 0;
-}
 
 void checkDimension(const char* kernel, const StatesView& states, const PackedLibrary& lib) {
   if (states.dimension() != lib.dimension()) {

@@ -1,6 +1,7 @@
 #include "tie/kernels/batched_inclusion.hpp"
 
-#include "detail.hpp"
+#include "batch_checks.hpp"
+#include "kernel_table.hpp"
 
 namespace tie::kernels {
 
@@ -17,15 +18,16 @@ void check(const PackedLibrary& lib, const StatesView& states, std::span<const d
 void BatchedInclusion::include(const StatesView& states, std::span<const double> cost_to_come,
                                double T, std::span<std::uint8_t> keep) const {
   check(*lib_, states, cost_to_come, keep);
-  detail::inclusionRange(*lib_, states, cost_to_come, T, 0, states.count(), keep);
+  detail::activeKernels().inclusion(*lib_, states, cost_to_come, T, 0, states.count(), keep);
 }
 
 void BatchedInclusion::includeParallel(const StatesView& states,
                                        std::span<const double> cost_to_come, double T,
                                        std::span<std::uint8_t> keep, tbb::task_arena* arena) const {
   check(*lib_, states, cost_to_come, keep);
+  detail::InclusionRange* const inclusion = detail::activeKernels().inclusion;
   forEachBlock(states.count(), arena, [&](std::size_t begin, std::size_t end) {
-    detail::inclusionRange(*lib_, states, cost_to_come, T, begin, end, keep);
+    inclusion(*lib_, states, cost_to_come, T, begin, end, keep);
   });
 }
 

@@ -5,7 +5,8 @@
 #include <stdexcept>
 #include <string>
 
-#include "detail.hpp"
+#include "batch_checks.hpp"
+#include "kernel_table.hpp"
 #include "sampler_tables.hpp"
 #include "tie/engine/problem.hpp"
 #include "tie/engine/sampler_options.hpp"
@@ -50,10 +51,11 @@ struct BatchedSampler::Impl {
       p.source = &source;
     }
     // Alg. 1 (either proposal) through the group drivers, the uniform sampler sample by sample.
+    const detail::KernelTable& kernels = detail::activeKernels();
+    detail::SamplerRange* const kernel =
+        p.mode == detail::SamplerMode::uniform ? kernels.sequential : kernels.sampler;
     const auto range = [&](std::size_t begin, std::size_t end) {
-      return p.mode == detail::SamplerMode::uniform
-                 ? detail::sequentialRange(p, T, seed, first, begin, end, out)
-                 : detail::samplerRange(p, T, seed, first, begin, end, out);
+      return kernel(p, T, seed, first, begin, end, out);
     };
     if (!parallel) return range(0, out.count());
     std::atomic<std::size_t> fallbacks{0};

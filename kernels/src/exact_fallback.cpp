@@ -2,7 +2,7 @@
 // the project's flags (same as the engine), never on a hot path.
 #include <Eigen/Dense>
 
-#include "detail.hpp"
+#include "engine_arithmetic.hpp"
 #include "tie/engine/reach_library.hpp"
 #include "tie/engine/time_informed_sampler.hpp"
 

@@ -13,7 +13,7 @@
 #include <cmath>
 #include <numbers>
 
-#include "detail.hpp"
+#include "engine_arithmetic.hpp"
 
 namespace tie::kernels::detail {
 

@@ -6,6 +6,7 @@
 #include <stdexcept>
 #include <string>
 
+#include "kernel_table.hpp"
 #include "tie/engine/ellipsoid.hpp"
 #include "tie/engine/reach_library.hpp"
 
@@ -122,6 +123,8 @@ PackedLibrary::PackedLibrary(const ReachLibrary& library)
   window_ = std::max(1e-9, 16.0 * (n_ + 2) * u * kappa);
   pack(library, true, P_, window_, forward_, kappa);
   pack(library, false, P_, window_, backward_, kappa);
+  // Every kernel needs a library: an unusable TIE_ISA is reported here, before the first call.
+  detail::activeKernels();
 }
 
 int PackedLibrary::nearestIndex(double t) const {

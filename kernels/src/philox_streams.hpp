@@ -2,7 +2,7 @@
 // The random streams of batched Alg. 1: where each draw of a sample sits in its RandomStream, and
 // Philox4x64-10 evaluated for W streams at once. A file of its own because it is the one place
 // that must match the engine's RandomStream bit for bit (the sampler's arithmetic only consumes
-// words); Eigen-free, included only by hot-loop sources.
+// words).
 //
 // Stream layout of sample `index` (RandomStream(seed, index), position p = Philox4x64 block p / 4,
 // word p % 4), with n the dimension and normals numbered g = 0, 1, ... across attempts:
@@ -12,14 +12,13 @@
 //   fallback box coordinate i:              p = 1 + 2 ceil(n_s n / 2) + n_s + i
 // (RandomStream::normal keeps the second value of a pair as a spare, so for odd n a pair straddles
 // two attempts; the formulas cover that.) Any attempt can therefore be evaluated on its own.
-#include <cstddef>
-#include <cstdint>
-#include <cstring>
+#ifndef TIE_ISA_NS
+#error "philox_streams.hpp belongs to the ISA region: include it after isa_begin.hpp"
+#endif
 
 #include "simd.hpp"
 
-namespace tie::kernels::detail {
-inline namespace TIE_KERNELS_ISA_NS {
+namespace tie::kernels::detail::TIE_ISA_NS {
 
 inline std::uint64_t pairPos(std::uint64_t q, int n) {
   return 1 + 2 * q + (2 * q) / n;
@@ -44,28 +43,33 @@ typedef std::uint64_t vu __attribute__((vector_size(8 * simd::W)));
 
 // Lane-wise (a mod 2^32) * (b mod 2^32), the full 64-bit product (vpmuludq where there is one).
 inline vu mul32(vu a, vu b) {
-#if TIE_KERNELS_SIMD && defined(__AVX512F__)
+#if TIE_HAVE_AVX512
   // maskz form: GCC 12 warns about _mm512_undefined_epi32 inside _mm512_mul_epu32
   return reinterpret_cast<vu>(_mm512_maskz_mul_epu32(__mmask8(0xff), reinterpret_cast<__m512i>(a),
                                                      reinterpret_cast<__m512i>(b)));
-#elif TIE_KERNELS_SIMD && defined(__AVX2__)
+#elif TIE_HAVE_AVX2
   return reinterpret_cast<vu>(
       _mm256_mul_epu32(reinterpret_cast<__m256i>(a), reinterpret_cast<__m256i>(b)));
+#elif TIE_HAVE_SSE2
+  return reinterpret_cast<vu>(
+      _mm_mul_epu32(reinterpret_cast<__m128i>(a), reinterpret_cast<__m128i>(b)));
 #else
   return (a & 0xffffffffu) * (b & 0xffffffffu);
 #endif
 }
 
+// Lane-wise a * b: the low 64 bits returned, the high 64 bits in hi (from 32-bit halves).
+inline vu mulhilo(vu a, std::uint64_t b, vu& hi) {
+  const vu bl = vu{} + (b & 0xffffffffu), bh = vu{} + (b >> 32), ah = a >> 32;
+  const vu ll = mul32(a, bl), lh = mul32(a, bh), hl = mul32(ah, bl), hh = mul32(ah, bh);
+  const vu mid = (ll >> 32) + (lh & 0xffffffffu) + (hl & 0xffffffffu);
+  hi = hh + (lh >> 32) + (hl >> 32) + (mid >> 32);
+  return a * b;
+}
+
 // Philox4x64-10 of counters {c0, 0, 0, 0} under keys {seed, k1}, lane by lane (exactly
-// r123::Philox4x64, which RandomStream uses; the 64 x 64 -> 128-bit products from 32-bit halves).
+// r123::Philox4x64, which RandomStream uses).
 inline void philoxVec(std::uint64_t seed, vu c0, vu k1, vu& o0, vu& o1, vu& o2, vu& o3) {
-  const auto mulhilo = [](vu a, std::uint64_t b, vu& hi) {
-    const vu bl = vu{} + (b & 0xffffffffu), bh = vu{} + (b >> 32), ah = a >> 32;
-    const vu ll = mul32(a, bl), lh = mul32(a, bh), hl = mul32(ah, bl), hh = mul32(ah, bh);
-    const vu mid = (ll >> 32) + (lh & 0xffffffffu) + (hl & 0xffffffffu);
-    hi = hh + (lh >> 32) + (hl >> 32) + (mid >> 32);
-    return a * b;
-  };
   vu c1{}, c2{}, c3{};
   vu k0 = vu{} + seed;
   for (int r = 0; r < 10; ++r) {
@@ -93,15 +97,17 @@ inline void philoxLanes(std::uint64_t seed, const std::uint64_t* streams, std::u
   for (int w = 0; w < 4; ++w) std::memcpy(dst + w * word_stride, &o[w], sizeof o[w]);
 }
 
+// a * b: the low 64 bits returned, the high 64 bits in hi.
+inline std::uint64_t mulhilo(std::uint64_t a, std::uint64_t b, std::uint64_t& hi) {
+  const unsigned __int128 p = static_cast<unsigned __int128>(a) * b;
+  hi = static_cast<std::uint64_t>(p >> 64);
+  return static_cast<std::uint64_t>(p);
+}
+
 // Block `block` of one stream (seed, stream), words in out[0 .. 4): the same numbers as philoxVec
 // (r123::Philox4x64-10 with 128-bit products).
 inline void philoxBlock(std::uint64_t seed, std::uint64_t stream, std::uint64_t block,
                         std::uint64_t* out) {
-  const auto mulhilo = [](std::uint64_t a, std::uint64_t b, std::uint64_t& hi) {
-    const unsigned __int128 p = static_cast<unsigned __int128>(a) * b;
-    hi = static_cast<std::uint64_t>(p >> 64);
-    return static_cast<std::uint64_t>(p);
-  };
   std::uint64_t c0 = block, c1 = 0, c2 = 0, c3 = 0, k0 = seed, k1 = stream;
   for (int r = 0; r < 10; ++r) {
     if (r > 0) {
@@ -119,5 +125,4 @@ inline void philoxBlock(std::uint64_t seed, std::uint64_t stream, std::uint64_t 
   out[0] = c0, out[1] = c1, out[2] = c2, out[3] = c3;
 }
 
-}  // namespace TIE_KERNELS_ISA_NS
-}  // namespace tie::kernels::detail
+}  // namespace tie::kernels::detail::TIE_ISA_NS

@@ -4,14 +4,14 @@
 // ellipsoid's normals and radius; Box-Muller's spare carries over from one candidate to the
 // next). The same numbers as tie::RandomStream: Philox4x64-10 blocks (philox_streams.hpp), the
 // same conversions to doubles, and exactly the same normals (exact_math.cpp: the engine's libm
-// calls in its order). Eigen-free, included only by hot-loop sources.
-#include <cstdint>
+// calls in its order).
+#ifndef TIE_ISA_NS
+#error "sample_stream.hpp belongs to the ISA region: include it after isa_begin.hpp"
+#endif
 
-#include "detail.hpp"
 #include "philox_streams.hpp"
 
-namespace tie::kernels::detail {
-inline namespace TIE_KERNELS_ISA_NS {
+namespace tie::kernels::detail::TIE_ISA_NS {
 
 struct SampleStream {
   SampleStream(std::uint64_t seed, std::uint64_t stream) : seed_(seed), stream_(stream) {}
@@ -48,5 +48,4 @@ struct SampleStream {
   double spare_ = 0.0;
 };
 
-}  // namespace TIE_KERNELS_ISA_NS
-}  // namespace tie::kernels::detail
+}  // namespace tie::kernels::detail::TIE_ISA_NS

@@ -4,15 +4,15 @@
 // arithmetic (exactAttempt), and the decision that combines them (decideAttempt). A file of its
 // own because both drivers run exactly this per surviving sample; only how pass 1 is laid out
 // differs between them. N is the compile-time dimension (2, 4, 6, 8, 10, 12) or 0 for the dynamic
-// driver. Eigen-free, included only by hot-loop sources.
-#include <algorithm>
-#include <cmath>
+// driver.
+#ifndef TIE_ISA_NS
+#error "sampler_attempt.hpp belongs to the ISA region: include it after isa_begin.hpp"
+#endif
 
 #include "sampler_slot.hpp"
 #include "simd_ellipsoid.hpp"
 
-namespace tie::kernels::detail {
-inline namespace TIE_KERNELS_ISA_NS {
+namespace tie::kernels::detail::TIE_ISA_NS {
 
 // x_approx = q + L z for the dynamic path (rows padded to P, a multiple of W); any column order,
 // the result only feeds margins. (The lane path does this across samples, in groupRunLanes.)
@@ -99,32 +99,36 @@ inline Verdict classify(const Sampler& s, bool forward, int k, int skip, const d
   return inside ? kInside : kUnsure;
 }
 
-// The exact attempt a of slot s (engine arithmetic). Returns 1 accepted, 0 rejected, -1 when the
-// normal vector is exactly zero (RandomStream would redraw: the caller asks the oracle).
+// The exact attempt a of slot s (engine arithmetic), in lane `lane` of the group's draws
+// (u_radial, u_angle: pair pp at [pp * kGroup + lane]; w: the radius's uniform). Returns 1
+// accepted, 0 rejected, -1 when the normal vector is exactly zero (RandomStream would redraw: the
+// caller asks the oracle).
 template <int N>
-inline int exactAttempt(const Sampler& s, Slot& slot, int a, int ai, const double* u1,
-                        const double* u2, double w, double* x, double* scratch, bool check_src,
+inline int exactAttempt(const Sampler& s, Slot& slot, int a, int lane, const double* u_radial,
+                        const double* u_angle, double w, double* x, double* scratch, bool check_src,
                         bool check_other) {
   const int n = N > 0 ? N : s.n;
   const int P = N > 0 ? Dims<N>::P : s.P;
   double g[64];
-  double pu1[kMaxPairs], pu2[kMaxPairs], pc[kMaxPairs], ps[kMaxPairs];
+  // This lane's pairs, and their normals (rho cos, rho sin) in the engine's arithmetic.
+  double lane_radial[kMaxPairs], lane_angle[kMaxPairs], normal_cos[kMaxPairs],
+      normal_sin[kMaxPairs];
   const int pair0 = (a * n) / 2, npairs = (a * n + n - 1) / 2 - pair0 + 1;
   for (int pp = 0; pp < npairs; ++pp) {
-    pu1[pp] = u1[pp * kGroup + ai];
-    pu2[pp] = u2[pp * kGroup + ai];
+    lane_radial[pp] = u_radial[pp * kGroup + lane];
+    lane_angle[pp] = u_angle[pp * kGroup + lane];
   }
-  exactPairs(pu1, pu2, npairs, pc, ps);  // RandomStream::normal
+  exactPairs(lane_radial, lane_angle, npairs, normal_cos, normal_sin);  // RandomStream::normal
   for (int i = 0; i < n; ++i) {
     const int gi = a * n + i;
     const int pi = gi / 2 - pair0;
-    g[i] = gi % 2 == 0 ? pc[pi] : ps[pi];
+    g[i] = gi % 2 == 0 ? normal_cos[pi] : normal_sin[pi];
   }
   const double norm2 = eigenSquaredNorm(g, n);  // sampleUnitBall
   if (norm2 == 0.0) return -1;
   const double scale = scaleToBall(w, s.inv_n, norm2);
   for (int i = 0; i < n; ++i) g[i] *= scale;
-  exactAffine(slot.sq, slot.sL, n, P, g, x);
+  exactAffine(slot.sampled_center, slot.sampled_factor, n, P, g, x);
   for (int i = 0; i < n; ++i) {
     if (!(x[i] >= s.lo[i] && x[i] <= s.hi[i])) return 0;  // Box::contains
   }
@@ -138,15 +142,16 @@ inline int exactAttempt(const Sampler& s, Slot& slot, int a, int ai, const doubl
 }
 
 // Pass 2 of attempt a for one sample that pass 1 did not reject. approx: xs (P values, zero
-// padded) is its approximate point; otherwise only the exact path decides. The member of the
+// padded) is its approximate point; otherwise only the exact path decides. u_radial, u_angle, w:
+// the group's draws, as for exactAttempt. The member of the
 // other set that rejected the previous attempt first, then the other set (usually the one that
 // rejects), then the sampled one, then the exact attempt. Returns true when the sample is done
 // (accepted, or replayed by the oracle).
 template <int N>
 inline bool decideAttempt(const Sampler& s, Slot& sl, int a, int lane, bool approx,
-                          const double* xs, const double* U1, const double* U2, double w, double T,
-                          std::uint64_t seed, std::uint64_t first, const SampleOutputView& out,
-                          std::size_t& fallbacks, double* d) {
+                          const double* xs, const double* u_radial, const double* u_angle, double w,
+                          double T, std::uint64_t seed, std::uint64_t first,
+                          const SampleOutputView& out, std::size_t& fallbacks, double* d) {
   const PackedLibrary& lib = s.lib;
   const int n = N > 0 ? N : s.n;
   const int P = N > 0 ? Dims<N>::P : s.P;
@@ -159,23 +164,26 @@ inline bool decideAttempt(const Sampler& s, Slot& sl, int a, int lane, bool appr
       d[r] = xs[r] - qo[r];
       dist_o += d[r] * d[r];
     }
-    const double tau = oth.max_inv_chol_fro[ko] * (sl.dx + kRound * std::sqrt(dist_o)) + 1e-12;
+    const double tau =
+        oth.max_inv_chol_fro[ko] * (sl.point_error + kRound * std::sqrt(dist_o)) + 1e-12;
     const double lim = (s.sqrt_thr_win + tau) * (s.sqrt_thr_win + tau);
     if (invCholNorm2<N>(oth.invCholOf(ko, sl.hint_other, n, P), d, n, P) > lim) return false;
   }
   Verdict v_other = kUnsure, v_src = kUnsure;
   if (approx) {
-    v_other = sl.from_forward
-                  ? classify<N>(s, false, sl.kb, -1, xs, sl.rB2, sl.dx, d, sl.hint_other)
-                  : classify<N>(s, true, sl.kf, -1, xs, sl.rF2, sl.dx, d, sl.hint_other);
+    v_other = sl.from_forward ? classify<N>(s, false, sl.kb, -1, xs, sl.backward_ball2,
+                                            sl.point_error, d, sl.hint_other)
+                              : classify<N>(s, true, sl.kf, -1, xs, sl.forward_ball2,
+                                            sl.point_error, d, sl.hint_other);
     if (v_other == kOutside) return false;
     v_src = classify<N>(s, sl.from_forward, sl.src_k, sl.src_skip, xs,
-                        sl.from_forward ? sl.rF2 : sl.rB2, sl.dx, d, sl.hint_src);
+                        sl.from_forward ? sl.forward_ball2 : sl.backward_ball2, sl.point_error, d,
+                        sl.hint_src);
     if (v_src == kOutside) return false;
   }
   double* xo = out.x().state(sl.j);
-  const int r =
-      exactAttempt<N>(s, sl, a, lane, U1, U2, w, xo, d, v_src != kInside, v_other != kInside);
+  const int r = exactAttempt<N>(s, sl, a, lane, u_radial, u_angle, w, xo, d, v_src != kInside,
+                                v_other != kInside);
   if (r == 1) {
     out.fallback()[sl.j] = 0;
     out.attempts()[sl.j] = a + 1;
@@ -194,5 +202,4 @@ inline bool decideAttempt(const Sampler& s, Slot& sl, int a, int lane, bool appr
   return false;
 }
 
-}  // namespace TIE_KERNELS_ISA_NS
-}  // namespace tie::kernels::detail
+}  // namespace tie::kernels::detail::TIE_ISA_NS

@@ -8,14 +8,14 @@
 // member 0 of both sets for the W pairs (full precision), then the remaining members of the
 // survivors (early exit on the first miss, the engine deciding near a boundary). The verdict is
 // an OR over the pairs, so the order changes the time, never the answer; the scan stops at the
-// first covering pair. Eigen-free, included only by hot-loop sources.
-#include <algorithm>
+// first covering pair.
+#ifndef TIE_ISA_NS
+#error "sampler_coverage.hpp belongs to the ISA region: include it after isa_begin.hpp"
+#endif
 
-#include "sampler_proposals.hpp"
 #include "simd_ellipsoid.hpp"
 
-namespace tie::kernels::detail {
-inline namespace TIE_KERNELS_ISA_NS {
+namespace tie::kernels::detail::TIE_ISA_NS {
 
 template <int N>
 bool coveredBefore(const PackedLibrary& lib, const ProposalTable& tab, const double* x, int p,
@@ -77,5 +77,4 @@ bool coveredBefore(const PackedLibrary& lib, const ProposalTable& tab, const dou
   return false;
 }
 
-}  // namespace TIE_KERNELS_ISA_NS
-}  // namespace tie::kernels::detail
+}  // namespace tie::kernels::detail::TIE_ISA_NS

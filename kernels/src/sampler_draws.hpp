@@ -4,17 +4,15 @@
 // read from Philox blocks drawn for W lanes at a time. Consecutive attempts share a block (the
 // radius of attempt a and the first normals of a + 1): it stays cached per lane and is not
 // redrawn. Both group drivers draw through these functions only, so the stream arithmetic is in
-// one place. Eigen-free, included only by hot-loop sources.
-#include <algorithm>
-#include <cmath>
-#include <cstdint>
-#include <cstring>
+// one place.
+#ifndef TIE_ISA_NS
+#error "sampler_draws.hpp belongs to the ISA region: include it after isa_begin.hpp"
+#endif
 
 #include "philox_streams.hpp"
 #include "sampler_slot.hpp"
 
-namespace tie::kernels::detail {
-inline namespace TIE_KERNELS_ISA_NS {
+namespace tie::kernels::detail::TIE_ISA_NS {
 
 // Philox blocks one attempt touches at most: its pairs, its radius and, for odd n, the previous
 // attempt's radius after the pair that straddles both, 2 npairs + 2 consecutive positions. The
@@ -130,5 +128,4 @@ std::size_t drawFallbacks(const Sampler& s, std::uint64_t seed, std::uint64_t fi
   return std::size_t(__builtin_popcountll(lanes));
 }
 
-}  // namespace TIE_KERNELS_ISA_NS
-}  // namespace tie::kernels::detail
+}  // namespace tie::kernels::detail::TIE_ISA_NS

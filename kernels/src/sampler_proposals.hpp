@@ -4,7 +4,7 @@
 // pairs of S(T) in t order with their cumulative proposal volumes and the structure of arrays
 // over pairs that its coverage test (is x in an earlier pair's F ∩ B?) scans. Built once per T by
 // sampler_tables.cpp (Eigen, the engine's own objects) before the parallel phase; read-only in
-// it. Eigen-free, so that the hot-loop sources can read it.
+// it. Eigen-free, so that the vector sources can read it (isa_prelude.hpp).
 #include <cstdint>
 #include <vector>
 

@@ -2,18 +2,14 @@
 // Batched Alg. 1, the state both group drivers share: the sampler's constants, one sample's slot
 // (its grid pair, sampled set, error margins, member hints) and its set-up before the first
 // attempt (simd_sampler_slot.cpp). A file of its own because the drivers (lane layout and dynamic
-// dimension) and the per-attempt tests all read it and nothing else of each other. Eigen-free,
-// included only by hot-loop sources.
-#include <atomic>
-#include <cstddef>
-#include <cstdint>
+// dimension) and the per-attempt tests all read it and nothing else of each other.
+#ifndef TIE_ISA_NS
+#error "sampler_slot.hpp belongs to the ISA region: include it after isa_begin.hpp"
+#endif
 
-#include "detail.hpp"
-#include "sampler_proposals.hpp"
 #include "simd.hpp"
 
-namespace tie::kernels::detail {
-inline namespace TIE_KERNELS_ISA_NS {
+namespace tie::kernels::detail::TIE_ISA_NS {
 
 inline constexpr int kGroup = 64;        // samples evaluated together, attempt by attempt
 inline constexpr double kEpsZ = 1e-10;   // bound on ||z_approx - z|| in the unit ball
@@ -38,12 +34,22 @@ struct Slot {
   // skipped) and the other set.
   bool from_forward = true;
   int src_k = 0, src_skip = 0;
-  const double* sq = nullptr;          // the sampled ellipsoid: centre (P values), factor
-  const double* sL = nullptr;          // (n x P, column-major)
-  double dx = 0.0;                     // bound on |x_approx - x| (2-norm)
-  double rF2 = 0.0, rB2 = 0.0;         // squared bounding-ball radii inflated by dx
+  // The sampled ellipsoid x = q + L z: its centre q (P values) and factor L (n x P, column-major).
+  const double* sampled_center = nullptr;
+  const double* sampled_factor = nullptr;
+  double point_error = 0.0;  // bound on |x_approx - x| (2-norm)
+  // The squared radii of both sets' bounding balls (their tightest member's), inflated by
+  // point_error.
+  double forward_ball2 = 0.0, backward_ball2 = 0.0;
   int hint_other = -1, hint_src = -1;  // members that rejected the previous attempt
 };
+
+// std::lround for x >= 0 (ReachLibrary::nearestIndex), without the libm call: x - trunc(x) is
+// exact.
+inline int nearestStep(double x) {
+  const double r = std::trunc(x);
+  return static_cast<int>(r) + (x - r >= 0.5 ? 1 : 0);
+}
 
 // The set-up of sample j: t from word 0 of block 0 of its stream (word0), the grid pair, the
 // sampled ellipsoid, the error margins; writes out.t()[j]. kDraw: the attempts follow; kDoomed:
@@ -70,5 +76,4 @@ inline const PackedProposal& paperProposal(const SamplerParams& p, int kf, int k
 // True if no attempt of a sample with grid pair (kf, kb) can succeed (see the definition).
 bool provablyDoomed(const Sampler& s, int kf, int kb);
 
-}  // namespace TIE_KERNELS_ISA_NS
-}  // namespace tie::kernels::detail
+}  // namespace tie::kernels::detail::TIE_ISA_NS

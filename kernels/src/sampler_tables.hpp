@@ -1,9 +1,9 @@
 #pragma once
 // Building the batched samplers' per-T tables (sampler_proposals.hpp) from the engine's
-// ProposalCache and UniformPairTable (sampler_tables.cpp). Not included by hot-loop sources.
+// ProposalCache and UniformPairTable (sampler_tables.cpp). Baseline only (Eigen).
 #include <memory>
 
-#include "detail.hpp"
+#include "sampler_params.hpp"
 #include "sampler_proposals.hpp"
 #include "tie/engine/pair_proposals.hpp"
 #include "tie/kernels/parallel.hpp"

@@ -1,42 +1,24 @@
 #pragma once
-// Minimal portable SIMD layer over GCC/Clang vector extensions, for the Eigen-free kernel sources.
-// W doubles per register: 8 with AVX-512, 4 with AVX2, 1 otherwise (baseline x86-64, or
-// TIE_KERNELS_SIMD=0: plain loops).
-//
-// Everything the hot-loop sources define lives in an inline namespace named after the vector ISA
-// they are compiled for (TIE_KERNELS_ISA_NS: avx512, avx2, base or scalar), so that an inline
-// function or template compiled for AVX-512 has another symbol than the same code compiled for
-// AVX2 or the baseline: the linker can never hand one ISA's copy to another ISA's caller. Only the
-// entry points declared in detail.hpp (and bench/support's peak kernel) are outside it.
+// Minimal portable SIMD layer over GCC/Clang vector extensions, for the kernel sources of the ISA
+// region (isa_begin.hpp). W doubles per register: 8 with AVX-512, 4 with AVX2, 2 with the
+// baseline's SSE2, 1 with TIE_KERNELS_SIMD=0 (plain loops).
 //
 // The project is built with -ffp-contract=off (the engine's PUBLIC compile options), so a * b + c
 // is never fused behind our back; where a kernel wants a fused multiply-add (the prefilters'
 // dot products and polynomials, whose error margins hold with or without it), it says so with
 // madd(), which is one FMA instruction where the ISA has one and a multiply and an add elsewhere.
-#include <cstdint>
-#include <cstring>
-
-#if TIE_KERNELS_SIMD && (defined(__AVX512F__) || defined(__AVX2__) || defined(__FMA__))
-#include <immintrin.h>
+#ifndef TIE_ISA_NS
+#error "simd.hpp belongs to the ISA region: include it after isa_begin.hpp"
 #endif
 
-#if TIE_KERNELS_SIMD && defined(__AVX512F__)
-#define TIE_KERNELS_ISA_NS avx512
-#elif TIE_KERNELS_SIMD && defined(__AVX2__)
-#define TIE_KERNELS_ISA_NS avx2
-#elif TIE_KERNELS_SIMD
-#define TIE_KERNELS_ISA_NS base
-#else
-#define TIE_KERNELS_ISA_NS scalar
-#endif
+namespace tie::kernels::detail::TIE_ISA_NS::simd {
 
-namespace tie::kernels::simd {
-inline namespace TIE_KERNELS_ISA_NS {
-
-#if TIE_KERNELS_SIMD && defined(__AVX512F__)
+#if TIE_HAVE_AVX512
 inline constexpr int W = 8;
-#elif TIE_KERNELS_SIMD && defined(__AVX2__)
+#elif TIE_HAVE_AVX2
 inline constexpr int W = 4;
+#elif TIE_HAVE_SSE2
+inline constexpr int W = 2;
 #else
 inline constexpr int W = 1;
 #endif
@@ -71,11 +53,13 @@ inline double hsum(typename Vec<L>::d v) {
     const Vec<4>::d q =
         __builtin_shufflevector(v, v, 0, 1, 2, 3) + __builtin_shufflevector(v, v, 4, 5, 6, 7);
     return hsum<4>(q);
-#if TIE_KERNELS_SIMD && defined(__AVX2__)
+#if TIE_HAVE_AVX2
   } else if constexpr (L == 4) {
     const __m256d x = reinterpret_cast<__m256d>(v);
     const __m128d h = _mm_add_pd(_mm256_castpd256_pd128(x), _mm256_extractf128_pd(x, 1));
     return _mm_cvtsd_f64(_mm_add_sd(h, _mm_unpackhi_pd(h, h)));
+#endif
+#if TIE_HAVE_SSE2
   } else if constexpr (L == 2) {
     const __m128d h = reinterpret_cast<__m128d>(v);
     return _mm_cvtsd_f64(_mm_add_sd(h, _mm_unpackhi_pd(h, h)));
@@ -91,11 +75,13 @@ inline double hsum(typename Vec<L>::d v) {
 // Bit l set iff lane l of the comparison result m is true.
 template <int L>
 inline unsigned bits(typename Vec<L>::i m) {
-#if TIE_KERNELS_SIMD && defined(__AVX512F__)
+#if TIE_HAVE_AVX512
   if constexpr (L == 8) return _mm512_movepi64_mask(reinterpret_cast<__m512i>(m));
 #endif
-#if TIE_KERNELS_SIMD && defined(__AVX2__)
+#if TIE_HAVE_AVX2
   if constexpr (L == 4) return unsigned(_mm256_movemask_pd(reinterpret_cast<__m256d>(m)));
+#endif
+#if TIE_HAVE_SSE2
   if constexpr (L == 2) return unsigned(_mm_movemask_pd(reinterpret_cast<__m128d>(m)));
 #endif
   unsigned r = 0;
@@ -105,13 +91,13 @@ inline unsigned bits(typename Vec<L>::i m) {
 // a * b + c, fused where the ISA has an FMA instruction (see the top of this file).
 template <int L>
 inline typename Vec<L>::d madd(typename Vec<L>::d a, typename Vec<L>::d b, typename Vec<L>::d c) {
-#if TIE_KERNELS_SIMD && defined(__AVX512F__)
+#if TIE_HAVE_AVX512
   if constexpr (L == 8) {
     return reinterpret_cast<typename Vec<L>::d>(_mm512_fmadd_pd(
         reinterpret_cast<__m512d>(a), reinterpret_cast<__m512d>(b), reinterpret_cast<__m512d>(c)));
   }
 #endif
-#if TIE_KERNELS_SIMD && defined(__FMA__)
+#if TIE_HAVE_FMA
   if constexpr (L == 4) {
     return reinterpret_cast<typename Vec<L>::d>(_mm256_fmadd_pd(
         reinterpret_cast<__m256d>(a), reinterpret_cast<__m256d>(b), reinterpret_cast<__m256d>(c)));
@@ -134,17 +120,11 @@ inline vd madd(vd a, vd b, double c) {
   return madd<W>(a, b, splat<W>(c));
 }
 inline double madd(double a, double b, double c) {
-#if TIE_KERNELS_SIMD && defined(__FMA__)
+#if TIE_HAVE_FMA
   return __builtin_fma(a, b, c);
 #else
   return a * b + c;
 #endif
 }
 
-template <int L>
-inline typename Vec<L>::d select(typename Vec<L>::i m, typename Vec<L>::d a, typename Vec<L>::d b) {
-  return m ? a : b;
-}
-
-}  // namespace TIE_KERNELS_ISA_NS
-}  // namespace tie::kernels::simd
+}  // namespace tie::kernels::detail::TIE_ISA_NS::simd

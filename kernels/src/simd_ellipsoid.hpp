@@ -1,13 +1,13 @@
 #pragma once
-// Ellipsoid tests shared by the Eigen-free kernels. N is the compile-time dimension (2, 4, 6, 8,
-// 10, 12) or 0 for the dynamic fallback (any n <= 64, rows padded to a multiple of 8).
-#include <algorithm>
+// Ellipsoid tests shared by the vector kernels. N is the compile-time dimension (2, 4, 6, 8, 10,
+// 12) or 0 for the dynamic fallback (any n <= 64, rows padded to a multiple of 8).
+#ifndef TIE_ISA_NS
+#error "simd_ellipsoid.hpp belongs to the ISA region: include it after isa_begin.hpp"
+#endif
 
-#include "detail.hpp"
 #include "simd.hpp"
 
-namespace tie::kernels::detail {
-inline namespace TIE_KERNELS_ISA_NS {
+namespace tie::kernels::detail::TIE_ISA_NS {
 
 template <int N>
 struct Dims {
@@ -114,5 +114,4 @@ inline bool setContains(const PackedLibrary& lib, bool forward, int k, const dou
   return true;
 }
 
-}  // namespace TIE_KERNELS_ISA_NS
-}  // namespace tie::kernels::detail
+}  // namespace tie::kernels::detail::TIE_ISA_NS

@@ -1,11 +1,14 @@
 // The prefilter's vector approximations (simd_math.hpp) as entry points for the accuracy test in
-// tests/test_kernels_sampler.cpp, for any count (padded to W here). Compiled with the hot-loop
-// flags, so the test checks the code the sampler runs.
+// tests/test_kernels_sampler.cpp, for any count (padded to W here). Compiled once per vector ISA
+// like the sampler, so the test checks the code the sampler runs.
+#include "isa_prelude.hpp"
+
+#include "isa_begin.hpp"
+
+#include "isa_entries.hpp"
 #include "simd_math.hpp"
 
-#include "detail.hpp"
-
-namespace tie::kernels::detail {
+namespace tie::kernels::detail::TIE_ISA_NS {
 
 using namespace simd;
 
@@ -30,4 +33,6 @@ void approxRoot(const double* w, double inv_n, double* r, std::size_t count) {
   }
 }
 
-}  // namespace tie::kernels::detail
+}  // namespace tie::kernels::detail::TIE_ISA_NS
+
+#include "isa_end.hpp"

@@ -1,29 +1,27 @@
 #pragma once
 // Vectorised approximations of sqrt, log, exp and (cos, sin)(2 pi u), and the two array loops the
-// sampler's prefilter builds from them: Box-Muller normals and the radius w^(1/n). Eigen-free,
-// included only by hot-loop sources (kernels/CMakeLists.txt, _tie_simd_sources), so that they are
-// compiled for the same vector ISA everywhere. A file of its own: pure arithmetic, no sampler
-// state; the accuracy test reaches it through detail::approxBoxMuller / approxRoot
-// (simd_math.cpp).
+// sampler's prefilter builds from them: Box-Muller normals and the radius w^(1/n). A file of its
+// own: pure arithmetic, no sampler state; the accuracy test reaches it through the kernel table's
+// approx_box_muller / approx_root (simd_math.cpp).
 //
 // Prefilter only: these values never reach a returned sample. Relative errors are ~1e-15; the
 // sampler's margins assume 1e-10 on the unit-ball point, and the accuracy test checks 1e-13.
-#include <array>
-#include <cmath>
-#include <cstddef>
-#include <numbers>
+#ifndef TIE_ISA_NS
+#error "simd_math.hpp belongs to the ISA region: include it after isa_begin.hpp"
+#endif
 
 #include "simd.hpp"
 
-namespace tie::kernels::simd {
-inline namespace TIE_KERNELS_ISA_NS {
+namespace tie::kernels::detail::TIE_ISA_NS::simd {
 
 inline vd vsqrt(vd x) {
-#if TIE_KERNELS_SIMD && defined(__AVX512F__)
+#if TIE_HAVE_AVX512
   // maskz form: GCC 12 warns about _mm512_undefined_pd inside _mm512_sqrt_pd
   return reinterpret_cast<vd>(_mm512_maskz_sqrt_pd(__mmask8(0xff), reinterpret_cast<__m512d>(x)));
-#elif TIE_KERNELS_SIMD && defined(__AVX2__)
+#elif TIE_HAVE_AVX2
   return reinterpret_cast<vd>(_mm256_sqrt_pd(reinterpret_cast<__m256d>(x)));
+#elif TIE_HAVE_SSE2
+  return reinterpret_cast<vd>(_mm_sqrt_pd(reinterpret_cast<__m128d>(x)));
 #else
   vd r;
   for (int l = 0; l < W; ++l) r[l] = std::sqrt(x[l]);
@@ -115,5 +113,4 @@ inline void rootArrays(const double* w, double inv_n, double* r, std::size_t cou
   }
 }
 
-}  // namespace TIE_KERNELS_ISA_NS
-}  // namespace tie::kernels::simd
+}  // namespace tie::kernels::detail::TIE_ISA_NS::simd

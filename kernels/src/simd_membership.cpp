@@ -1,11 +1,15 @@
-// Membership of N points against a list of library ellipsoids, SIMD over points (Eigen-free; may
-// be compiled for AVX-512). The points of a block of 2 W are transposed once into structure of
-// arrays; two vectors of W points per pass share every broadcast of L^-1.
-#include <cmath>
+// Membership of N points against a list of library ellipsoids, SIMD over points (compiled once
+// per vector ISA: isa_begin.hpp). The points of a block of 2 W are transposed once into structure
+// of arrays; two vectors of W points per pass share every broadcast of L^-1.
+#include "isa_prelude.hpp"
 
+#include "isa_begin.hpp"
+
+#include "dimension_dispatch.hpp"
+#include "isa_entries.hpp"
 #include "simd_ellipsoid.hpp"
 
-namespace tie::kernels::detail {
+namespace tie::kernels::detail::TIE_ISA_NS {
 
 namespace {
 
@@ -20,27 +24,27 @@ inline unsigned passOne(const double* x, std::size_t ld, const double* q, const 
                         int P, double thr, double win, unsigned& near) {
   constexpr int NN = N > 0 ? N : 64;
   const int nn = N > 0 ? N : n;
-  vd d0[NN], d1[NN];
+  vd offsets_lo[NN], offsets_hi[NN];  // x - q of the lanes [0, W) and [W, 2 W)
   for (int j = 0; j < nn; ++j) {
     const vd qj = splat<W>(q[j]);
-    d0[j] = load<W>(x + j * ld) - qj;
-    d1[j] = load<W>(x + j * ld + W) - qj;
+    offsets_lo[j] = load<W>(x + j * ld) - qj;
+    offsets_hi[j] = load<W>(x + j * ld + W) - qj;
   }
-  vd s0{}, s1{};
+  vd d2_lo{}, d2_hi{};
   for (int i = 0; i < nn; ++i) {
     const double* row = Li + i;  // L^-1(i, j) = Li[j * P + i]
-    vd y0 = d0[0] * row[0], y1 = d1[0] * row[0];
+    vd y_lo = offsets_lo[0] * row[0], y_hi = offsets_hi[0] * row[0];
     for (int j = 1; j <= i; ++j) {
       const double l = row[std::size_t(j) * P];
-      y0 = madd(d0[j], l, y0);
-      y1 = madd(d1[j], l, y1);
+      y_lo = madd(offsets_lo[j], l, y_lo);
+      y_hi = madd(offsets_hi[j], l, y_hi);
     }
-    s0 = madd(y0, y0, s0);
-    s1 = madd(y1, y1, s1);
+    d2_lo = madd(y_lo, y_lo, d2_lo);
+    d2_hi = madd(y_hi, y_hi, d2_hi);
   }
   const vd lo = splat<W>(thr - win), hi = splat<W>(thr + win);
-  near = bits<W>((s0 >= lo) & (s0 <= hi)) | (bits<W>((s1 >= lo) & (s1 <= hi)) << W);
-  return bits<W>(s0 <= hi) | (bits<W>(s1 <= hi) << W);
+  near = bits<W>((d2_lo >= lo) & (d2_lo <= hi)) | (bits<W>((d2_hi >= lo) & (d2_hi <= hi)) << W);
+  return bits<W>(d2_lo <= hi) | (bits<W>(d2_hi <= hi) << W);
 }
 
 template <int N>
@@ -50,21 +54,21 @@ void membershipImpl(const PackedLibrary& lib, const StatesView& pts, std::size_t
   const int n = N > 0 ? N : lib.dimension(), P = lib.paddedDimension();
   const double thr = lib.threshold(), win = lib.exactWindow();
   const std::size_t nids = ids.size(), out_ld = pts.count();
-  alignas(64) double x[64 * kLanes];  // the block, component j of lane l at x[j * kLanes + l]
+  alignas(64) double block[64 * kLanes];  // the block, component j of lane l at [j * kLanes + l]
   constexpr std::size_t ld = kLanes;
   for (std::size_t i0 = begin; i0 < end; i0 += kLanes) {
     const std::size_t lanes = std::min<std::size_t>(kLanes, end - i0);
     // Structure of arrays for the passes; lanes past the end are zeros.
     for (std::size_t l = 0; l < std::size_t(kLanes); ++l) {
       const double* p = l < lanes ? pts.state(i0 + l) : nullptr;
-      for (int j = 0; j < n; ++j) x[j * ld + l] = p ? p[j] : 0.0;
+      for (int j = 0; j < n; ++j) block[j * ld + l] = p ? p[j] : 0.0;
     }
     for (std::size_t e = 0; e < nids; ++e) {
       const EllipsoidRef& r = ids[e];
-      const PackedSets& S = r.forward ? lib.forward() : lib.backward();
+      const PackedSets& sets = r.forward ? lib.forward() : lib.backward();
       unsigned near = 0;
-      unsigned in = passOne<N>(x, ld, S.centerOf(r.k, P), S.invCholOf(r.k, r.member, n, P), n, P,
-                               thr, win, near);
+      unsigned in = passOne<N>(block, ld, sets.centerOf(r.k, P),
+                               sets.invCholOf(r.k, r.member, n, P), n, P, thr, win, near);
       near &= (lanes >= 32 ? ~0u : (1u << lanes) - 1u);
       while (near) {  // rare: the engine decides
         const int l = __builtin_ctz(near);
@@ -76,7 +80,7 @@ void membershipImpl(const PackedLibrary& lib, const StatesView& pts, std::size_t
         }
       }
       std::uint8_t* o = out.data() + e * out_ld + i0;
-#if TIE_KERNELS_SIMD && defined(__AVX512BW__) && defined(__AVX512VL__)
+#if TIE_HAVE_AVX512
       if (lanes == 16) {
         _mm_storeu_si128(reinterpret_cast<__m128i*>(o), _mm_maskz_set1_epi8(__mmask16(in), 1));
         continue;
@@ -92,22 +96,10 @@ void membershipImpl(const PackedLibrary& lib, const StatesView& pts, std::size_t
 void membershipRange(const PackedLibrary& lib, const StatesView& points, std::size_t begin,
                      std::size_t end, std::span<const EllipsoidRef> ids,
                      std::span<std::uint8_t> out) {
-  switch (dispatchedDimension(lib)) {
-    case 2:
-      return membershipImpl<2>(lib, points, begin, end, ids, out);
-    case 4:
-      return membershipImpl<4>(lib, points, begin, end, ids, out);
-    case 6:
-      return membershipImpl<6>(lib, points, begin, end, ids, out);
-    case 8:
-      return membershipImpl<8>(lib, points, begin, end, ids, out);
-    case 10:
-      return membershipImpl<10>(lib, points, begin, end, ids, out);
-    case 12:
-      return membershipImpl<12>(lib, points, begin, end, ids, out);
-    default:
-      return membershipImpl<0>(lib, points, begin, end, ids, out);
-  }
+  withDimension(lib,
+                [&](auto dim) { membershipImpl<dim.value>(lib, points, begin, end, ids, out); });
 }
 
-}  // namespace tie::kernels::detail
+}  // namespace tie::kernels::detail::TIE_ISA_NS
+
+#include "isa_end.hpp"

@@ -1,33 +1,17 @@
 // Batched Alg. 1, the entry point of the hot loop: the sampler's constants from the packed
 // library, then the samples group by group, each group through the driver for its dimension
 // (sampler_groups.hpp). Stream layout: philox_streams.hpp; per-sample set-up: sampler_slot.hpp;
-// draws: sampler_draws.hpp; one attempt: sampler_attempt.hpp. Eigen-free; may be compiled for
-// AVX-512.
-#include <algorithm>
-#include <cmath>
+// draws: sampler_draws.hpp; one attempt: sampler_attempt.hpp. Compiled once per vector ISA
+// (isa_begin.hpp).
+#include "isa_prelude.hpp"
 
+#include "isa_begin.hpp"
+
+#include "dimension_dispatch.hpp"
+#include "isa_entries.hpp"
 #include "sampler_groups.hpp"
 
-namespace tie::kernels::detail {
-
-namespace {
-
-template <int N>
-std::size_t samplerImpl(const Sampler& s, double T, std::uint64_t seed, std::uint64_t first,
-                        std::size_t begin, std::size_t end, const SampleOutputView& out) {
-  std::size_t fallbacks = 0;
-  for (std::size_t b = begin; b < end; b += kGroup) {
-    const std::size_t e = std::min(end, b + kGroup);
-    if constexpr (N > 0) {
-      fallbacks += groupRunLanes<N>(s, T, seed, first, b, e, out);
-    } else {
-      fallbacks += groupRunDynamic(s, T, seed, first, b, e, out);
-    }
-  }
-  return fallbacks;
-}
-
-}  // namespace
+namespace tie::kernels::detail::TIE_ISA_NS {
 
 std::size_t samplerRange(const SamplerParams& p, double T, std::uint64_t seed, std::uint64_t first,
                          std::size_t begin, std::size_t end, const SampleOutputView& out) {
@@ -45,22 +29,21 @@ std::size_t samplerRange(const SamplerParams& p, double T, std::uint64_t seed, s
                   std::sqrt(thr + win),
                   std::sqrt(thr - win),
                   p};
-  switch (dispatchedDimension(lib)) {
-    case 2:
-      return samplerImpl<2>(s, T, seed, first, begin, end, out);
-    case 4:
-      return samplerImpl<4>(s, T, seed, first, begin, end, out);
-    case 6:
-      return samplerImpl<6>(s, T, seed, first, begin, end, out);
-    case 8:
-      return samplerImpl<8>(s, T, seed, first, begin, end, out);
-    case 10:
-      return samplerImpl<10>(s, T, seed, first, begin, end, out);
-    case 12:
-      return samplerImpl<12>(s, T, seed, first, begin, end, out);
-    default:
-      return samplerImpl<0>(s, T, seed, first, begin, end, out);
-  }
+  return withDimension(lib, [&](auto dim) {
+    constexpr int N = dim.value;
+    std::size_t fallbacks = 0;
+    for (std::size_t b = begin; b < end; b += kGroup) {
+      const std::size_t e = std::min(end, b + kGroup);
+      if constexpr (N > 0) {
+        fallbacks += groupRunLanes<N>(s, T, seed, first, b, e, out);
+      } else {
+        fallbacks += groupRunDynamic(s, T, seed, first, b, e, out);
+      }
+    }
+    return fallbacks;
+  });
 }
 
-}  // namespace tie::kernels::detail
+}  // namespace tie::kernels::detail::TIE_ISA_NS
+
+#include "isa_end.hpp"

@@ -1,16 +1,19 @@
 // Batched Alg. 1, the group driver for any dimension n <= 64 whose rows are padded to a multiple
-// of 8 (all but 2 and 4; the lane driver, simd_sampler_lanes.cpp, serves n = 2, 4, 6, 8, 10, 12):
+// of 8 (all but 2 and 4; the lane driver, simd_sampler_lanes.cpp, serves the fixed dimensions):
 // the drawing samples are packed into the lowest lanes after every attempt, the draws and the
 // vector approximations run over those lanes, and pass 1 (q + L z, the state bounds) runs sample by
-// sample. A file of its own: the general path, with run-time n and its own pass 1. Eigen-free; may
-// be compiled for AVX-512.
+// sample. A file of its own: the general path, with run-time n and its own pass 1. Compiled once
+// per vector ISA (isa_begin.hpp).
+#include "isa_prelude.hpp"
+
+#include "isa_begin.hpp"
+
 #include "sampler_attempt.hpp"
 #include "sampler_draws.hpp"
 #include "sampler_groups.hpp"
 #include "simd_math.hpp"
 
-namespace tie::kernels::detail {
-inline namespace TIE_KERNELS_ISA_NS {
+namespace tie::kernels::detail::TIE_ISA_NS {
 
 namespace {
 std::uint64_t lowLanes(int count) {
@@ -25,11 +28,13 @@ std::size_t groupRunDynamic(const Sampler& s, double T, std::uint64_t seed, std:
   Slot slots[kGroup];  // lane l holds the sample slots[l]
   GroupStreams<blocksPerAttempt(kMaxPairs)> streams;
   constexpr int kLanes = kGroup * kMaxPairs;  // pair pp of lane l at pp * kGroup + l
-  alignas(64) double U1[kLanes], U2[kLanes], GC[kLanes], GS[kLanes];
-  alignas(64) double WR[kGroup], RR[kGroup];
-  alignas(64) double g[64] = {}, z[64] = {}, d[64] = {};
-  alignas(64) double XA[kGroup * 64];  // approximate points, P per lane
-  unsigned char status[kGroup];        // pass 1: 0 rejected, 1 go on, 2 exact only
+  // An attempt's draws (as in the lane driver): the Box-Muller uniforms of each pair and their
+  // approximate normals (rho cos, rho sin), the radius's uniform and its approximate w^(1/n).
+  alignas(64) double u_radial[kLanes], u_angle[kLanes], normal_cos[kLanes], normal_sin[kLanes];
+  alignas(64) double u_radius[kGroup], radius[kGroup];
+  alignas(64) double g[64] = {}, z[64] = {}, scratch[64] = {};
+  alignas(64) double approx_points[kGroup * 64];  // P per lane
+  unsigned char status[kGroup];                   // pass 1: 0 rejected, 1 go on, 2 exact only
   const int m = static_cast<int>(end - begin);
   streams.start(seed, first + begin, m);
   std::uint64_t doomed = 0, alone = 0;  // alone: done by sampleAlone (kAlone)
@@ -58,35 +63,37 @@ std::size_t groupRunDynamic(const Sampler& s, double T, std::uint64_t seed, std:
   }
   for (int a = 0; a < s.n_s && nactive > 0; ++a) {
     // Stage A: this attempt's draws of every drawing sample.
-    const AttemptPairs pairs = drawAttempt<0>(seed, a, n, lowLanes(nactive), streams, U1, U2, WR);
+    const AttemptPairs pairs =
+        drawAttempt<0>(seed, a, n, lowLanes(nactive), streams, u_radial, u_angle, u_radius);
     // Stage B: vectorised approximate normals and radii (the padding lanes drew finite values).
     const int padded_w = roundUp(nactive, W);
     for (int pp = 0; pp < pairs.npairs; ++pp) {
       const int o = pp * kGroup;
-      boxMullerArrays(U1 + o, U2 + o, GC + o, GS + o, std::size_t(padded_w));
+      boxMullerArrays(u_radial + o, u_angle + o, normal_cos + o, normal_sin + o,
+                      std::size_t(padded_w));
     }
-    rootArrays(WR, s.inv_n, RR, std::size_t(padded_w));
+    rootArrays(u_radius, s.inv_n, radius, std::size_t(padded_w));
     // Stage C, pass 1: the approximate point and the state bounds.
     for (int ai = 0; ai < nactive; ++ai) {
       Slot& sl = slots[ai];
       for (int i = 0; i < n; ++i) {
         const int gi = a * n + i;
         const int lane = (gi / 2 - pairs.pair0) * kGroup + ai;
-        g[i] = gi % 2 == 0 ? GC[lane] : GS[lane];
+        g[i] = gi % 2 == 0 ? normal_cos[lane] : normal_sin[lane];
       }
-      double* xs = XA + std::size_t(ai) * P;
+      double* xs = approx_points + std::size_t(ai) * P;
       double norm2 = 0.0;
       for (int i = 0; i < n; ++i) norm2 += g[i] * g[i];
       if (!(norm2 > 1e-200)) {
         status[ai] = 2;  // the exact path decides (and detects g = 0)
         continue;
       }
-      const double scale = RR[ai] / std::sqrt(norm2);
+      const double scale = radius[ai] / std::sqrt(norm2);
       for (int i = 0; i < n; ++i) z[i] = g[i] * scale;
-      affineApprox(sl.sq, sl.sL, z, n, P, xs);
+      affineApprox(sl.sampled_center, sl.sampled_factor, z, n, P, xs);
       bool reject = false;
       for (int i = 0; i < n && !reject; ++i) {
-        reject = xs[i] < s.lo[i] - sl.dx || xs[i] > s.hi[i] + sl.dx;
+        reject = xs[i] < s.lo[i] - sl.point_error || xs[i] > s.hi[i] + sl.point_error;
       }
       status[ai] = reject ? 0 : 1;
     }
@@ -95,8 +102,9 @@ std::size_t groupRunDynamic(const Sampler& s, double T, std::uint64_t seed, std:
     nactive = 0;
     for (int ai = 0; ai < drawing; ++ai) {
       if (status[ai] != 0 &&
-          decideAttempt<0>(s, slots[ai], a, ai, status[ai] == 1, XA + std::size_t(ai) * P, U1, U2,
-                           WR[ai], T, seed, first, out, fallbacks, d)) {
+          decideAttempt<0>(s, slots[ai], a, ai, status[ai] == 1,
+                           approx_points + std::size_t(ai) * P, u_radial, u_angle, u_radius[ai], T,
+                           seed, first, out, fallbacks, scratch)) {
         continue;
       }
       keep(ai);
@@ -106,5 +114,6 @@ std::size_t groupRunDynamic(const Sampler& s, double T, std::uint64_t seed, std:
   return fallbacks + drawFallbacks<0>(s, seed, first, lowLanes(nactive), streams, out);
 }
 
-}  // namespace TIE_KERNELS_ISA_NS
-}  // namespace tie::kernels::detail
+}  // namespace tie::kernels::detail::TIE_ISA_NS
+
+#include "isa_end.hpp"

@@ -1,41 +1,88 @@
-// Batched Alg. 1, the group driver for the compile-time (even) dimensions 2, 4, 6, 8, 10, 12: the
-// samples of a group keep their lane for every attempt, lane i = sample i, W lanes per vector; a
-// lane block is skipped once none of its samples is drawing. Per sample, the sampled member's
-// centre and factor (lower triangle) and the other set's centre are laid out by lane once per
-// group, so every stage of an attempt (Philox, the uniforms, Box-Muller, the radius, q + L z, the
-// state bounds, both bounding balls) is whole-vector work; only the survivors go on, one by one, to
-// the member tests and the exact attempt (sampler_attempt.hpp). A file of its own: the fast path,
-// with its own data layout; the dynamic driver (simd_sampler_dynamic.cpp) serves every other n.
-// Eigen-free; may be compiled for AVX-512.
+// Batched Alg. 1, the group driver for the compile-time (even) dimensions of
+// TIE_FOR_EACH_FIXED_DIMENSION: the samples of a group keep their lane for every attempt, lane i =
+// sample i, W lanes per vector; a lane block is skipped once none of its samples is drawing. Per
+// sample, the sampled ellipsoid's centre and factor (lower triangle) and the centres of both sets
+// are laid out by lane once per group, so every stage of an attempt (Philox, the uniforms,
+// Box-Muller, the radius, q + L z, the state bounds, both bounding balls) is whole-vector work;
+// only the survivors go on, one by one, to the member tests and the exact attempt
+// (sampler_attempt.hpp). A file of its own: the fast path, with its own data layout; the dynamic
+// driver (simd_sampler_dynamic.cpp) serves every other n. Compiled once per vector ISA
+// (isa_begin.hpp).
+#include "isa_prelude.hpp"
+
+#include "isa_begin.hpp"
+
 #include "sampler_attempt.hpp"
 #include "sampler_draws.hpp"
 #include "sampler_groups.hpp"
 #include "simd_math.hpp"
 
-namespace tie::kernels::detail {
-inline namespace TIE_KERNELS_ISA_NS {
+namespace tie::kernels::detail::TIE_ISA_NS {
 
 namespace {
 
 using namespace simd;
 
+// A group's lane-ordered data: [r][lane] is row (or entry) r of the sample in that lane.
 template <int N>
 struct LaneGroup {
-  static constexpr int P = Dims<N>::P, TRI = N * (N + 1) / 2, NP = N / 2, G = kGroup;
-  // SQ + SL z: the sampled ellipsoid; SC, SO: centres of the source and the other set.
-  alignas(64) double SQ[N][G], SC[N][G], SO[N][G], SL[TRI][G], DX[G], RO[G], RS[G];
-  alignas(64) double U1[NP * G], U2[NP * G], GC[NP][G], GS[NP][G], WR[G], RR[G], XS[N][G];
-  GroupStreams<blocksPerAttempt(NP)> streams;
+  static constexpr int P = Dims<N>::P;
+  static constexpr int kTriangle = N * (N + 1) / 2;  // entries of a lower-triangular factor
+  static constexpr int kPairs = N / 2;               // normal pairs per attempt (N even)
+  static constexpr int G = kGroup;
+  // Per sample, from its slot: x = sampled_center + sampled_factor z is the sampled ellipsoid
+  // (factor row-major lower triangle); the centres of the set sampled from ("source") and of the
+  // other set; the bound on |x_approx - x| and both sets' squared bounding-ball radii, inflated
+  // by it.
+  alignas(64) double sampled_center[N][G], source_center[N][G], other_center[N][G];
+  alignas(64) double sampled_factor[kTriangle][G];
+  alignas(64) double point_error[G], other_ball2[G], source_ball2[G];
+  // Per attempt: the Box-Muller uniforms of each pair (u_radial feeds sqrt(-2 log u), u_angle
+  // 2 pi u), their approximate normals (rho cos, rho sin), the radius's uniform and its
+  // approximate w^(1/n), and the approximate point.
+  alignas(64) double u_radial[kPairs * G], u_angle[kPairs * G];
+  alignas(64) double normal_cos[kPairs][G], normal_sin[kPairs][G];
+  alignas(64) double u_radius[G], radius[G], approx_point[N][G];
+  GroupStreams<blocksPerAttempt(kPairs)> streams;
   Slot slots[G];
 
   // Lane `from`'s sample and its lane-ordered data move to lane `to`.
   void move(int from, int to) {
     slots[to] = slots[from];
-    for (int r = 0; r < N; ++r) SQ[r][to] = SQ[r][from], SC[r][to] = SC[r][from];
-    for (int r = 0; r < N; ++r) SO[r][to] = SO[r][from];
-    for (int t = 0; t < TRI; ++t) SL[t][to] = SL[t][from];
-    DX[to] = DX[from], RO[to] = RO[from], RS[to] = RS[from];
+    for (int r = 0; r < N; ++r) {
+      sampled_center[r][to] = sampled_center[r][from];
+      source_center[r][to] = source_center[r][from];
+      other_center[r][to] = other_center[r][from];
+    }
+    for (int e = 0; e < kTriangle; ++e) sampled_factor[e][to] = sampled_factor[e][from];
+    point_error[to] = point_error[from];
+    other_ball2[to] = other_ball2[from];
+    source_ball2[to] = source_ball2[from];
     streams.move(from, to);
+  }
+  // Lane i holds no drawing sample: finite values that never pass.
+  void clear(int i) {
+    for (int r = 0; r < N; ++r) sampled_center[r][i] = source_center[r][i] = other_center[r][i] = 0;
+    for (int e = 0; e < kTriangle; ++e) sampled_factor[e][i] = 0.0;
+    point_error[i] = other_ball2[i] = source_ball2[i] = 0.0;
+  }
+  // Lane i gets the drawing sample of its slot.
+  void load(int i, const PackedLibrary& lib) {
+    const Slot& sl = slots[i];
+    const PackedSets& source = sl.from_forward ? lib.forward() : lib.backward();
+    const PackedSets& other = sl.from_forward ? lib.backward() : lib.forward();
+    const double* q_source = source.centerOf(sl.src_k, P);
+    const double* q_other = other.centerOf(sl.from_forward ? sl.kb : sl.kf, P);
+    for (int r = 0; r < N; ++r) {
+      sampled_center[r][i] = sl.sampled_center[r];
+      source_center[r][i] = q_source[r];
+      other_center[r][i] = q_other[r];
+    }
+    for (int j = 0, e = 0; j < N; ++j)
+      for (int r = j; r < N; ++r, ++e) sampled_factor[e][i] = sl.sampled_factor[j * P + r];
+    point_error[i] = sl.point_error;
+    other_ball2[i] = sl.from_forward ? sl.backward_ball2 : sl.forward_ball2;
+    source_ball2[i] = sl.from_forward ? sl.forward_ball2 : sl.backward_ball2;
   }
 };
 
@@ -45,46 +92,31 @@ template <int N>
 std::size_t groupRunLanes(const Sampler& s, double T, std::uint64_t seed, std::uint64_t first,
                           std::size_t begin, std::size_t end, const SampleOutputView& out) {
   using LG = LaneGroup<N>;
-  constexpr int P = LG::P, NP = LG::NP, G = LG::G;
+  constexpr int P = LG::P, kPairs = LG::kPairs, G = LG::G;
   static_assert(N > 0 && N % 2 == 0 && G % W == 0 && G <= 64);
   thread_local LG lg;  // 60-90 KB: kept off the stack, reused by every group of the thread
-  const PackedLibrary& lib = s.lib;
   const int m = static_cast<int>(end - begin);
   const int nb = (m + W - 1) / W;  // lane blocks in use
   std::uint64_t active = 0, doomed = 0;
   std::size_t alone = 0;  // fallbacks among the samples done alone (kAlone)
-  alignas(64) double xs[P], d[64];
+  alignas(64) double point[P], scratch[64];
   lg.streams.start(seed, first + begin, m);
   for (int i = 0; i < nb * W; ++i) {
-    if (i >= m) {  // padding lanes: finite values, never active
-      for (int r = 0; r < N; ++r) lg.SQ[r][i] = lg.SC[r][i] = lg.SO[r][i] = 0.0;
-      for (int t = 0; t < LG::TRI; ++t) lg.SL[t][i] = 0.0;
-      lg.DX[i] = lg.RO[i] = lg.RS[i] = 0.0;
+    if (i >= m) {  // padding lanes
+      lg.clear(i);
       continue;
     }
-    Slot& sl = lg.slots[i];
     const SlotStart start =
-        initSlot(s, T, begin + std::size_t(i), lg.streams.cached[0][i], sl, out);
+        initSlot(s, T, begin + std::size_t(i), lg.streams.cached[0][i], lg.slots[i], out);
     if (start != kDraw) {
-      for (int r = 0; r < N; ++r) lg.SQ[r][i] = lg.SC[r][i] = lg.SO[r][i] = 0.0;
-      for (int t = 0; t < LG::TRI; ++t) lg.SL[t][i] = 0.0;
-      lg.DX[i] = lg.RO[i] = lg.RS[i] = 0.0;
+      lg.clear(i);
       if (start == kDoomed) doomed |= 1ull << i;  // every attempt fails: the fallback draws
       if (start == kAlone)
         alone += sampleAlone(s.params, T, seed, first, begin + std::size_t(i), out);
       continue;
     }
     active |= 1ull << i;
-    const PackedSets& src = sl.from_forward ? lib.forward() : lib.backward();
-    const PackedSets& oth = sl.from_forward ? lib.backward() : lib.forward();
-    const double* qc = src.centerOf(sl.src_k, P);
-    const double* qo = oth.centerOf(sl.from_forward ? sl.kb : sl.kf, P);
-    for (int r = 0; r < N; ++r) lg.SQ[r][i] = sl.sq[r], lg.SC[r][i] = qc[r], lg.SO[r][i] = qo[r];
-    for (int j = 0, t = 0; j < N; ++j)
-      for (int r = j; r < N; ++r, ++t) lg.SL[t][i] = sl.sL[j * P + r];
-    lg.DX[i] = sl.dx;
-    lg.RO[i] = sl.from_forward ? sl.rB2 : sl.rF2;
-    lg.RS[i] = sl.from_forward ? sl.rF2 : sl.rB2;
+    lg.load(i, s.lib);
   }
   std::size_t fallbacks = alone + drawFallbacks<N>(s, seed, first, doomed, lg.streams, out);
   int nb_live = nb;  // lane blocks that may hold a drawing sample
@@ -103,13 +135,13 @@ std::size_t groupRunLanes(const Sampler& s, double T, std::uint64_t seed, std::u
       }
       nb_live = (count + W - 1) / W;
     }
-    drawAttempt<N>(seed, a, N, active, lg.streams, lg.U1, lg.U2, lg.WR);
+    drawAttempt<N>(seed, a, N, active, lg.streams, lg.u_radial, lg.u_angle, lg.u_radius);
     // Box-Muller and the radius over the live lanes at once (idle lanes hold finite uniforms).
-    for (int pp = 0; pp < NP; ++pp) {
-      boxMullerArrays(lg.U1 + pp * G, lg.U2 + pp * G, lg.GC[pp], lg.GS[pp],
-                      std::size_t(nb_live * W));
+    for (int pp = 0; pp < kPairs; ++pp) {
+      boxMullerArrays(lg.u_radial + pp * G, lg.u_angle + pp * G, lg.normal_cos[pp],
+                      lg.normal_sin[pp], std::size_t(nb_live * W));
     }
-    rootArrays(lg.WR, s.inv_n, lg.RR, std::size_t(nb_live * W));
+    rootArrays(lg.u_radius, s.inv_n, lg.radius, std::size_t(nb_live * W));
     std::uint64_t reject = 0, tiny = 0;
     for (int b = 0; b < nb_live; ++b) {
       if (((active >> (b * W)) & kLaneMask) == 0) continue;
@@ -117,28 +149,30 @@ std::size_t groupRunLanes(const Sampler& s, double T, std::uint64_t seed, std::u
       // Pass 1: the approximate point and its cheap tests, without early exits.
       vd g[N], norm2{};
       for (int i = 0; i < N; ++i) {
-        g[i] = load<W>((i % 2 == 0 ? lg.GC[i / 2] : lg.GS[i / 2]) + off);
+        g[i] = load<W>((i % 2 == 0 ? lg.normal_cos[i / 2] : lg.normal_sin[i / 2]) + off);
         norm2 = madd(g[i], g[i], norm2);
       }
       const vi small = ~(norm2 > 1e-200);  // also NaN, like the scalar test
-      const vd scale = load<W>(lg.RR + off) / vsqrt(small ? splat<W>(1.0) : norm2);
+      const vd scale = load<W>(lg.radius + off) / vsqrt(small ? splat<W>(1.0) : norm2);
       vd x[N];
-      for (int r = 0; r < N; ++r) x[r] = load<W>(lg.SQ[r] + off);
-      for (int j = 0, t = 0; j < N; ++j) {
+      for (int r = 0; r < N; ++r) x[r] = load<W>(lg.sampled_center[r] + off);
+      for (int j = 0, e = 0; j < N; ++j) {
         const vd zj = g[j] * scale;
-        for (int r = j; r < N; ++r, ++t) x[r] = madd(load<W>(lg.SL[t] + off), zj, x[r]);
+        for (int r = j; r < N; ++r, ++e) x[r] = madd(load<W>(lg.sampled_factor[e] + off), zj, x[r]);
       }
-      const vd dx = load<W>(lg.DX + off);
+      const vd err = load<W>(lg.point_error + off);
       vi outside = vi{};
-      vd so{}, ss{};
+      vd other2{}, source2{};  // squared distances to both centres
       for (int r = 0; r < N; ++r) {
-        outside |= (x[r] < s.lo[r] - dx) | (x[r] > s.hi[r] + dx);
-        const vd dvo = x[r] - load<W>(lg.SO[r] + off), dvs = x[r] - load<W>(lg.SC[r] + off);
-        so = madd(dvo, dvo, so);
-        ss = madd(dvs, dvs, ss);
-        store<W>(lg.XS[r] + off, x[r]);
+        outside |= (x[r] < s.lo[r] - err) | (x[r] > s.hi[r] + err);
+        const vd to_other = x[r] - load<W>(lg.other_center[r] + off);
+        const vd to_source = x[r] - load<W>(lg.source_center[r] + off);
+        other2 = madd(to_other, to_other, other2);
+        source2 = madd(to_source, to_source, source2);
+        store<W>(lg.approx_point[r] + off, x[r]);
       }
-      const vi rej = outside | (so > load<W>(lg.RO + off)) | (ss > load<W>(lg.RS + off));
+      const vi rej = outside | (other2 > load<W>(lg.other_ball2 + off)) |
+                     (source2 > load<W>(lg.source_ball2 + off));
       reject |= std::uint64_t(bits<W>(rej)) << off;
       tiny |= std::uint64_t(bits<W>(small)) << off;
     }
@@ -147,11 +181,11 @@ std::size_t groupRunLanes(const Sampler& s, double T, std::uint64_t seed, std::u
       const int i = __builtin_ctzll(go);
       const bool approx = ((tiny >> i) & 1u) == 0;
       if (approx) {
-        for (int r = 0; r < N; ++r) xs[r] = lg.XS[r][i];
-        for (int r = N; r < P; ++r) xs[r] = 0.0;
+        for (int r = 0; r < N; ++r) point[r] = lg.approx_point[r][i];
+        for (int r = N; r < P; ++r) point[r] = 0.0;
       }
-      if (decideAttempt<N>(s, lg.slots[i], a, i, approx, xs, lg.U1, lg.U2, lg.WR[i], T, seed, first,
-                           out, fallbacks, d)) {
+      if (decideAttempt<N>(s, lg.slots[i], a, i, approx, point, lg.u_radial, lg.u_angle,
+                           lg.u_radius[i], T, seed, first, out, fallbacks, scratch)) {
         active &= ~(1ull << i);
       }
     }
@@ -160,18 +194,12 @@ std::size_t groupRunLanes(const Sampler& s, double T, std::uint64_t seed, std::u
   return fallbacks + drawFallbacks<N>(s, seed, first, active, lg.streams, out);
 }
 
-template std::size_t groupRunLanes<2>(const Sampler&, double, std::uint64_t, std::uint64_t,
-                                      std::size_t, std::size_t, const SampleOutputView&);
-template std::size_t groupRunLanes<4>(const Sampler&, double, std::uint64_t, std::uint64_t,
-                                      std::size_t, std::size_t, const SampleOutputView&);
-template std::size_t groupRunLanes<6>(const Sampler&, double, std::uint64_t, std::uint64_t,
-                                      std::size_t, std::size_t, const SampleOutputView&);
-template std::size_t groupRunLanes<8>(const Sampler&, double, std::uint64_t, std::uint64_t,
-                                      std::size_t, std::size_t, const SampleOutputView&);
-template std::size_t groupRunLanes<10>(const Sampler&, double, std::uint64_t, std::uint64_t,
-                                       std::size_t, std::size_t, const SampleOutputView&);
-template std::size_t groupRunLanes<12>(const Sampler&, double, std::uint64_t, std::uint64_t,
-                                       std::size_t, std::size_t, const SampleOutputView&);
+#define TIE_GROUP_RUN_LANES(N)                                                                \
+  template std::size_t groupRunLanes<N>(const Sampler&, double, std::uint64_t, std::uint64_t, \
+                                        std::size_t, std::size_t, const SampleOutputView&);
+TIE_FOR_EACH_FIXED_DIMENSION(TIE_GROUP_RUN_LANES)
+#undef TIE_GROUP_RUN_LANES
 
-}  // namespace TIE_KERNELS_ISA_NS
-}  // namespace tie::kernels::detail
+}  // namespace tie::kernels::detail::TIE_ISA_NS
+
+#include "isa_end.hpp"

@@ -5,27 +5,24 @@
 // candidate is drawn exactly as the engine draws it (the same stream words, libm calls and Eigen
 // reductions); its tests run on the packed library: the state bounds, the bounding balls, the
 // members of both sets (setContains: the engine decides near a boundary) and, for the uniform
-// sampler, the SIMD scan over the earlier pairs (sampler_coverage.hpp). Eigen-free; may be
-// compiled for AVX-512.
-#include <cmath>
+// sampler, the SIMD scan over the earlier pairs (sampler_coverage.hpp). Compiled once per vector
+// ISA (isa_begin.hpp).
+#include "isa_prelude.hpp"
 
+#include "isa_begin.hpp"
+
+#include "dimension_dispatch.hpp"
+#include "isa_entries.hpp"
 #include "sample_stream.hpp"
 #include "sampler_coverage.hpp"
-#include "sampler_proposals.hpp"
 #include "sampler_slot.hpp"
 #include "simd_ellipsoid.hpp"
 
-namespace tie::kernels::detail {
+namespace tie::kernels::detail::TIE_ISA_NS {
 
 namespace {
 
 using namespace simd;
-
-// std::lround for x >= 0 (ReachLibrary::nearestIndex): x - trunc(x) is exact.
-inline int nearestStep(double x) {
-  const double r = std::trunc(x);
-  return static_cast<int>(r) + (x - r >= 0.5 ? 1 : 0);
-}
 
 struct Context {
   const SamplerParams& p;
@@ -172,13 +169,10 @@ std::size_t sequentialImpl(const Context& c, double T, std::uint64_t seed, std::
 
 }  // namespace
 
-// Defined here, declared in sampler_slot.hpp (ISA namespace): the drivers' box / empty pairs.
-inline namespace TIE_KERNELS_ISA_NS {
 std::size_t sampleAlone(const SamplerParams& p, double T, std::uint64_t seed, std::uint64_t first,
                         std::size_t j, const SampleOutputView& out) {
   return sequentialRange(p, T, seed, first, j, j + 1, out);
 }
-}  // namespace TIE_KERNELS_ISA_NS
 
 std::size_t sequentialRange(const SamplerParams& p, double T, std::uint64_t seed,
                             std::uint64_t first, std::size_t begin, std::size_t end,
@@ -186,22 +180,10 @@ std::size_t sequentialRange(const SamplerParams& p, double T, std::uint64_t seed
   const PackedLibrary& lib = *p.lib;
   const Context c{p, lib, lib.dimension(), lib.paddedDimension(),
                   1.0 / static_cast<double>(lib.dimension())};
-  switch (dispatchedDimension(lib)) {
-    case 2:
-      return sequentialImpl<2>(c, T, seed, first, begin, end, out);
-    case 4:
-      return sequentialImpl<4>(c, T, seed, first, begin, end, out);
-    case 6:
-      return sequentialImpl<6>(c, T, seed, first, begin, end, out);
-    case 8:
-      return sequentialImpl<8>(c, T, seed, first, begin, end, out);
-    case 10:
-      return sequentialImpl<10>(c, T, seed, first, begin, end, out);
-    case 12:
-      return sequentialImpl<12>(c, T, seed, first, begin, end, out);
-    default:
-      return sequentialImpl<0>(c, T, seed, first, begin, end, out);
-  }
+  return withDimension(
+      lib, [&](auto dim) { return sequentialImpl<dim.value>(c, T, seed, first, begin, end, out); });
 }
 
-}  // namespace tie::kernels::detail
+}  // namespace tie::kernels::detail::TIE_ISA_NS
+
+#include "isa_end.hpp"

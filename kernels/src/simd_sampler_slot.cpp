@@ -1,23 +1,16 @@
 // Batched Alg. 1: a sample's set-up before its first attempt (sampler_slot.hpp) and the test that
 // finds the grid pairs whose attempts all fail. Apart from the drivers because both call it, once
-// per sample; Eigen-free, compiled with the hot-loop flags.
-#include <algorithm>
-#include <cmath>
+// per sample; compiled once per vector ISA (isa_begin.hpp).
+#include "isa_prelude.hpp"
+
+#include "isa_begin.hpp"
 
 #include "philox_streams.hpp"
 #include "sampler_slot.hpp"
 
-namespace tie::kernels::detail {
-inline namespace TIE_KERNELS_ISA_NS {
+namespace tie::kernels::detail::TIE_ISA_NS {
 
 namespace {
-
-// std::lround for x >= 0 (ReachLibrary::nearestIndex), without the libm call: x - trunc(x) is
-// exact.
-inline int nearestStep(double x) {
-  const double r = std::trunc(x);
-  return static_cast<int>(r) + (x - r >= 0.5 ? 1 : 0);
-}
 
 // h(l) - l.q = ||L^T l|| for the ellipsoid q + L (unit ball); also returns l.q.
 inline double supportRadius(const double* q, const double* L, int n, int P, const double* l,
@@ -121,8 +114,8 @@ SlotStart initSlot(const Sampler& s, double T, std::size_t j, std::uint64_t word
     sl.from_forward = true;  // both sets are tested whole; "source" = forward
     sl.src_k = sl.kf;
     sl.src_skip = -1;
-    sl.sq = prop.q;
-    sl.sL = prop.L;
+    sl.sampled_center = prop.q;
+    sl.sampled_factor = prop.L;
     lf = prop.factor_norm;
     q_abs = prop.center_abs_max;
   } else {
@@ -130,19 +123,20 @@ SlotStart initSlot(const Sampler& s, double T, std::size_t j, std::uint64_t word
     const PackedSets& src = sl.from_forward ? lib.forward() : lib.backward();
     sl.src_k = sl.from_forward ? sl.kf : sl.kb;
     sl.src_skip = src.smallest[sl.src_k];
-    sl.sq = src.centerOf(sl.src_k, s.P);
-    sl.sL = src.cholOf(sl.src_k, s.n, s.P);
+    sl.sampled_center = src.centerOf(sl.src_k, s.P);
+    sl.sampled_factor = src.cholOf(sl.src_k, s.n, s.P);
     lf = src.chol_fro[sl.src_k];
     q_abs = src.center_abs_max[sl.src_k];
   }
-  sl.dx = lf * kEpsZ + kRound * (1.0 + q_abs + lf);
-  const double rf = std::sqrt(lib.forward().outer2[sl.kf]) + sl.dx;
-  const double rb = std::sqrt(lib.backward().outer2[sl.kb]) + sl.dx;
-  sl.rF2 = rf * rf;
-  sl.rB2 = rb * rb;
+  sl.point_error = lf * kEpsZ + kRound * (1.0 + q_abs + lf);
+  const double rf = std::sqrt(lib.forward().outer2[sl.kf]) + sl.point_error;
+  const double rb = std::sqrt(lib.backward().outer2[sl.kb]) + sl.point_error;
+  sl.forward_ball2 = rf * rf;
+  sl.backward_ball2 = rb * rb;
   sl.hint_other = sl.hint_src = -1;
   if (fused) return kDraw;  // the doomed-pair test knows member proposals only
-  // The bounded cache of detail.hpp (DoomedCache); the slot is a multiplicative hash of the key.
+  // The bounded cache of sampler_params.hpp (DoomedCache); the slot is a multiplicative hash of the
+  // key.
   const std::uint64_t key =
       std::uint64_t(sl.kf) * std::uint64_t(last + 1) + std::uint64_t(sl.kb) + 1;
   std::atomic<std::uint64_t>& entry =
@@ -156,5 +150,6 @@ SlotStart initSlot(const Sampler& s, double T, std::size_t j, std::uint64_t word
   return state == 1 && s.n_s > 0 ? kDoomed : kDraw;
 }
 
-}  // namespace TIE_KERNELS_ISA_NS
-}  // namespace tie::kernels::detail
+}  // namespace tie::kernels::detail::TIE_ISA_NS
+
+#include "isa_end.hpp"

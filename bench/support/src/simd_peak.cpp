@@ -1,14 +1,16 @@
-// The FMA peak kernel (peak.hpp). Eigen-free, built with the kernels' hot-loop flags
-// (tie_simd_sources in kernels/CMakeLists.txt) and their SIMD layer (kernels/src/simd.hpp), so
-// that its vector width is the kernels' width.
-#include "tie/bench/peak.hpp"
+// The FMA peak kernel (peak.hpp) of one vector ISA, compiled once per ISA like the kernels' hot
+// loops (tie_isa_sources in kernels/CMakeLists.txt) and with their SIMD layer
+// (kernels/src/simd.hpp), so that its vector width is the kernels' width for that ISA.
+#include "isa_prelude.hpp"
+
+#include "isa_begin.hpp"
 
 #include "simd.hpp"
 
-namespace tie::bench {
+namespace tie::bench::TIE_ISA_NS {
 
 namespace {
-using namespace kernels::simd;
+using namespace kernels::detail::TIE_ISA_NS::simd;
 constexpr int kChains = 16;
 }  // namespace
 
@@ -31,4 +33,6 @@ int simdWidth() {
   return W;
 }
 
-}  // namespace tie::bench
+}  // namespace tie::bench::TIE_ISA_NS
+
+#include "isa_end.hpp"

@@ -9,16 +9,11 @@
 #include <span>
 
 #include "tie/kernels/batch.hpp"
+#include "tie/kernels/ellipsoid_ref.hpp"
 #include "tie/kernels/packed_library.hpp"
 #include "tie/kernels/parallel.hpp"
 
 namespace tie::kernels {
-
-struct EllipsoidRef {
-  bool forward = false;  // forward(k) or backward(k) of the library
-  int k = 0;
-  int member = 0;
-};
 
 class MembershipKernel {
  public:
