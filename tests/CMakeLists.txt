@@ -56,17 +56,14 @@ add_test(NAME mutation_check
                  --tie $<TARGET_FILE:tie> --count 60 --jobs 2 ${_tie_mutation_asan})
 set_tests_properties(mutation_check PROPERTIES LABELS mutation_check TIMEOUT 900)
 
-# Batched kernels (kernels/): same answers as the engine's scalar reference, deterministic; the
-# batch views' checks.
+# Batched kernels (kernels/): same answers as the engine's scalar reference, deterministic, for
+# every vector ISA the CPU supports; the batch views' checks; the choice of the ISA. With
+# bench/support's realistic workloads and its ISA sweep.
 foreach(_tie_kernel_test test_kernels_inclusion test_kernels_sampler test_kernels_membership
-        test_kernels_determinism test_kernels_batch test_kernels_sampler_options)
+        test_kernels_determinism test_kernels_batch test_kernels_sampler_options test_kernels_isa)
   tie_add_test(${_tie_kernel_test})
-  target_link_libraries(${_tie_kernel_test} PRIVATE tie::kernels)
+  target_link_libraries(${_tie_kernel_test} PRIVATE tie::kernels tie_bench_support)
 endforeach()
-# Those on the realistic vertex workloads of bench/support.
-target_link_libraries(test_kernels_inclusion PRIVATE tie_bench_support)
-target_link_libraries(test_kernels_determinism PRIVATE tie_bench_support)
-target_link_libraries(test_kernels_sampler_options PRIVATE tie_bench_support)
 
 # tie study end to end (child processes, OMPL logs through ompl_benchmark_statistics, resume).
 tie_add_test(test_study)

@@ -15,6 +15,7 @@
 
 #include "sanitizer_build.hpp"
 #include "test_support.hpp"
+#include "tie/bench/isa_sweep.hpp"
 #include "tie/bench/workload.hpp"
 #include "tie/engine/reach_library.hpp"
 #include "tie/kernels/batched_inclusion.hpp"
@@ -169,11 +170,14 @@ KernelCounts countKernelAllocations(const Problem& p, tbb::task_arena* arena, in
   return run;
 }
 
-class KernelAllocation : public ::testing::TestWithParam<std::string> {};
+class KernelAllocation : public ::testing::TestWithParam<std::tuple<std::string, std::string>> {
+ protected:
+  bench::ForcedIsa isa_{std::get<1>(GetParam())};
+};
 
 TEST_P(KernelAllocation, NoHeapAllocationPerCall) {
   SKIP_IF_SANITIZED();
-  const Problem p = test::shippedProblem(GetParam());
+  const Problem p = test::shippedProblem(std::get<0>(GetParam()));
   ASSERT_EQ(p.dimension() % 2, 0) << "the shipped problems are even-dimensional";
   tbb::task_arena two(2);
   for (tbb::task_arena* arena : {static_cast<tbb::task_arena*>(nullptr), &two}) {
@@ -193,7 +197,10 @@ TEST_P(KernelAllocation, NoHeapAllocationPerCall) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Shipped, KernelAllocation,
-                         ::testing::Values("toy2d", "moonlander", "quadrotor", "eightd"));
+                         ::testing::Combine(::testing::Values("toy2d", "moonlander", "quadrotor",
+                                                              "eightd"),
+                                            ::testing::ValuesIn(bench::sweepIsas())),
+                         bench::ProblemIsaName());
 
 // Odd state dimensions: the exact q + L z of an accepted attempt is the engine's Eigen expression
 // (kernels/src/exact_fallback.cpp, engineAffine), one small temporary per accepted sample. The

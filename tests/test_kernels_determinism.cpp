@@ -1,11 +1,13 @@
 // For a fixed seed the batched kernels' output is bit-identical with 1 and 2 threads and for any
-// batch size that is a multiple of the block size (a batch is the concatenation of its parts).
+// batch size that is a multiple of the block size (a batch is the concatenation of its parts), with
+// every vector ISA the CPU supports (tie/bench/isa_sweep.hpp).
 #include <gtest/gtest.h>
 
 #include <cstring>
 #include <span>
 #include <string>
 
+#include "tie/bench/isa_sweep.hpp"
 #include "tie/bench/workload.hpp"
 #include "tie/engine/problem_file.hpp"
 #include "tie/engine/reach_library.hpp"
@@ -31,10 +33,14 @@ struct Samples {
   }
 };
 
-class KernelDeterminism : public ::testing::TestWithParam<std::string> {};
+class KernelDeterminism : public ::testing::TestWithParam<std::tuple<std::string, std::string>> {
+ protected:
+  bench::ForcedIsa isa_{std::get<1>(GetParam())};
+};
 
 TEST_P(KernelDeterminism, SameBitsForAnyThreadCountAndBatchSize) {
-  const Problem p = loadProblem(std::string(TIE_SOURCE_DIR) + "/problems/" + GetParam() + ".yaml");
+  const Problem p =
+      loadProblem(std::string(TIE_SOURCE_DIR) + "/problems/" + std::get<0>(GetParam()) + ".yaml");
   const ReachLibrary lib = ReachLibrary::build(p);
   const kernels::PackedLibrary packed(lib);
   const int n = lib.dimension();
@@ -75,7 +81,10 @@ TEST_P(KernelDeterminism, SameBitsForAnyThreadCountAndBatchSize) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Problems, KernelDeterminism,
-                         ::testing::Values("toy2d", "eightd", "moonlander", "quadrotor"));
+                         ::testing::Combine(::testing::Values("toy2d", "eightd", "moonlander",
+                                                              "quadrotor"),
+                                            ::testing::ValuesIn(bench::sweepIsas())),
+                         bench::ProblemIsaName());
 
 }  // namespace
 }  // namespace tie

@@ -2,13 +2,14 @@
 // (a quarter of them under a sanitizer: tests/sanitizer_build.hpp), on horizons reaching past the
 // library, and for t > T. A mismatch is allowed only for a state within 1e-9 of a set boundary
 // (|d2 - 1| < 1e-9 for a member of a tested set); the kernel hands those to the engine, so none
-// is expected.
+// is expected. Once per vector ISA the CPU supports (tie/bench/isa_sweep.hpp).
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <string>
 
 #include "sanitizer_build.hpp"
+#include "tie/bench/isa_sweep.hpp"
 #include "tie/bench/workload.hpp"
 #include "tie/engine/problem_file.hpp"
 #include "tie/engine/reach_library.hpp"
@@ -36,7 +37,10 @@ bool nearBoundary(const ReachLibrary& lib, const Eigen::VectorXd& x, double t, d
   return false;
 }
 
-class KernelInclusion : public ::testing::TestWithParam<std::string> {};
+class KernelInclusion : public ::testing::TestWithParam<std::tuple<std::string, std::string>> {
+ protected:
+  bench::ForcedIsa isa_{std::get<1>(GetParam())};
+};
 
 void compare(const ReachLibrary& lib, const Problem& p, double T, std::size_t full_count,
              std::uint64_t seed, bool flip_some_beyond_T) {
@@ -74,7 +78,7 @@ void compare(const ReachLibrary& lib, const Problem& p, double T, std::size_t fu
 }
 
 TEST_P(KernelInclusion, SameVerdictsAsVertexInclusion) {
-  const Problem p = shipped(GetParam());
+  const Problem p = shipped(std::get<0>(GetParam()));
   const ReachLibrary lib = ReachLibrary::build(p);
   const double lower = lib.lowerBound(p.start);
   ASSERT_GT(lower, 0.0);
@@ -83,7 +87,10 @@ TEST_P(KernelInclusion, SameVerdictsAsVertexInclusion) {
   compare(lib, p, lib.horizon() + 2.0, 20000, 12, false);
 }
 
-INSTANTIATE_TEST_SUITE_P(Problems, KernelInclusion, ::testing::ValuesIn(kProblems));
+INSTANTIATE_TEST_SUITE_P(Problems, KernelInclusion,
+                         ::testing::Combine(::testing::ValuesIn(kProblems),
+                                            ::testing::ValuesIn(bench::sweepIsas())),
+                         bench::ProblemIsaName());
 
 }  // namespace
 }  // namespace tie

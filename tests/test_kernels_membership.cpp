@@ -1,9 +1,11 @@
 // The membership kernel answers exactly Ellipsoid::contains for every (point, ellipsoid) pair,
-// including points placed within 1e-12 of the boundaries, in every shipped problem.
+// including points placed within 1e-12 of the boundaries, in every shipped problem, with every
+// vector ISA the CPU supports (tie/bench/isa_sweep.hpp).
 #include <gtest/gtest.h>
 
 #include <string>
 
+#include "tie/bench/isa_sweep.hpp"
 #include "tie/engine/ball_sampler.hpp"
 #include "tie/engine/problem_file.hpp"
 #include "tie/engine/reach_library.hpp"
@@ -15,10 +17,14 @@ namespace {
 const std::vector<std::string> kProblems = {"toy2d", "eightd", "moonlander", "quadrotor",
                                             "quadrotor_free"};
 
-class KernelMembership : public ::testing::TestWithParam<std::string> {};
+class KernelMembership : public ::testing::TestWithParam<std::tuple<std::string, std::string>> {
+ protected:
+  bench::ForcedIsa isa_{std::get<1>(GetParam())};
+};
 
 TEST_P(KernelMembership, SameAnswersAsEllipsoidContains) {
-  const Problem p = loadProblem(std::string(TIE_SOURCE_DIR) + "/problems/" + GetParam() + ".yaml");
+  const Problem p =
+      loadProblem(std::string(TIE_SOURCE_DIR) + "/problems/" + std::get<0>(GetParam()) + ".yaml");
   const ReachLibrary lib = ReachLibrary::build(p);
   const kernels::PackedLibrary packed(lib);
   const kernels::MembershipKernel kernel(packed);
@@ -67,7 +73,10 @@ TEST_P(KernelMembership, SameAnswersAsEllipsoidContains) {
   EXPECT_EQ(par, out);
 }
 
-INSTANTIATE_TEST_SUITE_P(Problems, KernelMembership, ::testing::ValuesIn(kProblems));
+INSTANTIATE_TEST_SUITE_P(Problems, KernelMembership,
+                         ::testing::Combine(::testing::ValuesIn(kProblems),
+                                            ::testing::ValuesIn(bench::sweepIsas())),
+                         bench::ProblemIsaName());
 
 }  // namespace
 }  // namespace tie

@@ -2,6 +2,7 @@
 // t, fallback flag and attempt number, for every shipped problem, at a bound where most samples
 // succeed and one where many fall back; also in odd dimensions (random problems), where the
 // Box-Muller spare straddles attempts. The prefilter's approximations are checked against libm.
+// Every test runs once per vector ISA the CPU supports (tie/bench/isa_sweep.hpp).
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -13,6 +14,7 @@
 #include "../kernels/src/kernel_table.hpp"
 #include "sanitizer_build.hpp"
 #include "test_support.hpp"
+#include "tie/bench/isa_sweep.hpp"
 #include "tie/engine/time_informed_sampler.hpp"
 #include "tie/kernels/batched_sampler.hpp"
 
@@ -55,10 +57,13 @@ void expectIdentical(const ReachLibrary& lib, const Box& bounds, int n_s, double
             << " samples, fallback ratio " << double(fallbacks) / double(count) << "\n";
 }
 
-class KernelSampler : public ::testing::TestWithParam<std::string> {};
+class KernelSampler : public ::testing::TestWithParam<std::tuple<std::string, std::string>> {
+ protected:
+  bench::ForcedIsa isa_{std::get<1>(GetParam())};
+};
 
 TEST_P(KernelSampler, IdenticalToTimeInformedSampler) {
-  const Problem p = test::shippedProblem(GetParam());
+  const Problem p = test::shippedProblem(std::get<0>(GetParam()));
   const ReachLibrary lib = ReachLibrary::build(p);
   const double lower = lib.lowerBound(p.start);
   ASSERT_GT(lower, 0.0);
@@ -67,9 +72,17 @@ TEST_P(KernelSampler, IdenticalToTimeInformedSampler) {
   expectIdentical(lib, p.state_bounds, 3, 0.5 * lower, 5000, 9, p.name + " (below the bound)");
 }
 
-INSTANTIATE_TEST_SUITE_P(Problems, KernelSampler, ::testing::ValuesIn(kProblems));
+INSTANTIATE_TEST_SUITE_P(Problems, KernelSampler,
+                         ::testing::Combine(::testing::ValuesIn(kProblems),
+                                            ::testing::ValuesIn(bench::sweepIsas())),
+                         bench::ProblemIsaName());
 
-TEST(KernelSampler, IdenticalInOddAndOtherDimensions) {
+class KernelSamplerIsa : public ::testing::TestWithParam<std::string> {
+ protected:
+  bench::ForcedIsa isa_{GetParam()};
+};
+
+TEST_P(KernelSamplerIsa, IdenticalInOddAndOtherDimensions) {
   const int tested = test::forOddDimensionLibraries(
       4, [](const Problem& p, const ReachLibrary& lib, double lower, std::uint64_t seed) {
         const std::string what = p.name + " n=" + std::to_string(p.dimension());
@@ -79,7 +92,7 @@ TEST(KernelSampler, IdenticalInOddAndOtherDimensions) {
   EXPECT_GE(tested, 3);
 }
 
-TEST(KernelSampler, ApproximationsAreAccurate) {
+TEST_P(KernelSamplerIsa, ApproximationsAreAccurate) {
   RandomStream rng(5, 5);
   const std::size_t count = 200000;
   std::vector<double> u1(count), u2(count), c(count), s(count), w(count), r(count);
@@ -109,6 +122,9 @@ TEST(KernelSampler, ApproximationsAreAccurate) {
     EXPECT_LT(err, 1e-13) << "w^(1/" << n << ")";
   }
 }
+
+INSTANTIATE_TEST_SUITE_P(Isas, KernelSamplerIsa, ::testing::ValuesIn(bench::sweepIsas()),
+                         bench::IsaName());
 
 }  // namespace
 }  // namespace tie

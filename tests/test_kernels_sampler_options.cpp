@@ -5,7 +5,8 @@
 // and candidate count, for every shipped problem at several T (most samples succeed / a tight T /
 // below the library's bound, where S(T) may be empty), in odd dimensions (random problems: the
 // dynamic path, Box-Muller's spare carried across candidates), with 1 and 2 threads and for
-// split batches; double integrators of n = 6 .. 12 on the compile-time and the dynamic path.
+// split batches; double integrators of n = 6 .. 12 on the compile-time and the dynamic path. Every
+// test runs once per vector ISA the CPU supports (tie/bench/isa_sweep.hpp).
 #include <gtest/gtest.h>
 
 #include <cstdio>
@@ -18,6 +19,7 @@
 #include "sanitizer_build.hpp"
 #include "test_support.hpp"
 #include "tie/bench/chain_problem.hpp"
+#include "tie/bench/isa_sweep.hpp"
 #include "tie/engine/sampler_options.hpp"
 #include "tie/engine/time_informed_sampler.hpp"
 #include "tie/engine/uniform_time_informed_sampler.hpp"
@@ -118,10 +120,13 @@ const SamplerOptions kPaperFused{SamplerKind::paper, ProposalKind::fused, 10, 10
 const SamplerOptions kUniformFused{SamplerKind::uniform, ProposalKind::fused, 10, 100000};
 const SamplerOptions kUniformMember{SamplerKind::uniform, ProposalKind::member, 10, 100000};
 
-class KernelSamplerOptions : public ::testing::TestWithParam<std::string> {};
+class KernelSamplerOptions : public ::testing::TestWithParam<std::tuple<std::string, std::string>> {
+ protected:
+  bench::ForcedIsa isa_{std::get<1>(GetParam())};
+};
 
 TEST_P(KernelSamplerOptions, PaperFusedIdenticalToTimeInformedSampler) {
-  const Problem p = test::shippedProblem(GetParam());
+  const Problem p = test::shippedProblem(std::get<0>(GetParam()));
   const ReachLibrary lib = ReachLibrary::build(p);
   const double lower = lib.lowerBound(p.start);
   ASSERT_GT(lower, 0.0);
@@ -134,7 +139,7 @@ TEST_P(KernelSamplerOptions, PaperFusedIdenticalToTimeInformedSampler) {
 }
 
 TEST_P(KernelSamplerOptions, UniformIdenticalToUniformTimeInformedSampler) {
-  const Problem p = test::shippedProblem(GetParam());
+  const Problem p = test::shippedProblem(std::get<0>(GetParam()));
   const ReachLibrary lib = ReachLibrary::build(p);
   const double lower = lib.lowerBound(p.start);
   ASSERT_GT(lower, 0.0);
@@ -151,7 +156,7 @@ TEST_P(KernelSamplerOptions, UniformIdenticalToUniformTimeInformedSampler) {
 // blocks Eigen vectorised (with FMA) only the 32/64-byte aligned part of small products. The
 // engine is now compiled with EIGEN_UNALIGNED_VECTORIZE=0 (engine/CMakeLists.txt); this pins it.
 TEST_P(KernelSamplerOptions, FusedIdenticalAtLooseT) {
-  const Problem p = test::shippedProblem(GetParam());
+  const Problem p = test::shippedProblem(std::get<0>(GetParam()));
   const ReachLibrary lib = ReachLibrary::build(p);
   const double lower = lib.lowerBound(p.start);
   SamplerOptions o = kPaperFused;
@@ -160,9 +165,17 @@ TEST_P(KernelSamplerOptions, FusedIdenticalAtLooseT) {
   expectIdentical(lib, p.state_bounds, kUniformFused, 3.3 * lower, 1000, 3, p.name + " (loose T)");
 }
 
-INSTANTIATE_TEST_SUITE_P(Problems, KernelSamplerOptions, ::testing::ValuesIn(kProblems));
+INSTANTIATE_TEST_SUITE_P(Problems, KernelSamplerOptions,
+                         ::testing::Combine(::testing::ValuesIn(kProblems),
+                                            ::testing::ValuesIn(bench::sweepIsas())),
+                         bench::ProblemIsaName());
 
-TEST(KernelSamplerOptions, IdenticalInOddAndOtherDimensions) {
+class KernelSamplerOptionsIsa : public ::testing::TestWithParam<std::string> {
+ protected:
+  bench::ForcedIsa isa_{GetParam()};
+};
+
+TEST_P(KernelSamplerOptionsIsa, IdenticalInOddAndOtherDimensions) {
   const int tested = test::forOddDimensionLibraries(
       4, [](const Problem& p, const ReachLibrary& lib, double lower, std::uint64_t seed) {
         const std::string what = p.name + " n=" + std::to_string(p.dimension());
@@ -178,7 +191,7 @@ TEST(KernelSamplerOptions, IdenticalInOddAndOtherDimensions) {
 // The compile-time sizes (n = 6, 8, 10, 12) and the dynamic path, which serves them too when the
 // fixed sizes are switched off (detail::useFixedDimensions, as tie_bench does to measure them):
 // every sampler gives the reference's bits on both, on double integrators of these dimensions.
-TEST(KernelSamplerOptions, IdenticalInCompileTimeAndDynamicPaths) {
+TEST_P(KernelSamplerOptionsIsa, IdenticalInCompileTimeAndDynamicPaths) {
   struct FixedDimensionsRestored {
     ~FixedDimensionsRestored() { kernels::detail::useFixedDimensions(true); }
   } restore;
@@ -211,6 +224,9 @@ TEST(KernelSamplerOptions, RefusesNegativeBudgets) {
     EXPECT_STREQ(e.what(), "BatchedSampler: max_candidates -1 (expected >= 0)");
   }
 }
+
+INSTANTIATE_TEST_SUITE_P(Isas, KernelSamplerOptionsIsa, ::testing::ValuesIn(bench::sweepIsas()),
+                         bench::IsaName());
 
 }  // namespace
 }  // namespace tie
