@@ -1,28 +1,28 @@
 #!/usr/bin/env bash
-# tools/ci/portable_check.sh [--with-tests] [PORTABLE_BUILD_DIR [NATIVE_BUILD_DIR]]: the
-# portable build (-DTIE_NATIVE=OFF: baseline x86-64, no -march=native) runs correctly on CPUs
-# without AVX-512 and without AVX, and gives the native build's bits (issue 12, item 7).
+# tools/ci/portable_check.sh [--with-tests] [PORTABLE_BUILD_DIR [NATIVE_BUILD_DIR]]: one binary,
+# the same bits on every CPU and with every vector ISA of its kernels.
 #
-# Builds `tie` for baseline x86-64 in PORTABLE_BUILD_DIR (default build-portable), and `tie` in
-# NATIVE_BUILD_DIR (default build, configured with TIE_NATIVE=ON). Checks that no AVX instruction
-# made it into the portable binary (a VEX / EVEX encoded instruction in the disassembly), then
-# runs it on the host and under qemu-user emulating a Haswell (AVX2, no AVX-512) and a Nehalem
-# (no AVX at all: such an instruction is a SIGILL there): `tie plan problems/quadrotor.yaml
-# --strategy tie --iterations 3000` and `tie sample problems/quadrotor.yaml --cost 6 --count 2000`
-# for every sampler and proposal (200 samples for the uniform sampler with member proposals). On
-# the host its plan must be the native build's (apart from the wall-clock progress times) and its
-# samples the native build's up to rounding (close_outputs below); under qemu, the same against
-# its own output on the host.
-# --with-tests also builds the kernels' oracle tests (test_kernels_sampler, _membership,
-# _inclusion) portably and runs a subset small enough for emulation (CI leaves them out for
-# time). Exit status 0 iff every check passed.
-#
-# Why no runtime dispatch to AVX2 / AVX-512 kernels in the portable build: a safe dispatch needs
-# every inline function and template the vector sources instantiate (std::, Eigen, our headers)
-# kept out of the baseline path; the kernels' own code is isolated per ISA (inline namespaces,
-# kernels/src/simd.hpp), but std:: and Eigen instantiations cannot be renamed, so a second ISA in
-# one binary would rest on the linker's choice of COMDAT copies again. The portable build is for
-# correctness anywhere (CI, redistribution); speed is measured on native builds.
+# Builds `tie` portably (-DTIE_NATIVE=OFF) in PORTABLE_BUILD_DIR (default build-portable) and
+# natively (TIE_NATIVE=ON: tuned for the host) in NATIVE_BUILD_DIR (default build). Both carry the
+# kernels' hot loops for AVX-512, AVX2 and the baseline and pick one at run time; everything else
+# is baseline x86-64. Checks:
+#   1. tools/ci/isa_check.py on both binaries: the kernel sources keep their ISA regions apart, and
+#      no function outside an avx2 / avx512 namespace holds an AVX instruction (so no baseline
+#      caller can reach one, whichever copy of an inline function the linker kept);
+#   2. `tie plan problems/quadrotor.yaml --strategy tie --iterations 3000` and `tie sample
+#      problems/quadrotor.yaml --cost 6 --count 2000` for every sampler and proposal (200 samples
+#      for the uniform sampler with member proposals) give the native build's bytes (the plan
+#      without its wall-clock times) from the portable binary on the host with each ISA the host
+#      supports (TIE_ISA), and under qemu-user as a Haswell (AVX2) and, where qemu implements
+#      AVX-512 (7.2 does not: it is then checked on the host only), a Skylake-Server;
+#   3. the same under qemu as a Nehalem (no AVX, no FMA: the baseline kernels), against the host's
+#      run with glibc's libm held to the same code: glibc picks its exp / log / pow / sin / cos
+#      by the CPU (FMA or not), and those differ in the last bit on about one sample in a
+#      thousand, before any code of ours sees them. GLIBC_TUNABLES=glibc.cpu.hwcaps=-FMA makes the
+#      host pick what a Nehalem picks; how many samples the libm choice changes is printed.
+# --with-tests also builds the kernels' oracle tests portably and runs a subset small enough for
+# emulation under each qemu CPU (CI leaves them out for time). Exit status 0 iff every check
+# passed.
 set -euo pipefail
 
 with_tests=0
@@ -62,23 +62,18 @@ echo "portable_check: built in $((SECONDS - start)) s"
 
 tie="$build/tools/tie/tie"
 # The oracle tests under emulation: toy2d and quadrotor (n = 2 and 6: the lane path and the
-# compile-time sizes), the odd dimensions (the dynamic path).
-filters=('*KernelSampler.*/0:*KernelSampler.*/3:KernelSampler.IdenticalInOddAndOtherDimensions'
-  '*/0:*/3' '*/0:*/3')
+# compile-time sizes), the odd dimensions (the dynamic path); every ISA the emulated CPU has.
+filters=('*/KernelSampler.*/toy2d_*:*/KernelSampler.*/quadrotor_*:*IdenticalInOddAndOtherDimensions*'
+  '*/toy2d_*:*/quadrotor_*' '*/toy2d_*:*/quadrotor_*')
 failed=0
 fail() {
   echo "portable_check: FAIL: $*" >&2
   failed=1
 }
 
-# 1. No VEX (c4/c5) or EVEX (62) encoded instruction: objdump names them with a leading 'v'
-# (vaddpd, vmovsd, ...), and the AVX registers %ymm / %zmm and mask registers %k0-%k7.
-for bin in "$tie" "${tests[@]/#/$build/tests/}"; do
-  count=$(objdump -d --no-show-raw-insn "$bin" | grep -cE $'\tv[a-z]|%[yz]mm|%k[0-7]' || true)
-  if [[ "$count" != 0 ]]; then
-    fail "$(basename "$bin") has $count AVX instructions"
-  fi
-done
+# 1. The ISAs kept apart.
+/usr/bin/python3 "$src/tools/ci/isa_check.py" "$tie" "$native/tools/tie/tie" \
+  "${tests[@]/#/$build/tests/}" || fail "isa_check"
 
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
@@ -93,32 +88,10 @@ print(json.dumps(d, sort_keys=True))'
 }
 
 samplers=("paper member" "paper fused" "uniform member" "uniform fused")
+names=(plan "sample_paper_member" "sample_paper_fused" "sample_uniform_member"
+  "sample_uniform_fused")
 
-# Two outputs that must agree (portable vs native, qemu vs host): the plan byte for byte; the
-# samples with the same t, the same fallbacks and states within 1e-6. Not bit for bit: the native
-# and the portable library differ in the last bits (Eigen's products and reductions round
-# differently with AVX-512 packets than with SSE2 ones: ~1e-13 in the sets, up to ~3e-7 in the
-# fused proposals, whose 1-D search stops at a tolerance of 1e-7), and the same portable binary
-# as Nehalem (no FMA) samples differently in the last bits from the host, while as Haswell it
-# prints the same bytes (most likely glibc's libm, which picks FMA or non-FMA versions of exp /
-# log / pow by the CPU; not verified further). No accept / reject decision changes. Within one
-# build on one CPU, kernels and scalar reference stay bit-identical: the oracle tests check that.
-close_outputs() {  # $1 the reference output (native, or the host run), $2 the one to check
-  /usr/bin/python3 - "$1" "$2" <<'PY'
-import json, sys
-a, b = (open(f).read() for f in sys.argv[1:3])
-if sys.argv[1].rsplit("/", 1)[-1].startswith("plan."):
-    sys.exit(0 if a == b else 1)
-a, b = json.loads(a), json.loads(b)
-ok = a.keys() == b.keys() and all(a[k] == b[k] for k in a if k != "samples")
-for s, t in zip(a["samples"], b["samples"]):
-    ok = ok and s["t"] == t["t"] and s["fallback"] == t["fallback"] and all(
-        abs(x - y) <= 1e-6 * (1 + abs(x)) for x, y in zip(s["x"], t["x"]))
-sys.exit(0 if ok and len(a["samples"]) == len(b["samples"]) else 1)
-PY
-}
-
-outputs() {  # $1: the tie binary, $2: label, then the command prefix (empty: the host)
+outputs() {  # $1: the tie binary, $2: label, then the command prefix (env, qemu; may be empty)
   local bin=$1 label=$2
   shift 2
   "$@" "$bin" plan "$src/problems/quadrotor.yaml" --strategy tie --iterations 3000 \
@@ -136,32 +109,77 @@ outputs() {  # $1: the tie binary, $2: label, then the command prefix (empty: th
   done
 }
 
-check_cpu() {  # check_cpu LABEL: the portable binary on the host (host) or under qemu as LABEL
-  local label=$1 t0=$SECONDS prefix=() f name i
-  [[ $label != host ]] && prefix=(qemu-x86_64 -cpu "$label")
-  outputs "$tie" "$label" "${prefix[@]}"
-  for f in "$work"/plan.native "$work"/sample_*.native; do
-    name=$(basename "${f%.native}")
-    if [[ $label == host ]]; then
-      close_outputs "$f" "${f%.native}.host" || fail "host: $name: not the native build's"
-    else  # the same binary on another CPU
-      close_outputs "${f%.native}.host" "${f%.native}.$label" ||
-        fail "$label: $name: not the portable build's output on the host"
-    fi
+same_bytes() {  # same_bytes REFERENCE LABEL: every output of LABEL is REFERENCE's, byte for byte
+  local ref=$1 label=$2 name
+  for name in "${names[@]}"; do
+    cmp -s "$work/$name.$ref" "$work/$name.$label" ||
+      fail "$label: $name differs from $ref's (tools/ci/portable_check.sh keeps both in $work)"
   done
+}
+
+run_tests() {  # run_tests LABEL PREFIX...: the oracle subsets (--with-tests)
+  local label=$1 i
+  shift
   for i in "${!tests[@]}"; do
-    "${prefix[@]}" "$build/tests/${tests[$i]}" --gtest_filter="${filters[$i]}" \
+    "$@" "$build/tests/${tests[$i]}" --gtest_filter="${filters[$i]}" \
       >"$work/${tests[$i]}.$label" 2>&1 ||
       { tail -20 "$work/${tests[$i]}.$label" >&2; fail "$label: ${tests[$i]}"; }
   done
-  echo "portable_check: $label done in $((SECONDS - t0)) s"
 }
 
+# 2. The native build's bytes, from the portable binary with every ISA, on the host and emulated.
 outputs "$native/tools/tie/tie" native
-for label in host Haswell Nehalem; do
-  check_cpu "$label"
+t0=$SECONDS
+outputs "$tie" host
+same_bytes native host
+host_isas=""  # those TIE_ISA accepts here
+for isa in avx512 avx2 baseline; do
+  if TIE_ISA=$isa "$tie" sample "$src/problems/toy2d.yaml" --cost 30 --count 1 >/dev/null 2>&1; then
+    host_isas+="${host_isas:+ }$isa"
+    outputs "$tie" "host_$isa" env TIE_ISA="$isa"
+    same_bytes native "host_$isa"
+  fi
 done
+((with_tests)) && run_tests host
+echo "portable_check: host ($host_isas) done in $((SECONDS - t0)) s"
+
+for cpu in Haswell Skylake-Server; do
+  t0=$SECONDS
+  if [[ $cpu == Skylake-Server ]] &&
+    ! TIE_ISA=avx512 qemu-x86_64 -cpu "$cpu" "$tie" sample "$src/problems/toy2d.yaml" --cost 30 \
+      --count 1 >/dev/null 2>&1; then
+    echo "portable_check: qemu $(qemu-x86_64 --version | head -1 | awk '{print $3}') as $cpu" \
+      "offers no AVX-512 (TCG does not implement it): the AVX-512 kernels are checked on the host"
+    continue
+  fi
+  outputs "$tie" "$cpu" qemu-x86_64 -cpu "$cpu"
+  same_bytes native "$cpu"
+  ((with_tests)) && run_tests "$cpu" qemu-x86_64 -cpu "$cpu"
+  echo "portable_check: $cpu done in $((SECONDS - t0)) s"
+done
+
+# 3. A Nehalem, against the host with glibc's non-FMA libm.
+t0=$SECONDS
+outputs "$tie" host_libm_sse2 env GLIBC_TUNABLES=glibc.cpu.hwcaps=-FMA
+outputs "$tie" Nehalem qemu-x86_64 -cpu Nehalem
+same_bytes host_libm_sse2 Nehalem
+((with_tests)) && run_tests Nehalem qemu-x86_64 -cpu Nehalem
+changed=$(/usr/bin/python3 - "$work" <<'PY'
+import json, sys
+total = changed = 0
+for s in ("paper_member", "paper_fused", "uniform_member", "uniform_fused"):
+    a, b = (json.load(open(f"{sys.argv[1]}/sample_{s}.{label}"))["samples"]
+            for label in ("host", "host_libm_sse2"))
+    total += len(a)
+    changed += sum(x != y for x, y in zip(a, b))
+print(f"{changed} of {total}")
+PY
+)
+echo "portable_check: Nehalem done in $((SECONDS - t0)) s (glibc's FMA and non-FMA libm give" \
+  "different samples for $changed)"
 
 echo "portable_check: $((SECONDS - start)) s in all"
 if ((failed)); then exit 1; fi
-echo "portable_check: passed (host, qemu Haswell, qemu Nehalem: outputs as on the host; the native build's plan, its samples within 1e-6)"
+echo "portable_check: passed (the native build's bytes from the portable binary with TIE_ISA =" \
+  "$host_isas on the host and under qemu as a Haswell; a Nehalem's bytes as the host's with" \
+  "the same libm)"

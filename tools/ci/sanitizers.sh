@@ -45,6 +45,15 @@ case "$job" in
       test_kernels_membership test_kernels_determinism)
     cmake --build build-tsan -j"$jobs" --target tie "${binaries[@]}"
     export TSAN_OPTIONS="halt_on_error=1:second_deadlock_stack=1"
+    # The kernels' threading does not depend on their vector ISA, so their tests run with the one
+    # this CPU would pick (they sweep only the ISA TIE_ISA names: tie/bench/isa_sweep.hpp), not
+    # with each: a third of the time under TSan.
+    flags=$(grep -m1 '^flags' /proc/cpuinfo)
+    TIE_ISA=baseline
+    [[ $flags =~ \ avx2\  && $flags =~ \ fma\  ]] && TIE_ISA=avx2
+    [[ $TIE_ISA == avx2 && $flags =~ \ avx512f\  && $flags =~ \ avx512dq\  &&
+      $flags =~ \ avx512bw\  && $flags =~ \ avx512vl\  ]] && TIE_ISA=avx512
+    export TIE_ISA
     # Every test of these binaries (listed longest first; the two longest in gtest shards; two
     # processes at a time), except the planner's correctness runs on eightd and the 12-D
     # problems: they run the same parallel code as the other problems' (the threading does not
