@@ -71,7 +71,7 @@ AttemptPairs drawAttempt(std::uint64_t seed, int a, int dimension, std::uint64_t
   const auto word = [&](std::uint64_t p, int off) {
     vu v;
     std::memcpy(&v, (p / 4 < b0 ? g.cached[p & 3] : g.fresh[p / 4 - b0][p & 3]) + off, sizeof v);
-    return __builtin_convertvector(v >> 11, vd);  // exact: < 2^53
+    return toDouble53(v >> 11);
   };
   for (int off = 0; off < kGroup; off += W) {
     if (((lanes >> off) & kLaneMask) == 0) continue;

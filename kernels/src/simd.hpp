@@ -27,9 +27,11 @@ template <int L>
 struct Vec {
   typedef double d __attribute__((vector_size(8 * L)));
   typedef std::int64_t i __attribute__((vector_size(8 * L)));
+  typedef std::uint64_t u __attribute__((vector_size(8 * L)));
 };
 using vd = Vec<W>::d;
 using vi = Vec<W>::i;
+using vu = Vec<W>::u;
 
 template <int L>
 inline typename Vec<L>::d load(const double* p) {
@@ -119,6 +121,19 @@ inline vd madd(vd a, double b, vd c) {
 inline vd madd(vd a, vd b, double c) {
   return madd<W>(a, b, splat<W>(c));
 }
+// double(x) for lanes x < 2^53, exactly. AVX-512 DQ converts 64-bit integers; elsewhere the
+// compiler would convert lane by lane (with branches for the sign), so the two 32-bit halves go
+// into the mantissas of 2^84 and 2^52 instead and are subtracted out: every step is exact.
+inline vd toDouble53(vu x) {
+#if TIE_HAVE_AVX512
+  return __builtin_convertvector(x, vd);
+#else
+  const vu lo = (x & 0xffffffffu) | 0x4330000000000000ULL;  // 2^52 + lo
+  const vu hi = (x >> 32) | 0x4530000000000000ULL;          // 2^84 + hi 2^32
+  return ((vd)hi - 0x1.00000001p84) + (vd)lo;
+#endif
+}
+
 inline double madd(double a, double b, double c) {
 #if TIE_HAVE_FMA
   return __builtin_fma(a, b, c);

@@ -38,6 +38,19 @@ inline vd horner(vd x, const std::array<double, N>& c) {
   return p;
 }
 
+// Integers k with |k| < 2^51 and doubles, through the mantissa of 1.5 2^52 (its last bit weighs
+// 1): exact, and whole-vector on every ISA, where a conversion instruction between 64-bit
+// integers and doubles needs AVX-512 DQ (elsewhere the compiler converts lane by lane).
+inline constexpr double kIntMagic = 0x1.8p52;
+inline constexpr std::int64_t kIntMagicBits = 0x4338000000000000LL;
+inline vd smallIntToDouble(vi k) {
+  return (vd)(k + kIntMagicBits) - kIntMagic;
+}
+// The integer t - 1.5 2^52 of t = x + kIntMagic (x rounded to the nearest integer).
+inline vi magicToInt(vd t) {
+  return (vi)t - kIntMagicBits;
+}
+
 // log(x) for normal x > 0 (and x = 0 gives about -709.1).
 inline vd vlog(vd x) {
   const vi bits = (vi)x;
@@ -52,30 +65,29 @@ inline vd vlog(vd x) {
   // log(m) = 2 atanh(s) = 2 s (1 + s^2/3 + s^4/5 + ...), |s| <= 0.1716
   const vd p = horner(s2, std::array{1.0 / 23, 1.0 / 21, 1.0 / 19, 1.0 / 17, 1.0 / 15, 1.0 / 13,
                                      1.0 / 11, 1.0 / 9, 1.0 / 7, 1.0 / 5, 1.0 / 3, 1.0});
-  const vd ed = __builtin_convertvector(e, vd);
-  return madd(ed, std::numbers::ln2, (s + s) * p);
+  return madd(smallIntToDouble(e), std::numbers::ln2, (s + s) * p);
 }
 
 // exp(y) for y in [-700, 0].
 inline vd vexp(vd y) {
   y = y < -700.0 ? splat<W>(-700.0) : y;
-  const vd kd = (y * std::numbers::log2e + 0x1.8p52) - 0x1.8p52;
+  const vd k_magic = y * std::numbers::log2e + kIntMagic;
+  const vd kd = k_magic - kIntMagic;
   const vd r = (y - kd * 0x1.62e42fefa3800p-1) - kd * 0x1.ef35793c76730p-45;
   // e^r = sum r^k / k!, k = 0 .. 13 (1/13! first)
   const vd p =
       horner(r, std::array{1.0 / 6227020800.0, 1.0 / 479001600.0, 1.0 / 39916800.0, 1.0 / 3628800.0,
                            1.0 / 362880.0, 1.0 / 40320.0, 1.0 / 5040.0, 1.0 / 720.0, 1.0 / 120.0,
                            1.0 / 24.0, 1.0 / 6.0, 0.5, 1.0, 1.0});
-  const vi ki = __builtin_convertvector(kd, vi);
-  return p * (vd)((ki + 1023) << 52);
+  return p * (vd)((magicToInt(k_magic) + 1023) << 52);
 }
 
 // (cos, sin) of 2 pi u for u in [0, 1], reduced exactly in u.
 inline void vsincos2pi(vd u, vd& c, vd& s) {
   const vd x = u * 4.0;
-  const vd qd = (x + 0x1.8p52) - 0x1.8p52;
-  const vd r = (x - qd) * (std::numbers::pi / 2);
-  const vi q = __builtin_convertvector(qd, vi) & 3;
+  const vd q_magic = x + kIntMagic;
+  const vd r = (x - (q_magic - kIntMagic)) * (std::numbers::pi / 2);
+  const vi q = magicToInt(q_magic) & 3;
   const vd r2 = r * r;
   // sin r = r + r^3 (-1/3! + r^2/5! - ...), cos r = 1 + r^2 (-1/2! + r^2/4! - ...): Taylor to
   // r^15 / r^16 (|r| <= pi / 4)
