@@ -57,10 +57,12 @@ add_test(NAME mutation_check
 set_tests_properties(mutation_check PROPERTIES LABELS mutation_check TIMEOUT 900)
 
 # Batched kernels (kernels/): same answers as the engine's scalar reference, deterministic, for
-# every vector ISA the CPU supports; the batch views' checks; the choice of the ISA. With
+# every vector ISA the CPU supports; the batch views' checks; the choice of the ISA; the uniform
+# sampler's default proposal and guard. With
 # bench/support's realistic workloads and its ISA sweep.
 foreach(_tie_kernel_test test_kernels_inclusion test_kernels_sampler test_kernels_membership
-        test_kernels_determinism test_kernels_batch test_kernels_sampler_options test_kernels_isa)
+        test_kernels_determinism test_kernels_batch test_kernels_sampler_options test_kernels_isa
+        test_kernels_uniform_sampler)
   tie_add_test(${_tie_kernel_test})
   target_link_libraries(${_tie_kernel_test} PRIVATE tie::kernels tie_bench_support)
 endforeach()

@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <numbers>
+#include <stdexcept>
 
 #include "tie/engine/ball_sampler.hpp"
 #include "tie/engine/ellipsoid_fusion.hpp"
@@ -13,7 +14,9 @@
 namespace tie {
 
 std::string toString(ProposalKind kind) {
-  return kind == ProposalKind::member ? "member" : "fused";
+  return kind == ProposalKind::automatic ? "auto"
+         : kind == ProposalKind::member  ? "member"
+                                         : "fused";
 }
 
 std::string toString(SamplerKind kind) {
@@ -89,7 +92,11 @@ ProposalCache::ProposalCache(const ReachLibrary& library, Box state_bounds, Prop
     : library_(&library),
       bounds_(std::move(state_bounds)),
       kind_(kind),
-      capacity_(std::max<std::size_t>(capacity, 1)) {}
+      capacity_(std::max<std::size_t>(capacity, 1)) {
+  if (kind == ProposalKind::automatic) {
+    throw std::invalid_argument("ProposalCache: ProposalKind::automatic (resolve it first)");
+  }
+}
 
 Proposal ProposalCache::get(int i, int j) const {
   const ReachSet& F = library_->forward(i);

@@ -1,6 +1,7 @@
 #include "tie/engine/time_informed_sampler.hpp"
 
 #include "tie/engine/ball_sampler.hpp"
+#include "tie/engine/sampler_options.hpp"
 
 namespace tie {
 
@@ -30,7 +31,9 @@ TimeInformedSampler::TimeInformedSampler(const ReachLibrary& library, Box state_
 
 TimeInformedSampler::TimeInformedSampler(const ReachLibrary& library, Box state_bounds, int n_s,
                                          ProposalKind proposal)
-    : library_(&library), n_s_(n_s), proposals_(library, std::move(state_bounds), proposal) {}
+    : library_(&library),
+      n_s_(n_s),
+      proposals_(library, std::move(state_bounds), resolveProposal(SamplerKind::paper, proposal)) {}
 
 InformedSample TimeInformedSampler::sample(double T, std::uint64_t seed, std::uint64_t index) {
   RandomStream rng(seed, index);

@@ -2,9 +2,12 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <limits>
+#include <string>
 
 #include "tie/engine/ball_sampler.hpp"
+#include "tie/engine/input_error.hpp"
 
 namespace tie {
 
@@ -42,7 +45,8 @@ bool UniformPairTable::coveredBefore(const Eigen::VectorXd& x, int p) const {
 UniformTimeInformedSampler::UniformTimeInformedSampler(const ReachLibrary& library,
                                                        Box state_bounds, ProposalKind proposal,
                                                        int max_candidates)
-    : proposals_(library, std::move(state_bounds), proposal), max_candidates_(max_candidates) {}
+    : proposals_(library, std::move(state_bounds), resolveProposal(SamplerKind::uniform, proposal)),
+      max_candidates_(max_candidates) {}
 
 const UniformPairTable& UniformTimeInformedSampler::table(double T) {
   if (!table_ || table_->cost() != T) table_ = std::make_unique<UniformPairTable>(proposals_, T);
@@ -76,13 +80,24 @@ InformedSample UniformTimeInformedSampler::sample(double T, RandomStream& rng) {
     return out;
   }
   candidates_ += std::uint64_t(out.candidates);
-  ++fallbacks_;
+  if (!tab.empty()) uniformGuardReached(T, max_candidates_, proposals_.kind());
+  ++fallbacks_;  // S(T) is empty: the uniform sample of the bounds of lines 14-15
   const Box& bounds = proposals_.bounds();
   out.x = sampleBox(rng, bounds.lower, bounds.upper);
   out.t = 0.5 * T;  // no pair: the middle of [0, T]
   out.fallback = true;
   out.attempts = out.candidates;
   return out;
+}
+
+void uniformGuardReached(double T, int max_candidates, ProposalKind proposal) {
+  char cost[32];
+  std::snprintf(cost, sizeof cost, "%.6g", T);
+  throw EngineError("uniform sampler: no point of S(T) among the " +
+                    std::to_string(max_candidates) + " candidates of a sample (T = " + cost + ", " +
+                    toString(proposal) +
+                    " proposals): it reached its guard, which a sample must not reach" +
+                    (proposal == ProposalKind::member ? " (fused proposals keep far more)" : ""));
 }
 
 std::unique_ptr<InformedSampler> makeInformedSampler(const ReachLibrary& library,

@@ -33,7 +33,7 @@ struct BatchedSampler::Impl {
     if (options.sampler == SamplerKind::uniform) return detail::SamplerMode::uniform;
     return options.proposal == ProposalKind::fused ? detail::SamplerMode::paper_fused
                                                    : detail::SamplerMode::paper_member;
-  }
+  }  // (options.proposal is resolved: never ProposalKind::automatic)
 
   // Samples [0, out.count()) on the calling thread or in parallel over blocks.
   std::size_t run(const PackedLibrary& lib, double T, std::uint64_t seed, std::uint64_t first,
@@ -106,6 +106,7 @@ BatchedSampler::BatchedSampler(const PackedLibrary& library, const Box& state_bo
   }
   Impl& m = *impl_;
   m.options = options;
+  m.options.proposal = options.resolvedProposal();
   // Padded to the kernels' row count; padding lanes never fail a bounds test.
   m.lower.assign(library.paddedDimension(), -1e300);
   m.upper.assign(library.paddedDimension(), 1e300);
@@ -116,7 +117,7 @@ BatchedSampler::BatchedSampler(const PackedLibrary& library, const Box& state_bo
     for (std::size_t i = 0; i < kDoomedEntries; ++i)
       m.doomed[i].store(0, std::memory_order_relaxed);
   } else {
-    m.cache = std::make_unique<ProposalCache>(library.library(), state_bounds, options.proposal);
+    m.cache = std::make_unique<ProposalCache>(library.library(), state_bounds, m.options.proposal);
     m.source = {m.cache.get(), lib_};
   }
 }

@@ -43,5 +43,8 @@ struct SamplerParams {
 // a grid cell): computed through the engine's cache, packed into storage of the calling thread,
 // valid until its next call on that thread (sampler_tables.cpp).
 const PackedProposal& proposalOutsideTable(const ProposalSource& source, int kf, int kb);
+// The uniform sampler's guard reached while S(T) is not empty: throws the engine's EngineError
+// (tie::uniformGuardReached; sampler_tables.cpp).
+[[noreturn]] void uniformGuardReached(const SamplerParams& p, double T);
 
 }  // namespace tie::kernels::detail

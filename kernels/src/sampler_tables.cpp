@@ -201,6 +201,10 @@ std::shared_ptr<const ProposalTable> buildUniformTable(const ProposalSource& sou
   return tab;
 }
 
+void uniformGuardReached(const SamplerParams& p, double T) {
+  tie::uniformGuardReached(T, p.max_candidates, p.source->cache->kind());
+}
+
 const PackedProposal& proposalOutsideTable(const ProposalSource& source, int kf, int kb) {
   thread_local PackedProposal prop;
   thread_local AlignedVector<double> storage;

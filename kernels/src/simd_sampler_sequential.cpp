@@ -144,8 +144,9 @@ int uniform(const Context& c, double T, SampleStream& rng, std::size_t j,
         return 0;
       }
     }
+    uniformGuardReached(c.p, T);  // an error, not a sample
   }
-  fallbackBox(c, rng, x);
+  fallbackBox(c, rng, x);  // S(T) is empty: lines 14-15
   out.t()[j] = 0.5 * T;
   out.fallback()[j] = 1;
   out.attempts()[j] = candidates;

@@ -47,9 +47,13 @@ const std::vector<StrategyOption> kOptions = {
     {.key = "proposal",
      .label = "proposal",
      .description = "What a sampler draws from per grid pair (member: the paper's least-volume "
-                    "member; fused: one region fused from all members and the bounds)",
+                    "member; fused: one region fused from all members and the bounds; if not "
+                    "given, the sampler's default: member for paper, fused for uniform)",
      .values = {"member", "fused"},
-     .get = [](const StrategyOptions& o) { return o.tie.proposal == ProposalKind::fused ? 1 : 0; },
+     .get =
+         [](const StrategyOptions& o) {
+           return resolveProposal(o.tie.sampler, o.tie.proposal) == ProposalKind::fused ? 1 : 0;
+         },
      .set = [](StrategyOptions& o,
                int v) { o.tie.proposal = v == 1 ? ProposalKind::fused : ProposalKind::member; }},
 };

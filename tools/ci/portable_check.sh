@@ -10,11 +10,12 @@
 #      no function outside an avx2 / avx512 namespace holds an AVX instruction (so no baseline
 #      caller can reach one, whichever copy of an inline function the linker kept);
 #   2. `tie plan problems/quadrotor.yaml --strategy tie --iterations 3000` and `tie sample
-#      problems/quadrotor.yaml --cost 6 --count 2000` for every sampler and proposal (200 samples
-#      for the uniform sampler with member proposals) give the native build's bytes (the plan
-#      without its wall-clock times) from the portable binary on the host with each ISA the host
-#      supports (TIE_ISA), and under qemu-user as a Haswell (AVX2) and, where qemu implements
-#      AVX-512 (7.2 does not: it is then checked on the host only), a Skylake-Server;
+#      problems/quadrotor.yaml --cost 6 --count 2000` for the paper sampler with either proposal
+#      and the uniform sampler with its default, fused (from member proposals it reaches its guard
+#      here, which is an error) give the native build's bytes (the plan without its wall-clock
+#      times) from the portable binary on the host with each ISA the host supports (TIE_ISA), and
+#      under qemu-user as a Haswell (AVX2) and, where qemu implements AVX-512 (7.2 does not: it
+#      is then checked on the host only), a Skylake-Server;
 #   3. the same under qemu as a Nehalem (no AVX, no FMA: the baseline kernels), against the host's
 #      run with glibc's libm held to the same code: glibc picks its exp / log / pow / sin / cos
 #      by the CPU (FMA or not), and those differ in the last bit on about one sample in a
@@ -87,23 +88,17 @@ d["progress"] = [row[1] for row in d.get("progress", [])]
 print(json.dumps(d, sort_keys=True))'
 }
 
-samplers=("paper member" "paper fused" "uniform member" "uniform fused")
-names=(plan "sample_paper_member" "sample_paper_fused" "sample_uniform_member"
-  "sample_uniform_fused")
+samplers=("paper member" "paper fused" "uniform fused")
+names=(plan "sample_paper_member" "sample_paper_fused" "sample_uniform_fused")
 
 outputs() {  # $1: the tie binary, $2: label, then the command prefix (env, qemu; may be empty)
   local bin=$1 label=$2
   shift 2
   "$@" "$bin" plan "$src/problems/quadrotor.yaml" --strategy tie --iterations 3000 \
     2>"$work/plan.$label.err" | strip_times >"$work/plan.$label" || fail "$label: tie plan"
-  local count
   for sampler in "${samplers[@]}"; do
     read -r s p <<<"$sampler"
-    # 200 samples of the uniform sampler with member proposals: most of them draw up to its guard
-    # of 100 000 candidates (9 CPU seconds for 2000 on the host, over two minutes under qemu).
-    count=2000
-    [[ $sampler == "uniform member" ]] && count=200
-    "$@" "$bin" sample "$src/problems/quadrotor.yaml" --cost 6 --count "$count" --sampler "$s" \
+    "$@" "$bin" sample "$src/problems/quadrotor.yaml" --cost 6 --count 2000 --sampler "$s" \
       --proposal "$p" >"$work/sample_${s}_$p.$label" 2>"$work/sample_${s}_$p.$label.err" ||
       fail "$label: tie sample $sampler"  # (qemu warns on stderr about CPU features)
   done
@@ -167,7 +162,7 @@ same_bytes host_libm_sse2 Nehalem
 changed=$(/usr/bin/python3 - "$work" <<'PY'
 import json, sys
 total = changed = 0
-for s in ("paper_member", "paper_fused", "uniform_member", "uniform_fused"):
+for s in ("paper_member", "paper_fused", "uniform_fused"):
     a, b = (json.load(open(f"{sys.argv[1]}/sample_{s}.{label}"))["samples"]
             for label in ("host", "host_libm_sse2"))
     total += len(a)

@@ -45,7 +45,7 @@ struct SampleArgs {
   std::string count;
   std::string seed = "1";
   std::string n_s;
-  std::string sampler = "paper", proposal = "member";
+  std::string sampler = "paper", proposal;  // proposal: the sampler's default if not given
 };
 
 // "key": value pairs of the document, written as they come (the document is one JSON object).
@@ -94,7 +94,7 @@ void runSample(const SampleArgs& args, bool n_s_given) {
   for (const auto& [key, text] :
        {std::pair{"sampler", &args.sampler}, {"proposal", &args.proposal}}) {
     const StrategyOption& option = findStrategyOption(key);
-    option.set(choice, option.parse(*text));
+    if (!text->empty()) option.set(choice, option.parse(*text));
   }
 
   const Problem problem = loadProblemArgument(args.problem);
@@ -109,7 +109,7 @@ void runSample(const SampleArgs& args, bool n_s_given) {
   doc.field("problem", problem.name);
   doc.field("cost", cost);
   doc.field("sampler", toString(options.sampler));
-  doc.field("proposal", toString(options.proposal));
+  doc.field("proposal", toString(options.resolvedProposal()));
   doc.beginArray("samples");
   const int n = library.dimension();
   const auto chunk = static_cast<std::size_t>(std::min(count, kChunk));

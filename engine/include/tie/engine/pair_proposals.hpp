@@ -31,8 +31,11 @@
 
 namespace tie {
 
-enum class ProposalKind { member, fused };
-std::string toString(ProposalKind kind);
+// What a sampler draws from per grid pair: the paper's least-volume member, a region fused from
+// all members and the bounds, or (automatic, when none is chosen) the sampler's own default,
+// which resolveProposal in sampler_options.hpp decides.
+enum class ProposalKind { member, fused, automatic };
+std::string toString(ProposalKind kind);  // "member", "fused", "auto"
 
 // A fused proposal as computed once per pair.
 struct FusedRegion {

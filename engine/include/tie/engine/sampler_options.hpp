@@ -17,11 +17,25 @@ namespace tie {
 enum class SamplerKind { paper, uniform };
 std::string toString(SamplerKind kind);
 
+// The proposal `sampler` draws from when asked for `proposal`: the one place that decides what
+// ProposalKind::automatic (front ends: "auto", their default) means. The paper's sampler keeps the
+// paper's member proposal; the exactly uniform sampler draws from fused proposals, because from
+// member proposals it keeps about one candidate in 20 000 (quadrotor, T = 6) and so reaches its
+// guard.
+constexpr ProposalKind resolveProposal(SamplerKind sampler, ProposalKind proposal) {
+  if (proposal != ProposalKind::automatic) return proposal;
+  return sampler == SamplerKind::uniform ? ProposalKind::fused : ProposalKind::member;
+}
+
 struct SamplerOptions {
   SamplerKind sampler = SamplerKind::paper;
-  ProposalKind proposal = ProposalKind::member;
-  int n_s = 10;                 // paper: draws per sample before the fallback
-  int max_candidates = 100000;  // uniform: the guard (draws per sample before a fallback)
+  ProposalKind proposal = ProposalKind::automatic;
+  int n_s = 10;  // paper: draws per sample before the fallback
+  // uniform: the guard, candidates per sample; reaching it while S(T) is not empty is an error
+  // (EngineError), never a silent fallback (uniform_time_informed_sampler.hpp).
+  int max_candidates = 100000;
+
+  ProposalKind resolvedProposal() const { return resolveProposal(sampler, proposal); }
 };
 
 }  // namespace tie

@@ -14,7 +14,13 @@
 // vol(prop_p) = 1 on S(T): exactly uniform. Step 3 tests x against the intersections of every
 // earlier pair: that is where a sample is tested against many reachable sets at once.
 // Nothing falls back while S(T) is non-empty; `max_candidates` points per sample remain as a
-// guard (then a uniform sample of the bounds, counted as a fallback).
+// guard, which a sample must not reach: reaching it is an error (EngineError,
+// uniformGuardReached), never a silent uniform sample of the bounds. With fused proposals (the
+// default) a sample of the shipped problems needs 28 to 77 candidates on average at the costs
+// tests/test_kernels_uniform_sampler.cpp checks (the busiest of 40 000 needed 766), so the guard
+// of 100 000 is out of reach; from member proposals it is not.
+// Only an empty S(T) (T below what the library can reach) falls back to a uniform sample of the
+// bounds, counted as a fallback.
 //
 // Random stream of a sample: per attempt one uniform for the pair, then n normals and one uniform
 // for the point in the unit ball; after the guard, the n uniforms of the fallback box.
@@ -56,6 +62,7 @@ class UniformPairTable {
 
 class UniformTimeInformedSampler : public InformedSampler {
  public:
+  // ProposalKind::automatic draws from fused proposals (resolveProposal).
   UniformTimeInformedSampler(const ReachLibrary& library, Box state_bounds, ProposalKind proposal,
                              int max_candidates = SamplerOptions{}.max_candidates);
 
@@ -80,6 +87,10 @@ class UniformTimeInformedSampler : public InformedSampler {
   std::unique_ptr<UniformPairTable> table_;
   std::uint64_t calls_ = 0, fallbacks_ = 0, candidates_ = 0, covered_ = 0;
 };
+
+// Throws the EngineError of a sample that drew max_candidates candidates while S(T) is not
+// empty (shared by the kernels, so that both report it alike).
+[[noreturn]] void uniformGuardReached(double T, int max_candidates, ProposalKind proposal);
 
 // The scalar reference sampler `options` names (paper: TimeInformedSampler with options.n_s and
 // options.proposal; uniform: UniformTimeInformedSampler).

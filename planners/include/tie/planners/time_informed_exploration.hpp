@@ -26,9 +26,10 @@ class TimeInformedExploration : public InformedPropagation {
     // new candidates.
     bool recheck_tree = true;
     // Which time-informed sampler draws the samples (sampler_options.hpp): the paper's Alg. 1
-    // or the exactly uniform one, from member or fused proposals.
+    // or the exactly uniform one, from member or fused proposals (automatic: the sampler's
+    // default, resolveProposal).
     SamplerKind sampler = SamplerKind::paper;
-    ProposalKind proposal = ProposalKind::member;
+    ProposalKind proposal = ProposalKind::automatic;
   };
   // `library` must outlive the strategy.
   TimeInformedExploration(const Problem& problem, const ReachLibrary& library)
