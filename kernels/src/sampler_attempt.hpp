@@ -27,19 +27,20 @@ inline void affineApprox(const double* q, const double* L, const double* z, int 
 }
 
 // Certainly outside set k (some member's engine d2 > 1 + slack), from the approximate point xa
-// (P padded rows). d receives xa - q (padded). `hint` is the member that rejected this sample's
-// previous attempt: tested first (the verdict does not depend on the order, only the time does).
-// Returns kOutside, kInside (every member except skip certainly contains the exact point, so the
-// exact path need not test this set) or kUnsure.
+// (P padded rows). d receives xa - q (padded). r2: the set's bounding ball; lim, in_lim: the
+// slot's margins for its members (Slot, memberLimits). `hint` is the member that rejected this
+// sample's previous attempt: tested first on the dynamic path (the verdict does not depend on the
+// order, only the time does). Returns kOutside, kInside (every member except skip certainly
+// contains the exact point, so the exact path need not test this set) or kUnsure.
 enum Verdict { kOutside, kInside, kUnsure };
 template <int N>
 inline Verdict classify(const Sampler& s, bool forward, int k, int skip, const double* xa,
-                        double r2, double dx, double* d, int& hint) {
+                        double r2, double lim, double in_lim, double* d, int& hint) {
   using namespace simd;
-  const PackedSets& S = forward ? s.lib.forward() : s.lib.backward();
+  const PackedSets& sets = forward ? s.lib.forward() : s.lib.backward();
   const int n = N > 0 ? N : s.n;
   const int P = N > 0 ? Dims<N>::P : s.P;
-  const double* q = S.centerOf(k, P);
+  const double* q = sets.centerOf(k, P);
   double dist2 = 0.0;
   if constexpr (N > 0) {
     constexpr int RW = Dims<N>::RW, C = Dims<N>::C;
@@ -58,38 +59,32 @@ inline Verdict classify(const Sampler& s, bool forward, int k, int skip, const d
     }
   }
   if (dist2 > r2) return kOutside;  // outside the tightest member's bounding ball
-  const double tau = S.max_inv_chol_fro[k] * (dx + kRound * std::sqrt(dist2)) + 1e-12;
-  const double lim = (s.sqrt_thr_win + tau) * (s.sqrt_thr_win + tau);
-  const double in_root = s.sqrt_thr_mwin - tau;
-  const double in_lim = in_root > 0.0 ? in_root * in_root : -1.0;
   bool inside = true;
-  if (N > 0 && S.members <= 64) {
-    // Four members at a time (four independent FMA chains), stopping after the first four that
-    // hold an outside verdict.
-    constexpr int kChunk = 4;
-    double v[kChunk];
-    for (int m0 = 0; m0 < S.members; m0 += kChunk) {
-      const int c = std::min(kChunk, S.members - m0);
-      if constexpr (N > 0) invCholNorm2Many<N>(S.invCholOf(k, m0, n, P), c, d, v);
-      for (int m = m0; m < m0 + c; ++m) {
-        if (m == skip) continue;
-        if (v[m - m0] > lim) {
-          hint = m;
-          return kOutside;
-        }
-        inside = inside && v[m - m0] < in_lim;
+  if constexpr (N > 0) {
+    // Four members at a time, their verdicts as lane masks; stops at the first four that hold an
+    // outside verdict.
+    for (int m0 = 0; m0 < sets.members; m0 += 4) {
+      const int c = std::min(4, sets.members - m0);
+      Vec<4>::d v;
+      invCholNorm2Four<N>(sets.invCholOf(k, m0, n, P), c, d, v);
+      unsigned tested = (1u << c) - 1u;
+      if (skip >= m0 && skip < m0 + 4) tested &= ~(1u << (skip - m0));
+      if (const unsigned out = bits<4>(v > lim) & tested) {
+        hint = m0 + __builtin_ctz(out);
+        return kOutside;
       }
+      inside = inside && (bits<4>(v < in_lim) & tested) == tested;
     }
     return inside ? kInside : kUnsure;
   }
   if (hint >= 0 && hint != skip) {
-    const double v = invCholNorm2<N>(S.invCholOf(k, hint, n, P), d, n, P);
+    const double v = invCholNorm2<N>(sets.invCholOf(k, hint, n, P), d, n, P);
     if (v > lim) return kOutside;
     inside = v < in_lim;
   }
-  for (int m = 0; m < S.members; ++m) {
+  for (int m = 0; m < sets.members; ++m) {
     if (m == skip || m == hint) continue;
-    const double v = invCholNorm2<N>(S.invCholOf(k, m, n, P), d, n, P);
+    const double v = invCholNorm2<N>(sets.invCholOf(k, m, n, P), d, n, P);
     if (v > lim) {
       hint = m;
       return kOutside;
@@ -155,30 +150,31 @@ inline bool decideAttempt(const Sampler& s, Slot& sl, int a, int lane, bool appr
   const PackedLibrary& lib = s.lib;
   const int n = N > 0 ? N : s.n;
   const int P = N > 0 ? Dims<N>::P : s.P;
+  // The other set: its centre, bounding ball and member margins.
+  const PackedSets& other = sl.from_forward ? lib.backward() : lib.forward();
+  const int k_other = sl.from_forward ? sl.kb : sl.kf;
+  const double other_ball2 = sl.from_forward ? sl.backward_ball2 : sl.forward_ball2;
+  const double other_lim = sl.from_forward ? sl.backward_lim : sl.forward_lim;
+  const double other_in_lim = sl.from_forward ? sl.backward_in_lim : sl.forward_in_lim;
   if (approx && sl.hint_other >= 0) {
-    const PackedSets& oth = sl.from_forward ? lib.backward() : lib.forward();
-    const int ko = sl.from_forward ? sl.kb : sl.kf;
-    const double* qo = oth.centerOf(ko, P);
-    double dist_o = 0.0;
-    for (int r = 0; r < P; ++r) {
-      d[r] = xs[r] - qo[r];
-      dist_o += d[r] * d[r];
+    // The member that rejected the previous attempt first. Its margin assumes the approximate
+    // point within the set's bounding ball; outside it the set rejects the point anyway, so a
+    // rejection here is right either way.
+    const double* q_other = other.centerOf(k_other, P);
+    for (int r = 0; r < P; ++r) d[r] = xs[r] - q_other[r];
+    if (invCholNorm2<N>(other.invCholOf(k_other, sl.hint_other, n, P), d, n, P) > other_lim) {
+      return false;
     }
-    const double tau =
-        oth.max_inv_chol_fro[ko] * (sl.point_error + kRound * std::sqrt(dist_o)) + 1e-12;
-    const double lim = (s.sqrt_thr_win + tau) * (s.sqrt_thr_win + tau);
-    if (invCholNorm2<N>(oth.invCholOf(ko, sl.hint_other, n, P), d, n, P) > lim) return false;
   }
   Verdict v_other = kUnsure, v_src = kUnsure;
   if (approx) {
-    v_other = sl.from_forward ? classify<N>(s, false, sl.kb, -1, xs, sl.backward_ball2,
-                                            sl.point_error, d, sl.hint_other)
-                              : classify<N>(s, true, sl.kf, -1, xs, sl.forward_ball2,
-                                            sl.point_error, d, sl.hint_other);
+    v_other = classify<N>(s, !sl.from_forward, k_other, -1, xs, other_ball2, other_lim,
+                          other_in_lim, d, sl.hint_other);
     if (v_other == kOutside) return false;
     v_src = classify<N>(s, sl.from_forward, sl.src_k, sl.src_skip, xs,
-                        sl.from_forward ? sl.forward_ball2 : sl.backward_ball2, sl.point_error, d,
-                        sl.hint_src);
+                        sl.from_forward ? sl.forward_ball2 : sl.backward_ball2,
+                        sl.from_forward ? sl.forward_lim : sl.backward_lim,
+                        sl.from_forward ? sl.forward_in_lim : sl.backward_in_lim, d, sl.hint_src);
     if (v_src == kOutside) return false;
   }
   double* xo = out.x().state(sl.j);

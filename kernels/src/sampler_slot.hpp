@@ -41,6 +41,9 @@ struct Slot {
   // The squared radii of both sets' bounding balls (their tightest member's), inflated by
   // point_error.
   double forward_ball2 = 0.0, backward_ball2 = 0.0;
+  // A member of that set certainly rejects the exact point when its d2 at the approximate point
+  // exceeds *_lim, and certainly holds it when below *_in_lim (memberLimits).
+  double forward_lim = 0.0, forward_in_lim = 0.0, backward_lim = 0.0, backward_in_lim = 0.0;
   int hint_other = -1, hint_src = -1;  // members that rejected the previous attempt
 };
 

@@ -74,6 +74,37 @@ inline double hsum(typename Vec<L>::d v) {
     return hsum<H>(lo + hi);
   }
 }
+// Lane m of sums = the sum of v[m]'s lanes, for four vectors at once (fewer shuffles than four
+// hsum). An output argument: a 4-lane vector is wider than the baseline's registers, and
+// returning it by value would depend on the ISA's calling convention.
+template <int L>
+inline void sum4(const typename Vec<L>::d* v, Vec<4>::d& sums) {
+  if constexpr (L == 1) {
+    sums = Vec<4>::d{v[0][0], v[1][0], v[2][0], v[3][0]};
+  } else if constexpr (L == 2) {
+    const Vec<2>::d a = __builtin_shufflevector(v[0], v[1], 0, 2) +
+                        __builtin_shufflevector(v[0], v[1], 1, 3);  // (v0, v1)
+    const Vec<2>::d b = __builtin_shufflevector(v[2], v[3], 0, 2) +
+                        __builtin_shufflevector(v[2], v[3], 1, 3);  // (v2, v3)
+    sums = __builtin_shufflevector(a, b, 0, 1, 2, 3);
+  } else if constexpr (L == 4) {
+    const Vec<4>::d a = __builtin_shufflevector(v[0], v[1], 0, 4, 2, 6) +
+                        __builtin_shufflevector(v[0], v[1], 1, 5, 3, 7);
+    const Vec<4>::d b = __builtin_shufflevector(v[2], v[3], 0, 4, 2, 6) +
+                        __builtin_shufflevector(v[2], v[3], 1, 5, 3, 7);
+    sums = __builtin_shufflevector(a, b, 0, 1, 4, 5) + __builtin_shufflevector(a, b, 2, 3, 6, 7);
+  } else {
+    typename Vec<L / 2>::d half[4];
+    for (int m = 0; m < 4; ++m) {
+      typename Vec<L / 2>::d lo, hi;
+      std::memcpy(&lo, &v[m], sizeof lo);
+      std::memcpy(&hi, reinterpret_cast<const char*>(&v[m]) + sizeof lo, sizeof hi);
+      half[m] = lo + hi;
+    }
+    sum4<L / 2>(half, sums);
+  }
+}
+
 // Bit l set iff lane l of the comparison result m is true.
 template <int L>
 inline unsigned bits(typename Vec<L>::i m) {

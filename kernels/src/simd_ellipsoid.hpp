@@ -54,35 +54,33 @@ inline double invCholNorm2(const double* Li, const double* d, int n, int P) {
   }
 }
 
-// out[m] = ||L_m^-1 d||^2 for the M members of one set (their factors contiguous, N * P apart),
-// four members interleaved so that their FMA chains overlap (N > 0 only).
+// Lane m of d2 = ||L_m^-1 d||^2 for the g <= 4 members from Li on (their factors contiguous,
+// N * P apart), 0 in the lanes past g; the four members' FMA chains interleave (N > 0 only).
 template <int N>
-inline void invCholNorm2Many(const double* Li, int M, const double* d, double* out) {
+inline void invCholNorm2Four(const double* Li, int g, const double* d, simd::Vec<4>::d& d2) {
   using namespace simd;
   constexpr int RW = Dims<N>::RW, C = Dims<N>::C, P = Dims<N>::P, G = 4;
   using V = typename Vec<RW>::d;
-  for (int m0 = 0; m0 < M; m0 += G) {
-    const int g = std::min(G, M - m0);
-    V acc[G][C];
-    for (int mm = 0; mm < G; ++mm)
-      for (int c = 0; c < C; ++c) acc[mm][c] = V{};
-    for (int j = 0; j < N; ++j) {
-      const V b = splat<RW>(d[j]);
-      for (int mm = 0; mm < G; ++mm) {
-        if (mm >= g) break;
-        const double* col = Li + std::size_t(m0 + mm) * N * P + j * P;
-        for (int c = 0; c < C; ++c) {
-          if ((c + 1) * RW <= j) continue;
-          acc[mm][c] = madd<RW>(load<RW>(col + c * RW), b, acc[mm][c]);
-        }
+  V acc[G][C];
+  for (int mm = 0; mm < G; ++mm)
+    for (int c = 0; c < C; ++c) acc[mm][c] = V{};
+  for (int j = 0; j < N; ++j) {
+    const V b = splat<RW>(d[j]);
+    for (int mm = 0; mm < G; ++mm) {
+      if (mm >= g) break;
+      const double* col = Li + std::size_t(mm) * N * P + j * P;
+      for (int c = 0; c < C; ++c) {
+        if ((c + 1) * RW <= j) continue;  // rows above the diagonal are zero
+        acc[mm][c] = madd<RW>(load<RW>(col + c * RW), b, acc[mm][c]);
       }
     }
-    for (int mm = 0; mm < g; ++mm) {
-      V s{};
-      for (int c = 0; c < C; ++c) s = madd<RW>(acc[mm][c], acc[mm][c], s);
-      out[m0 + mm] = hsum<RW>(s);
-    }
   }
+  V sq[G];
+  for (int mm = 0; mm < G; ++mm) {
+    sq[mm] = V{};
+    for (int c = 0; c < C; ++c) sq[mm] = madd<RW>(acc[mm][c], acc[mm][c], sq[mm]);
+  }
+  sum4<RW>(sq, d2);
 }
 
 // x in every member of forward/backward set k except `skip` (ReachSet::containsExcept), with the

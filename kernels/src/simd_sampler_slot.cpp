@@ -26,6 +26,19 @@ inline double supportRadius(const double* q, const double* L, int n, int P, cons
   return std::sqrt(s2);
 }
 
+// The margins of the member tests at an approximate point xa with |xa - x| <= dx that passed the
+// bounding ball of set k (radius r): every member's d2 at xa is within tau of sqrt(d2) at x, with
+// tau = ||L^-1||_F (dx + kRound |xa - q|) + 1e-12 (the rounding of a length-n dot product), and
+// |xa - q| <= r. So d2(xa) > lim means d2(x) > 1 + slack + window (certainly outside), and
+// d2(xa) < in_lim means d2(x) < 1 + slack - window (certainly inside).
+void memberLimits(const Sampler& s, const PackedSets& sets, int k, double dx, double r, double& lim,
+                  double& in_lim) {
+  const double tau = sets.max_inv_chol_fro[std::size_t(k)] * (dx + kRound * r) + 1e-12;
+  lim = (s.sqrt_thr_win + tau) * (s.sqrt_thr_win + tau);
+  const double in_root = s.sqrt_thr_mwin - tau;
+  in_lim = in_root > 0.0 ? in_root * in_root : -1.0;
+}
+
 }  // namespace
 
 // True if no attempt of a sample with grid pair (kf, kb) can succeed: the sampled member S
@@ -133,6 +146,8 @@ SlotStart initSlot(const Sampler& s, double T, std::size_t j, std::uint64_t word
   const double rb = std::sqrt(lib.backward().outer2[sl.kb]) + sl.point_error;
   sl.forward_ball2 = rf * rf;
   sl.backward_ball2 = rb * rb;
+  memberLimits(s, lib.forward(), sl.kf, sl.point_error, rf, sl.forward_lim, sl.forward_in_lim);
+  memberLimits(s, lib.backward(), sl.kb, sl.point_error, rb, sl.backward_lim, sl.backward_in_lim);
   sl.hint_other = sl.hint_src = -1;
   if (fused) return kDraw;  // the doomed-pair test knows member proposals only
   // The bounded cache of sampler_params.hpp (DoomedCache); the slot is a multiplicative hash of the
