@@ -105,9 +105,10 @@ inline void sum4(const typename Vec<L>::d* v, Vec<4>::d& sums) {
   }
 }
 
-// Bit l set iff lane l of the comparison result m is true.
+// Bit l set iff lane l of the comparison result m is true. (By reference: a mask wider than the
+// ISA's registers, Vec<4> in the baseline, must not cross a call by value.)
 template <int L>
-inline unsigned bits(typename Vec<L>::i m) {
+inline unsigned bits(const typename Vec<L>::i& m) {
 #if TIE_HAVE_AVX512
   if constexpr (L == 8) return _mm512_movepi64_mask(reinterpret_cast<__m512i>(m));
 #endif
