@@ -74,6 +74,10 @@ find_package(CLI11 REQUIRED)
 find_package(ompl REQUIRED)
 find_package(fcl REQUIRED)
 find_package(nanoflann REQUIRED)  # header-only, used in planners/ sources only
+# COIN-OR CLP, the LP solver of the engine's ZOH steering (docs/steering.md; EPL). Debian ships
+# pkg-config files only.
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(CLP REQUIRED IMPORTED_TARGET clp)
 
 list(APPEND CMAKE_MODULE_PATH ${PROJECT_SOURCE_DIR}/cmake)
 include(TieLibrary)
@@ -82,7 +86,9 @@ add_subdirectory(engine)
 add_subdirectory(kernels)
 add_subdirectory(planners)
 add_subdirectory(adapters/ompl)
-add_subdirectory(tools/tie)
+add_subdirectory(frontend)
+add_subdirectory(study)
+add_subdirectory(apps/tie)
 if(TIE_BUILD_PYTHON)
   add_subdirectory(python)
 endif()

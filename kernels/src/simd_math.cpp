@@ -1,5 +1,5 @@
 // The prefilter's vector approximations (simd_math.hpp) as entry points for the accuracy test in
-// tests/test_kernels_sampler.cpp, for any count (padded to W here). Compiled once per vector ISA
+// tests/kernels/test_kernels_sampler.cpp, for any count (padded to W here). Compiled once per vector ISA
 // like the sampler, so the test checks the code the sampler runs.
 #include "isa_prelude.hpp"
 

@@ -61,7 +61,7 @@ cmake --build "$native" -j2 --target tie >"$log.native.log" 2>&1 ||
   { tail -40 "$log.native.log" >&2; exit 1; }
 echo "portable_check: built in $((SECONDS - start)) s"
 
-tie="$build/tools/tie/tie"
+tie="$build/apps/tie/tie"
 # The oracle tests under emulation: toy2d and quadrotor (n = 2 and 6: the lane path and the
 # compile-time sizes), the odd dimensions (the dynamic path); every ISA the emulated CPU has.
 filters=('*/KernelSampler.*/toy2d_*:*/KernelSampler.*/quadrotor_*:*IdenticalInOddAndOtherDimensions*'
@@ -73,7 +73,7 @@ fail() {
 }
 
 # 1. The ISAs kept apart.
-/usr/bin/python3 "$src/tools/ci/isa_check.py" "$tie" "$native/tools/tie/tie" \
+/usr/bin/python3 "$src/tools/ci/isa_check.py" "$tie" "$native/apps/tie/tie" \
   "${tests[@]/#/$build/tests/}" || fail "isa_check"
 
 work=$(mktemp -d)
@@ -123,7 +123,7 @@ run_tests() {  # run_tests LABEL PREFIX...: the oracle subsets (--with-tests)
 }
 
 # 2. The native build's bytes, from the portable binary with every ISA, on the host and emulated.
-outputs "$native/tools/tie/tie" native
+outputs "$native/apps/tie/tie" native
 t0=$SECONDS
 outputs "$tie" host
 same_bytes native host
