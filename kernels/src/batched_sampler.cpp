@@ -5,7 +5,8 @@
 #include <stdexcept>
 #include <string>
 
-#include "detail.hpp"
+#include "batch_checks.hpp"
+#include "kernel_table.hpp"
 #include "sampler_tables.hpp"
 #include "tie/engine/problem.hpp"
 #include "tie/engine/sampler_options.hpp"
@@ -32,7 +33,7 @@ struct BatchedSampler::Impl {
     if (options.sampler == SamplerKind::uniform) return detail::SamplerMode::uniform;
     return options.proposal == ProposalKind::fused ? detail::SamplerMode::paper_fused
                                                    : detail::SamplerMode::paper_member;
-  }
+  }  // (options.proposal is resolved: never ProposalKind::automatic)
 
   // Samples [0, out.count()) on the calling thread or in parallel over blocks.
   std::size_t run(const PackedLibrary& lib, double T, std::uint64_t seed, std::uint64_t first,
@@ -50,10 +51,11 @@ struct BatchedSampler::Impl {
       p.source = &source;
     }
     // Alg. 1 (either proposal) through the group drivers, the uniform sampler sample by sample.
+    const detail::KernelTable& kernels = detail::activeKernels();
+    detail::SamplerRange* const kernel =
+        p.mode == detail::SamplerMode::uniform ? kernels.sequential : kernels.sampler;
     const auto range = [&](std::size_t begin, std::size_t end) {
-      return p.mode == detail::SamplerMode::uniform
-                 ? detail::sequentialRange(p, T, seed, first, begin, end, out)
-                 : detail::samplerRange(p, T, seed, first, begin, end, out);
+      return kernel(p, T, seed, first, begin, end, out);
     };
     if (!parallel) return range(0, out.count());
     std::atomic<std::size_t> fallbacks{0};
@@ -104,6 +106,7 @@ BatchedSampler::BatchedSampler(const PackedLibrary& library, const Box& state_bo
   }
   Impl& m = *impl_;
   m.options = options;
+  m.options.proposal = options.resolvedProposal();
   // Padded to the kernels' row count; padding lanes never fail a bounds test.
   m.lower.assign(library.paddedDimension(), -1e300);
   m.upper.assign(library.paddedDimension(), 1e300);
@@ -114,7 +117,7 @@ BatchedSampler::BatchedSampler(const PackedLibrary& library, const Box& state_bo
     for (std::size_t i = 0; i < kDoomedEntries; ++i)
       m.doomed[i].store(0, std::memory_order_relaxed);
   } else {
-    m.cache = std::make_unique<ProposalCache>(library.library(), state_bounds, options.proposal);
+    m.cache = std::make_unique<ProposalCache>(library.library(), state_bounds, m.options.proposal);
     m.source = {m.cache.get(), lib_};
   }
 }

@@ -4,17 +4,15 @@
 // read from Philox blocks drawn for W lanes at a time. Consecutive attempts share a block (the
 // radius of attempt a and the first normals of a + 1): it stays cached per lane and is not
 // redrawn. Both group drivers draw through these functions only, so the stream arithmetic is in
-// one place. Eigen-free, included only by hot-loop sources.
-#include <algorithm>
-#include <cmath>
-#include <cstdint>
-#include <cstring>
+// one place.
+#ifndef TIE_ISA_NS
+#error "sampler_draws.hpp belongs to the ISA region: include it after isa_begin.hpp"
+#endif
 
 #include "philox_streams.hpp"
 #include "sampler_slot.hpp"
 
-namespace tie::kernels::detail {
-inline namespace TIE_KERNELS_ISA_NS {
+namespace tie::kernels::detail::TIE_ISA_NS {
 
 // Philox blocks one attempt touches at most: its pairs, its radius and, for odd n, the previous
 // attempt's radius after the pair that straddles both, 2 npairs + 2 consecutive positions. The
@@ -73,7 +71,7 @@ AttemptPairs drawAttempt(std::uint64_t seed, int a, int dimension, std::uint64_t
   const auto word = [&](std::uint64_t p, int off) {
     vu v;
     std::memcpy(&v, (p / 4 < b0 ? g.cached[p & 3] : g.fresh[p / 4 - b0][p & 3]) + off, sizeof v);
-    return __builtin_convertvector(v >> 11, vd);  // exact: < 2^53
+    return toDouble53(v >> 11);
   };
   for (int off = 0; off < kGroup; off += W) {
     if (((lanes >> off) & kLaneMask) == 0) continue;
@@ -130,5 +128,4 @@ std::size_t drawFallbacks(const Sampler& s, std::uint64_t seed, std::uint64_t fi
   return std::size_t(__builtin_popcountll(lanes));
 }
 
-}  // namespace TIE_KERNELS_ISA_NS
-}  // namespace tie::kernels::detail
+}  // namespace tie::kernels::detail::TIE_ISA_NS

@@ -38,7 +38,8 @@ const StrategyOption kProposal{
     .label = "proposal",
     .description =
         "What a sampler draws from per grid pair (member: the paper's least-volume "
-        "member; fused: one region fused from all members and the bounds)",
+        "member; fused: one region fused from all members and the bounds; if not given, the "
+        "sampler's default: member for paper, fused for uniform)",
     .values = {"member", "fused"}};
 
 // TIE's parts from its options: Alg. 1 and Alg. 2 share one packing of the library.
@@ -180,7 +181,10 @@ std::string strategyNameList() {
 SamplerOptions timeInformedSamplerOptions(const StrategyOptions& options, int n_s) {
   return {
       .sampler = options.value(kSampler) == "uniform" ? SamplerKind::uniform : SamplerKind::paper,
-      .proposal = options.value(kProposal) == "fused" ? ProposalKind::fused : ProposalKind::member,
+      // Left out: the sampler's own default (resolveProposal), not the option's first value.
+      .proposal = !options.has(kProposal.key)              ? ProposalKind::automatic
+                  : options.value(kProposal) == "fused" ? ProposalKind::fused
+                                                         : ProposalKind::member,
       .n_s = n_s};
 }
 

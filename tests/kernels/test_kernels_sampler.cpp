@@ -2,6 +2,7 @@
 // t, fallback flag and attempt number, for every shipped problem, at a bound where most samples
 // succeed and one where many fall back; also in odd dimensions (random problems), where the
 // Box-Muller spare straddles attempts. The prefilter's approximations are checked against libm.
+// Every test runs once per vector ISA the CPU supports (tie/bench/isa_sweep.hpp).
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -10,9 +11,10 @@
 #include <numbers>
 #include <string>
 
-#include "../../kernels/src/detail.hpp"
+#include "../../kernels/src/kernel_table.hpp"
 #include "sanitizer_build.hpp"
 #include "test_support.hpp"
+#include "tie/bench/isa_sweep.hpp"
 #include "tie/engine/time_informed_sampler.hpp"
 #include "tie/kernels/batched_sampler.hpp"
 
@@ -55,11 +57,14 @@ void expectIdentical(const ReachLibrary& lib, const Box& bounds, int n_s, double
             << " samples, fallback ratio " << double(fallbacks) / double(count) << "\n";
 }
 
-class KernelSampler : public ::testing::TestWithParam<std::string> {};
+class KernelSampler : public ::testing::TestWithParam<std::tuple<std::string, std::string>> {
+ protected:
+  bench::ForcedIsa isa_{std::get<1>(GetParam())};
+};
 
 TEST_P(KernelSampler, IdenticalToTimeInformedSampler) {
-  const Problem p = test::shippedProblem(GetParam());
-  const PlanConfig config = test::shippedConfig(GetParam());
+  const Problem p = test::shippedProblem(std::get<0>(GetParam()));
+  const PlanConfig config = test::shippedConfig(std::get<0>(GetParam()));
   const ReachLibrary lib = ReachLibrary::build(p, ReachOptions::fromParams(config.tie));
   const double lower = lib.lowerBound(p.start);
   ASSERT_GT(lower, 0.0);
@@ -69,9 +74,17 @@ TEST_P(KernelSampler, IdenticalToTimeInformedSampler) {
   expectIdentical(lib, p.state_bounds, 3, 0.5 * lower, 5000, 9, p.name + " (below the bound)");
 }
 
-INSTANTIATE_TEST_SUITE_P(Problems, KernelSampler, ::testing::ValuesIn(kProblems));
+INSTANTIATE_TEST_SUITE_P(Problems, KernelSampler,
+                         ::testing::Combine(::testing::ValuesIn(kProblems),
+                                            ::testing::ValuesIn(bench::sweepIsas())),
+                         bench::ProblemIsaName());
 
-TEST(KernelSampler, IdenticalInOddAndOtherDimensions) {
+class KernelSamplerIsa : public ::testing::TestWithParam<std::string> {
+ protected:
+  bench::ForcedIsa isa_{GetParam()};
+};
+
+TEST_P(KernelSamplerIsa, IdenticalInOddAndOtherDimensions) {
   const int tested = test::forOddDimensionLibraries(
       4, [](const Problem& p, const ReachLibrary& lib, double lower, std::uint64_t seed) {
         const std::string what = p.name + " n=" + std::to_string(p.dimension());
@@ -81,7 +94,7 @@ TEST(KernelSampler, IdenticalInOddAndOtherDimensions) {
   EXPECT_GE(tested, 3);
 }
 
-TEST(KernelSampler, ApproximationsAreAccurate) {
+TEST_P(KernelSamplerIsa, ApproximationsAreAccurate) {
   RandomStream rng(5, 5);
   const std::size_t count = 200000;
   std::vector<double> u1(count), u2(count), c(count), s(count), w(count), r(count);
@@ -91,7 +104,8 @@ TEST(KernelSampler, ApproximationsAreAccurate) {
     w[i] = i < 2 ? double(i) * 0x1.0p-53 : rng.uniform();
   }
   u1[4] = 1.0;
-  kernels::detail::approxBoxMuller(u1.data(), u2.data(), c.data(), s.data(), count);
+  kernels::detail::activeKernels().approx_box_muller(u1.data(), u2.data(), c.data(), s.data(),
+                                                     count);
   double worst = 0.0;
   for (std::size_t i = 0; i < count; ++i) {
     const double rho = std::sqrt(-2.0 * std::log(u1[i]));
@@ -102,7 +116,7 @@ TEST(KernelSampler, ApproximationsAreAccurate) {
   }
   EXPECT_LT(worst, 1e-13) << "Box-Muller approximation";
   for (int n : {1, 2, 3, 6, 8, 17, 64}) {
-    kernels::detail::approxRoot(w.data(), 1.0 / n, r.data(), count);
+    kernels::detail::activeKernels().approx_root(w.data(), 1.0 / n, r.data(), count);
     double err = 0.0;
     for (std::size_t i = 0; i < count; ++i) {
       err = std::max(err, std::abs(r[i] - std::pow(w[i], 1.0 / n)));
@@ -110,6 +124,9 @@ TEST(KernelSampler, ApproximationsAreAccurate) {
     EXPECT_LT(err, 1e-13) << "w^(1/" << n << ")";
   }
 }
+
+INSTANTIATE_TEST_SUITE_P(Isas, KernelSamplerIsa, ::testing::ValuesIn(bench::sweepIsas()),
+                         bench::IsaName());
 
 }  // namespace
 }  // namespace tie
