@@ -3,7 +3,7 @@
 //   BM_Sample/{scalar,batched,parallel}/<p>     samples returned per second (Alg. 1, the paper's
 //                                               member proposal), fallback_ratio, acceptance
 //   BM_Sample/{paper-member,paper-fused,uniform}[/scalar|/parallel]/<p>   the same per sampler
-//   (issue 13; quadrotor-T6: quadrotor at T = 6, eightd-T12: eightd at T = 12);
+//   (quadrotor-T6: quadrotor at T = 6, eightd-T12: eightd at T = 12);
 //   BM_SampleTable/<variant>/<p>: a new T's table
 //   BM_SampleDim/<variant>/{fixed,dynamic}/<p>  the kernel with the compile-time dimension, and
 //   with the dynamic-dimension path (eightd-T12; chain8/10/12: double integrators of n = 8, 10, 12)
@@ -289,7 +289,7 @@ const bool kernel_benchmarks_registered = [] {
         ->UseRealTime();
     benchmark::RegisterBenchmark(("BM_Membership/" + p).c_str(), membership, p)->UseRealTime();
   }
-  // Every sampler (issue 13): BM_Sample/<variant>/<p> is the kernel on the calling thread,
+  // Every sampler: BM_Sample/<variant>/<p> is the kernel on the calling thread,
   // .../scalar/<p> the engine's reference, .../parallel/<p> the kernel on 2 threads; <p> at the
   // problems' typical T, quadrotor-T6 at T = 6 and eightd-T12 at T = 12.
   const std::map<std::string, std::pair<std::string, double>> at_T = {

@@ -15,6 +15,8 @@ tie_add_library(planners
   src/strategy_registry.cpp
   src/plan_setup.cpp
   src/batch_sst.cpp
+  src/sst_steering.cpp
+  src/path_steering.cpp
   src/plan_clock.cpp
 )
 target_link_libraries(tie_planners PUBLIC tie::engine PRIVATE tie::kernels TBB::tbb fcl

@@ -1,6 +1,6 @@
 // The prefilter's vector approximations (simd_math.hpp) as entry points for the accuracy test in
-// tests/kernels/test_kernels_sampler.cpp, for any count (padded to W here). Compiled once per vector ISA
-// like the sampler, so the test checks the code the sampler runs.
+// tests/kernels/test_kernels_sampler.cpp, for any count (padded to W here). Compiled once per
+// vector ISA like the sampler, so the test checks the code the sampler runs.
 #include "isa_prelude.hpp"
 
 #include "isa_begin.hpp"

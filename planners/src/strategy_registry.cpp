@@ -42,6 +42,30 @@ const StrategyOption kProposal{
         "sampler's default: member for paper, fused for uniform)",
     .values = {"member", "fused"}};
 
+// The planner's steering and extension features (PlannerFeatures), options of TIE: goal connection
+// orders its attempts by Alg. 2's backward sets.
+const StrategyOption kGoalConnection{
+    .key = "goal_connection",
+    .label = "connect",
+    .description = "Steer promising new vertices into the goal set with the exact ZOH steering LP",
+    .values = {"off", "on"}};
+const StrategyOption kRefinement{
+    .key = "refinement",
+    .label = "refine",
+    .description = "Shortcut the best path with steered segments after every improvement",
+    .values = {"off", "on"}};
+const StrategyOption kDirectedControls{
+    .key = "directed_controls",
+    .label = "directed",
+    .description = "Controls drawn per extension; the valid end nearest the sample is kept",
+    .values = {"1", "4", "16"}};
+
+PlannerFeatures tieFeatures(const StrategyOptions& o) {
+  return {.goal_connection = o.value(kGoalConnection) == "on",
+          .refinement = o.value(kRefinement) == "on",
+          .directed_controls = std::stoi(o.value(kDirectedControls))};
+}
+
 // TIE's parts from its options: Alg. 1 and Alg. 2 share one packing of the library.
 std::unique_ptr<ExplorationStrategy> makeTie(const StrategyContext& c, const StrategyOptions& o) {
   const auto packed = std::make_shared<const KernelLibrary>(*c.library);
@@ -51,7 +75,7 @@ std::unique_ptr<ExplorationStrategy> makeTie(const StrategyContext& c, const Str
       std::make_unique<TimeInformedInclusion>(
           packed, o.value(kTauGrid) == "paper" ? TauGrid::paper : TauGrid::sound,
           o.value(kTreeRecheck) == "on"),
-      std::make_unique<RemainingTime>());
+      std::make_unique<RemainingTime>(), tieFeatures(o));
 }
 
 const std::vector<StrategyInfo> kStrategies = {
@@ -89,7 +113,8 @@ const std::vector<StrategyInfo> kStrategies = {
      .inclusion = "Alg. 2 (the sound tau grid)",
      .propagation = "the time left, T - t (IP)",
      .uses_library = true,
-     .options = {kTauGrid, kTreeRecheck, kSampler, kProposal},
+     .options = {kTauGrid, kTreeRecheck, kSampler, kProposal, kGoalConnection, kRefinement,
+                 kDirectedControls},
      .make = makeTie},
 };
 
@@ -182,9 +207,9 @@ SamplerOptions timeInformedSamplerOptions(const StrategyOptions& options, int n_
   return {
       .sampler = options.value(kSampler) == "uniform" ? SamplerKind::uniform : SamplerKind::paper,
       // Left out: the sampler's own default (resolveProposal), not the option's first value.
-      .proposal = !options.has(kProposal.key)              ? ProposalKind::automatic
+      .proposal = !options.has(kProposal.key)           ? ProposalKind::automatic
                   : options.value(kProposal) == "fused" ? ProposalKind::fused
-                                                         : ProposalKind::member,
+                                                        : ProposalKind::member,
       .n_s = n_s};
 }
 

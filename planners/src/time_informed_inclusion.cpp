@@ -39,4 +39,9 @@ void TimeInformedInclusion::includeBatch(double best_cost, ConstStateBatch state
       costs, best_cost, keep);
 }
 
+double TimeInformedInclusion::timeToGoalBound(const Eigen::Ref<const Eigen::VectorXd>& x) const {
+  const double bound = library_->library().lowerBound(x);
+  return bound < 0.0 ? kNoSolution : bound;
+}
+
 }  // namespace tie

@@ -29,6 +29,12 @@ add_test(NAME install_consumer
 set_tests_properties(install_consumer PROPERTIES TIMEOUT 900)
 # The layers of docs/architecture.md: no include (or Python import) crosses one the wrong way.
 add_test(NAME layers COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/tools/checks/check_layers.py)
+# No source file over 600 lines, no issue numbers in comments (tools/checks/check_house_rules.py).
+add_test(NAME house_rules COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/tools/checks/check_house_rules.py)
+# docs/architecture.md names only files and functions that exist (tools/checks/check_architecture_doc.py).
+add_test(NAME docs_architecture
+         COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/tools/checks/check_architecture_doc.py
+                 ${PROJECT_SOURCE_DIR}/docs/architecture.md)
 # docs/api.md quotes compiled sources only: every code block equals its doc:begin/doc:end region.
 add_test(NAME docs_api_snippets
          COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/tools/checks/check_api_doc.py

@@ -1,5 +1,6 @@
 #!/usr/bin/python3
-"""Mutated problem and points files through `tie reach/plan/sample/inside` (issue 12, "Done when").
+"""Mutated problem and points files through `tie reach/plan/sample/inside`: exit 0 or 2 only,
+never a crash, a hang or a memory blow-up.
 
 Every run must end with exit status 0 (and one JSON document on stdout) or 2 (a message on stderr
 and nothing on stdout): no crash, no other status, no run over --timeout seconds, none above

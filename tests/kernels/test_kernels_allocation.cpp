@@ -183,7 +183,7 @@ TEST_P(KernelAllocation, NoHeapAllocationPerCall) {
   tbb::task_arena two(2);
   for (tbb::task_arena* arena : {static_cast<tbb::task_arena*>(nullptr), &two}) {
     const KernelCounts run =
-        countKernelAllocations(p, test::shippedReachOptions(GetParam()), arena, 8);
+        countKernelAllocations(p, test::shippedReachOptions(std::get<0>(GetParam())), arena, 8);
     // At most a per-thread scratch vector created after the warm-up (a thread's first exact
     // re-check), never one per call or per sample.
     const long threads = arena ? 2 : 1;

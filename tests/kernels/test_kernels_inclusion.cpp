@@ -81,9 +81,9 @@ void compare(const ReachLibrary& lib, const Problem& p, double T, std::size_t fu
 TEST_P(KernelInclusion, SameVerdictsAsVertexInclusion) {
   const Problem p = shipped(std::get<0>(GetParam()));
   const ReachLibrary lib = ReachLibrary::build(
-      p, ReachOptions::fromParams(
-             loadProblemFile(std::string(TIE_SOURCE_DIR) + "/problems/" + std::get<0>(GetParam()) + ".yaml")
-                 .config.tie));
+      p, ReachOptions::fromParams(loadProblemFile(std::string(TIE_SOURCE_DIR) + "/problems/" +
+                                                  std::get<0>(GetParam()) + ".yaml")
+                                      .config.tie));
   const double lower = lib.lowerBound(p.start);
   ASSERT_GT(lower, 0.0);
   // A realistic bound (the benchmarks' T) and one whose horizons reach past the library.

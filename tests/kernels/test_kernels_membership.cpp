@@ -23,8 +23,8 @@ class KernelMembership : public ::testing::TestWithParam<std::tuple<std::string,
 };
 
 TEST_P(KernelMembership, SameAnswersAsEllipsoidContains) {
-  const ProblemFile f =
-      loadProblemFile(std::string(TIE_SOURCE_DIR) + "/problems/" + std::get<0>(GetParam()) + ".yaml");
+  const ProblemFile f = loadProblemFile(std::string(TIE_SOURCE_DIR) + "/problems/" +
+                                        std::get<0>(GetParam()) + ".yaml");
   const Problem& p = f.problem;
   const ReachLibrary lib = ReachLibrary::build(p, ReachOptions::fromParams(f.config.tie));
   const kernels::PackedLibrary packed(lib);

@@ -14,3 +14,6 @@ target_link_libraries(test_workspace_collision PRIVATE tie::planners fcl)
 # The limits at the library boundary: ReachLibrary::build, BatchSST / PlanSetup, Alg. 2's grid.
 tie_add_test(test_library_limits)
 target_link_libraries(test_library_limits PRIVATE tie::planners tie::kernels)
+# The planner's exact steering and directed controls: valid paths, the lower bound, determinism.
+tie_add_test(test_planner_steering)
+target_link_libraries(test_planner_steering PRIVATE tie::planners)

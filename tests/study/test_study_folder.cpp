@@ -1,4 +1,4 @@
-// A study folder cannot lie (issue 12, item 6): a record counts as a finished trial only if it
+// A study folder cannot lie: a record counts as a finished trial only if it
 // is where its trial belongs, names that trial and matches the study's header (the problem file's
 // SHA-256, the planner's configuration, the budget, the clock, the seed). Each way the old
 // folder mixed trials silently is reproduced here and must now be refused with exit 2 naming

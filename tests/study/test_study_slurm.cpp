@@ -1,4 +1,4 @@
-// `tie study --executor slurm` (issue 14). On a reachable Slurm cluster (CI brings up a
+// `tie study --executor slurm`. On a reachable Slurm cluster (CI brings up a
 // single-node one with tools/ci/slurm_up.sh): a study with an iteration budget through a job
 // array ends with exactly the local executor's trials and results; a submission cancelled
 // part-way with scancel and submitted again ends with every trial exactly once; a trial that

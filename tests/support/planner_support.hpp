@@ -129,13 +129,14 @@ inline std::unique_ptr<ExplorationStrategy> makeStrategy(const std::string& name
 }
 
 // Re-simulates the plan's controls from the start and checks every property a user relies on.
-// A PlanSetup run with strategy `strategy` (its library built when it needs one) and `validity`
-// (which must outlive the call), for a fixed iteration budget and seed.
+// A PlanSetup run with strategy `strategy` and its `options` (its library built when it needs one)
+// and `validity` (which must outlive the call), for a fixed iteration budget and seed.
 inline PlanResult planWith(const Problem& p, const PlanConfig& config,
                            const StateValidityChecker& validity, const std::string& strategy,
-                           std::uint64_t iterations, std::uint64_t seed, int batch, int threads) {
+                           std::uint64_t iterations, std::uint64_t seed, int batch, int threads,
+                           const StrategyOptions& options = {}) {
   PlanSetup setup(p, config);
-  setup.setStrategy(strategy);
+  setup.setStrategy(strategy, options);
   setup.setValidityChecker(
       std::shared_ptr<const StateValidityChecker>(&validity, [](const StateValidityChecker*) {}));
   setup.settings().iterations = iterations;

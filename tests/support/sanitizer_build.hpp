@@ -38,7 +38,7 @@ inline constexpr bool kSanitized = false;
 // code that runs, and every path of these loops (each lane count, fallback, tail) runs within
 // the first few hundred samples; the full counts give the comparisons their reach into rare
 // cases (a tight T's fallbacks), which needs the speed of the Release job, where they run.
-// (At ASan's -O1 these loops are 20x slower than in Release: CI's time budget, issue 12.)
+// (At ASan's -O1 these loops are 20x slower than in Release: CI's time budget.)
 inline std::size_t oracleCount(std::size_t full) {
   return kSanitized ? std::max<std::size_t>(full / 4, 1) : full;
 }

@@ -88,6 +88,11 @@ inline constexpr IntegerLimit kThreads{1, 256};
 inline constexpr IntegerLimit kIterations{1, 1'000'000'000'000};
 // Time budget of a run, seconds.
 inline constexpr RealLimit kSeconds{0.0, 1e6, true};
+// Vertices of a planner's tree (ids are 32-bit), and the memory its tree and witnesses may take:
+// a run stops (PlanResult::stopped says why) when the next round could exceed either. The
+// memory estimate per vertex is BatchSST's vertexBytes(n, m) (about 8 (2n + m) + 64 bytes).
+inline constexpr std::int64_t kVertices = std::int64_t{1} << 30;
+inline constexpr std::int64_t kTreeBytes = std::int64_t{8} << 30;
 
 // ---- steering (zoh_steering.hpp) ----
 // Steps of one ZohSteering search (max_steps, tie bound --max-steps): the search may solve an LP

@@ -17,10 +17,9 @@
 // guard, which a sample must not reach: reaching it is an error (EngineError,
 // uniformGuardReached), never a silent uniform sample of the bounds. With fused proposals (the
 // default) a sample of the shipped problems needs 28 to 77 candidates on average at the costs
-// tests/kernels/test_kernels_uniform_sampler.cpp checks (the busiest of 40 000 needed 766), so the guard
-// of 100 000 is out of reach; from member proposals it is not.
-// Only an empty S(T) (T below what the library can reach) falls back to a uniform sample of the
-// bounds, counted as a fallback.
+// tests/kernels/test_kernels_uniform_sampler.cpp checks (the busiest of 40 000 needed 766), so the
+// guard of 100 000 is out of reach; from member proposals it is not. Only an empty S(T) (T below
+// what the library can reach) falls back to a uniform sample of the bounds, counted as a fallback.
 //
 // Random stream of a sample: per attempt one uniform for the pair, then n normals and one uniform
 // for the point in the unit ball; after the guard, the n uniforms of the fallback box.

@@ -1,16 +1,15 @@
 #pragma once
-// Stable Sparse RRT (Li, Littlefield and Bekris 2016) for time cost, batch-aware:
-// each round draws B samples in one strategy call, selects B vertices (BestNear), propagates and
-// validity-checks the B extensions in parallel (oneTBB), decides inclusion in one strategy call,
-// then commits the candidates one by one in slot order with SST's witness logic and real pruning
-// (a dominated vertex becomes inactive; childless inactive vertices are removed, up the tree).
-// B = 1 is classic SST. For a fixed seed and iteration budget the result does not depend on the
-// thread count: every random draw of slot i comes from streams keyed by (seed, iteration index).
+// Stable Sparse RRT (Li, Littlefield and Bekris 2016) for time cost, batch-aware: rounds of B
+// slots, the extensions of a round in parallel, everything else in slot order. The round, step
+// by step, is described once, in docs/architecture.md ("One planner round, as data"); what the
+// planner promises (determinism for any thread count, real pruning, the tree recheck, steering)
+// is in docs/planner.md.
 #include <Eigen/Dense>
 #include <cstdint>
 #include <functional>
 #include <memory>
 #include <optional>
+#include <string>
 #include <string_view>
 #include <utility>
 #include <vector>
@@ -51,6 +50,10 @@ struct PlanStats {
   std::uint64_t rejected_by_inclusion = 0;     // candidates the strategy refused
   std::uint64_t deactivated_by_inclusion = 0;  // tree vertices refused after an improvement
   std::uint64_t witnesses = 0;
+  // Exact steering (PlannerFeatures): goal connections and refinements tried and those that gave
+  // a better path, and the LPs they solved.
+  std::uint64_t steer_attempts = 0, steer_found = 0, steer_lps = 0;
+  std::uint64_t goal_connections = 0, refinements = 0;
   int threads = 1;
   int batch = 1;
   StrategyCounters counters;  // the strategy's own (ExplorationStrategy::counters)
@@ -71,6 +74,8 @@ struct PlanResult {
   std::vector<Eigen::VectorXd> states;              // the start, then the state after every step
   std::vector<std::pair<double, double>> progress;  // (seconds, best cost) at every improvement
   PlanStats stats;
+  // Why the run ended before its budget, if it did ("" otherwise): the vertex cap.
+  std::string stopped;
 };
 
 class BatchSST {
@@ -79,6 +84,9 @@ class BatchSST {
   // and thread count (limits.hpp), the problem (validateProblem) and the planner parameters
   // (PlannerParams::validate); InputError naming the value.
   static void checkInputs(const Problem& problem, const SstSettings& settings);
+  // The memory a vertex takes with its witness and index entries, about: what the vertex cap
+  // (limits::kVertices, kTreeBytes) is computed from.
+  static std::size_t vertexBytes(int n, int m);
   BatchSST(const Problem& problem, const StateValidityChecker& validity,
            ExplorationStrategy& strategy, SstSettings settings);
   ~BatchSST();

@@ -15,10 +15,11 @@ namespace tie {
 class ComposedStrategy final : public ExplorationStrategy {
  public:
   ComposedStrategy(std::unique_ptr<Sampling> sampling, std::unique_ptr<Inclusion> inclusion,
-                   std::unique_ptr<PropagationBound> bound)
+                   std::unique_ptr<PropagationBound> bound, PlannerFeatures features = {})
       : sampling_(std::move(sampling)),
         inclusion_(std::move(inclusion)),
-        bound_(std::move(bound)) {}
+        bound_(std::move(bound)),
+        features_(features) {}
 
   void sampleBatch(double best_cost, std::uint64_t seed, std::uint64_t first_index,
                    StateBatch samples) override {
@@ -39,6 +40,11 @@ class ComposedStrategy final : public ExplorationStrategy {
     return c;
   }
 
+  PlannerFeatures plannerFeatures() const override { return features_; }
+  double timeToGoalBound(const Eigen::Ref<const Eigen::VectorXd>& x) const override {
+    return inclusion_->timeToGoalBound(x);
+  }
+
   Sampling& sampling() { return *sampling_; }
   Inclusion& inclusion() { return *inclusion_; }
   const PropagationBound& bound() const { return *bound_; }
@@ -47,6 +53,7 @@ class ComposedStrategy final : public ExplorationStrategy {
   std::unique_ptr<Sampling> sampling_;
   std::unique_ptr<Inclusion> inclusion_;
   std::unique_ptr<PropagationBound> bound_;
+  PlannerFeatures features_;
 };
 
 }  // namespace tie

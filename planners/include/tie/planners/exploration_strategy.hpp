@@ -31,6 +31,21 @@ using ConstStateBatch = Eigen::Map<const Eigen::MatrixXd>;
 // strategy's counters need no change anywhere else.
 using StrategyCounters = std::vector<std::pair<std::string, std::uint64_t>>;
 
+// What the planner does beyond SST's extensions for a strategy (docs/planner.md, "Steering"):
+// exact ZOH steering (tie/engine/zoh_steering.hpp) into the goal set from promising new vertices
+// and along the best path, and several controls per extension.
+struct PlannerFeatures {
+  // Steer new vertices whose time-to-goal bound leaves room (ExplorationStrategy::timeToGoalBound)
+  // into the goal set; a valid steered segment is a solution.
+  bool goal_connection = false;
+  // After every improvement, shortcut the best path with steered segments (fewer steps, valid at
+  // every step); the refined path joins the tree and its cost becomes the best cost at once.
+  bool refinement = false;
+  // Controls drawn per extension (each with its own duration); the valid end nearest the sample
+  // is kept. 1: SST as published.
+  int directed_controls = 1;
+};
+
 class ExplorationStrategy {
  public:
   virtual ~ExplorationStrategy() = default;
@@ -60,6 +75,15 @@ class ExplorationStrategy {
   virtual bool recheckTreeOnImprovement() const { return false; }
 
   virtual StrategyCounters counters() const { return {}; }
+
+  virtual PlannerFeatures plannerFeatures() const { return {}; }
+  // A lower bound on the time from x to the goal set (obstacles ignored), +infinity when the
+  // strategy knows none is reachable; 0 when it knows nothing. The planner orders its goal
+  // connections by it and skips those that cannot improve the best cost.
+  virtual double timeToGoalBound(const Eigen::Ref<const Eigen::VectorXd>& x) const {
+    (void)x;
+    return 0.0;
+  }
 };
 
 }  // namespace tie

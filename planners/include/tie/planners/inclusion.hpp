@@ -17,6 +17,11 @@ class Inclusion {
                             std::span<std::uint8_t> keep) = 0;
   virtual bool recheckTreeOnImprovement() const { return false; }
   virtual void addCounters(StrategyCounters& counters) const { (void)counters; }
+  // ExplorationStrategy::timeToGoalBound: what the test knows of the time from x to the goal.
+  virtual double timeToGoalBound(const Eigen::Ref<const Eigen::VectorXd>& x) const {
+    (void)x;
+    return 0.0;
+  }
 };
 
 // Every candidate joins the tree (SST's own rule decides).

@@ -25,6 +25,9 @@ class TimeInformedInclusion final : public Inclusion {
                     std::span<std::uint8_t> keep) override;
   // A vertex outside the shrunken time-informed set cannot be on an improving trajectory.
   bool recheckTreeOnImprovement() const override { return recheck_tree_; }
+  // The library's bound: delta x the first k with x in B_k (ReachLibrary::lowerBound), +infinity
+  // when no backward set of the library holds x.
+  double timeToGoalBound(const Eigen::Ref<const Eigen::VectorXd>& x) const override;
 
  private:
   struct Kernels;  // the batched inclusion kernel

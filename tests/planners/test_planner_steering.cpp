@@ -1,0 +1,111 @@
+// The planner's exact steering (goal connection, path refinement) and directed controls: every
+// steered path re-simulates valid through the independent oracles, no plan beats the minimum
+// time with obstacles ignored (a sound lower bound), the steering finds the optimum where it is
+// known, and the plans do not depend on the thread count.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <string>
+#include <vector>
+
+#include "planner_support.hpp"
+#include "tie/engine/zoh_steering.hpp"
+#include "tie/planners/problem_validity_checker.hpp"
+#include "tie/planners/strategy_registry.hpp"
+
+namespace tie {
+namespace {
+
+const StrategyOptions kSteered{{"goal_connection", "on"}, {"refinement", "on"}};
+
+PlanResult plan(const ProblemFile& f, const StrategyOptions& options, std::uint64_t iterations,
+                int threads = 1, int batch = 16, std::uint64_t seed = 1) {
+  const ProblemValidityChecker validity(f.problem);
+  return test::planWith(f.problem, f.config, validity, "tie", iterations, seed, batch, threads,
+                        options);
+}
+
+// The minimum time to the goal with obstacles ignored (ZohSteering::minimumTime at the planner's
+// step, one step held at a time: a relaxation of every plan, whose controls are held longer).
+MinimumTime minimumTime(const ProblemFile& f) {
+  ZohSteering steering(f.problem.system, f.config.planner.step, f.problem.state_bounds);
+  return steering.minimumTime(f.problem.start, SteerTarget::goal(f.problem.goal), 400);
+}
+
+class SteeredPlans : public ::testing::TestWithParam<std::string> {};
+
+TEST_P(SteeredPlans, ValidResimulatedPathsNeverBelowTheLowerBound) {
+  const ProblemFile f = test::shippedFile(GetParam());
+  for (const StrategyOptions& options :
+       {kSteered, StrategyOptions{{"goal_connection", "on"}},
+        StrategyOptions{{"refinement", "on"}, {"directed_controls", "4"}}}) {
+    const PlanResult r = plan(f, options, 40000, 2);
+    SCOPED_TRACE(GetParam() + " " + options.values().begin()->first);
+    test::expectValidPlan(f.problem, f.config.planner, r);
+    const MinimumTime bound = minimumTime(f);
+    ASSERT_GE(bound.steps_lower, 0);
+    EXPECT_GE(r.cost, bound.lower - 1e-9) << "a plan faster than the minimum time";
+    RecordProperty("cost_over_bound", std::to_string(r.cost / bound.lower));
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(Shipped, SteeredPlans, ::testing::ValuesIn(test::kShippedProblems));
+
+TEST(PlannerSteering, GoalConnectionAndRefinementDoTheirWork) {
+  const ProblemFile f = test::shippedFile("quadrotor_free");
+  const PlanResult off = plan(f, {}, 20000);
+  const PlanResult on = plan(f, kSteered, 20000);
+  ASSERT_TRUE(on.solved);
+  EXPECT_EQ(off.stats.steer_attempts, 0u);
+  EXPECT_EQ(off.stats.goal_connections + off.stats.refinements, 0u);
+  EXPECT_GT(on.stats.steer_attempts, 0u);
+  EXPECT_GT(on.stats.goal_connections, 0u);
+  EXPECT_GT(on.stats.steer_lps, 0u);
+  EXPECT_LE(on.cost, off.cost);
+}
+
+// quadrotor_free has no obstacles: its minimum time is the LP's, 2.75 s, and the steering
+// reaches it (docs/steering.md).
+TEST(PlannerSteering, ReachesTheKnownOptimumWithoutObstacles) {
+  const ProblemFile f = test::shippedFile("quadrotor_free");
+  const MinimumTime bound = minimumTime(f);
+  ASSERT_EQ(bound.steps_lower, bound.steps_upper);  // lower = upper: the minimum is known
+  const PlanResult r = plan(f, kSteered, 20000);
+  test::expectValidPlan(f.problem, f.config.planner, r);
+  EXPECT_LE(r.cost, 1.05 * bound.lower) << "bound " << bound.lower;
+}
+
+TEST(PlannerSteering, IdenticalPlansForOneAndTwoThreads) {
+  for (const std::string name : {"toy2d", "quadrotor"}) {
+    const ProblemFile f = test::shippedFile(name);
+    for (const StrategyOptions& options :
+         {kSteered, StrategyOptions{{"directed_controls", "4"}, {"goal_connection", "on"}}}) {
+      for (int batch : {1, 64}) {
+        const PlanResult a = plan(f, options, 10000, 1, batch, 7);
+        const PlanResult b = plan(f, options, 10000, 2, batch, 7);
+        SCOPED_TRACE(name + " batch " + std::to_string(batch));
+        EXPECT_EQ(a.solved, b.solved);
+        EXPECT_EQ(a.cost, b.cost);
+        ASSERT_EQ(a.states.size(), b.states.size());
+        for (std::size_t i = 0; i < a.states.size(); ++i) EXPECT_EQ(a.states[i], b.states[i]);
+        EXPECT_EQ(a.stats.vertices, b.stats.vertices);
+        EXPECT_EQ(a.stats.steer_lps, b.stats.steer_lps);
+        EXPECT_EQ(a.stats.goal_connections, b.stats.goal_connections);
+        EXPECT_EQ(a.stats.refinements, b.stats.refinements);
+      }
+    }
+  }
+}
+
+TEST(PlannerSteering, UnknownFeatureValueIsRefusedWithItsValues) {
+  const ProblemFile f = test::shippedFile("toy2d");
+  try {
+    plan(f, {{"directed_controls", "3"}}, 10);
+    FAIL() << "no error";
+  } catch (const InputError& e) {
+    EXPECT_STREQ(e.what(), "directed_controls: unknown value '3' (expected 1, 4 or 16)");
+  }
+}
+
+}  // namespace
+}  // namespace tie
