@@ -7,6 +7,7 @@ tie_add_library(planners
   src/propagator.cpp
   src/workspace_collision.cpp
   src/problem_validity_checker.cpp
+  src/problem_preflight.cpp
   src/uniform_sampling.cpp
   src/kernel_library.cpp
   src/time_informed_sampling.cpp

@@ -3,6 +3,7 @@
 #include <optional>
 
 #include "tie/engine/input_error.hpp"
+#include "tie/planners/problem_preflight.hpp"
 #include "tie/planners/problem_validity_checker.hpp"
 
 namespace tie {
@@ -86,8 +87,11 @@ struct PlanSetup::Impl {
     run_settings.planner = config.planner;
     BatchSST::checkInputs(problem, run_settings);  // before anything is built from the problem
     config.validate(problem);
-    const ReachLibrary* lib = strategy_info.uses_library ? ensureLibrary().get() : nullptr;
     const StateValidityChecker& checker = validity();
+    // Before the library: a problem that cannot be solved is refused before the costly part.
+    checkProblemUpFront(problem, checker,
+                        strategy_info.uses_library ? std::optional(reachOptions()) : std::nullopt);
+    const ReachLibrary* lib = strategy_info.uses_library ? ensureLibrary().get() : nullptr;
     auto s = makeStrategy(strategy_info, StrategyContext{problem, config, lib}, strategy_options);
     sst = std::make_unique<BatchSST>(problem, checker, *s, run_settings);
     strategy = std::move(s);

@@ -118,3 +118,17 @@ def test_bad_arguments_have_the_clis_messages(cli):
     with pytest.raises(TypeError) as raised:
         tie.plan(toy, "tie", iterations=10, tau_grids="paper")
     assert "unexpected keyword argument 'tau_grids'" in str(raised.value)
+
+
+def test_a_start_in_an_obstacle_is_refused_before_planning(tmp_path, cli):
+    """The start and the goal are checked against the obstacles (the workspace's too) before
+    anything is built or planned, with the CLI's message."""
+    with open(problem_path("quadrotor")) as f:
+        text = f.read()
+    path = tmp_path / "quadrotor.yaml"
+    path.write_text(text.replace("start: [-2.5, 0, 0, 0, 0, 0]", "start: [0, 0, 0, 0, 0, 0]"))
+    problem = tie.load_problem(str(path))
+    message = "quadrotor: start [0, 0, 0, 0, 0, 0] lies in obstacles.workspace.boxes[0]"
+    for strategy in ("uniform", "tie"):
+        assert value_error(lambda: tie.plan(problem, strategy, iterations=10)) == message
+    assert cli_error("plan", path, "--strategy", "uniform", "--iterations", "10") == message
