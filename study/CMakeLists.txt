@@ -10,7 +10,9 @@ tie_add_library(study
   src/study_outputs.cpp
   src/study_header.cpp
   src/record_check.cpp
+  src/study_folder.cpp
   src/study_store.cpp
+  src/study_problems.cpp
   src/study_lock.cpp
   src/progress_line.cpp
   src/local_executor.cpp

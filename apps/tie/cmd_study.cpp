@@ -5,6 +5,7 @@
 // `--run-task K` (one task of a job array). Progress on stderr, a summary JSON on stdout.
 #include <unistd.h>
 
+#include <algorithm>
 #include <ctime>
 #include <filesystem>
 #include <fstream>
@@ -16,14 +17,14 @@
 #include "strategy_flags.hpp"
 #include "tie/engine/input_error.hpp"
 #include "tie/engine/limits.hpp"
-#include "tie/engine/problem_file.hpp"
 #include "tie/frontend/option_values.hpp"
 #include "tie/planners/batch_sst.hpp"
 #include "tie/study/local_executor.hpp"
-#include "tie/study/sha256.hpp"
 #include "tie/study/slurm_executor.hpp"
+#include "tie/study/study_folder.hpp"
 #include "tie/study/study_lock.hpp"
 #include "tie/study/study_outputs.hpp"
+#include "tie/study/study_problems.hpp"
 #include "tie/study/study_store.hpp"
 
 namespace tie::cli {
@@ -54,47 +55,6 @@ struct StudyArgs {
   std::vector<std::string> slurm_sbatch_args;
   bool dry_run = false, wait = false;
 };
-
-// A problem name names folders and files of the study (trials/<name>/, <name>.log).
-bool safeFolderName(const std::string& name) {
-  if (name.empty() || name == "." || name == "..") return false;
-  for (const char c : name)
-    if (c == '/' || (unsigned char)c < 0x20 || c == 0x7f) return false;
-  return true;
-}
-
-struct StudyProblemFile {
-  std::string file, name, sha256;
-};
-
-// Every problem, loaded; names usable as folder names and distinct (also after fileSafe, which
-// maps them to folders). Before anything is written.
-std::vector<StudyProblemFile> loadProblems(const std::vector<std::string>& args) {
-  std::vector<StudyProblemFile> problems;
-  std::map<std::string, std::size_t> folders;  // fileSafe(name) -> index
-  for (const std::string& arg : args) {
-    const std::string file =
-        fs::absolute(resolveProblem(arg, "--problems")).lexically_normal().string();
-    const std::string text = readTextFile(file);
-    const Problem p = parseProblemFile(text, file).problem;
-    if (!safeFolderName(p.name))
-      throw InputError(file + ": name " + nlohmann::json(p.name).dump() +
-                       ": not usable as a study folder name (it must be non-empty, not . or .., "
-                       "without / or control characters)");
-    const auto [it, fresh] = folders.emplace(fileSafe(p.name), problems.size());
-    if (!fresh) {
-      const StudyProblemFile& other = problems[it->second];
-      throw InputError(
-          "--problems: " + other.file + " and " + file +
-          (other.name == p.name
-               ? " both name their problem '" + p.name + "' (a study keeps one folder per problem)"
-               : " name their problems '" + other.name + "' and '" + p.name +
-                     "', which would share the folder trials/" + it->first));
-    }
-    problems.push_back({file, p.name, sha256Hex(text)});
-  }
-  return problems;
-}
 
 std::string cpuModel() {
   std::ifstream f("/proc/cpuinfo");
@@ -128,7 +88,8 @@ fs::path outDir(const std::string& out) {
   return fs::absolute(out).lexically_normal();
 }
 
-// --verify DIR: every record against the header, and results.csv against the records.
+// --verify DIR: every entry against the study's format and header, and results.csv against the
+// records (the same rows in any order: a run appends them as its trials finish).
 void verify(const std::string& dir_text) {
   if (dir_text.empty()) throw InputError("--verify: empty (give the study folder)");
   const StudyStore store = StudyStore::open(dir_text);
@@ -136,19 +97,13 @@ void verify(const std::string& dir_text) {
   std::map<std::string, int> problems, planners;
   int records = 0;
   if (defects.empty()) {
-    std::vector<const TrialRecord*> all;
     const std::vector<TrialRecord> loaded = store.loadAll();
     for (const TrialRecord& r : loaded) {
-      all.push_back(&r);
       ++problems[r.problem];
       ++planners[r.label];
     }
     records = int(loaded.size());
-    const fs::path csv = store.dir() / "results.csv";
-    if (fs::exists(csv) && readTextFile(csv.string()) != resultsCsv(all))
-      defects.push_back({csv, "",
-                         "not derived from the current records (rederive it with tie study --out " +
-                             store.dir().string() + " --collect)"});
+    if (std::optional<Defect> csv = store.resultsDefect(loaded)) defects.push_back(*csv);
   }
   if (!defects.empty())
     throw InputError(defectList(store.dir().string() + " is not a consistent study:", defects));
@@ -185,6 +140,27 @@ void runTask(const fs::path& dir, const std::string& task) {
   const int k = parseInt("--run-task", task, limits::kSlurmTaskIndex);
   if (const int failed = runSlurmTask(store, k))
     throw EngineError("study: " + std::to_string(failed) + " trial(s) of task " + task + " failed");
+}
+
+// A budget ten times `budget`, within the limits of --time and --iterations, as the option.
+std::string largerBudget(const Budget& budget) {
+  if (budget.seconds)
+    return "--time " + numberText(std::min(*budget.seconds * 10.0, limits::kSeconds.max));
+  const auto n = std::int64_t(budget.iterations.value_or(1));
+  return "--iterations " +
+         std::to_string(n > limits::kIterations.max / 10 ? limits::kIterations.max : n * 10);
+}
+
+// One line on stderr per planner and problem of which no recorded trial solved the problem.
+void warnUnsolved(const std::vector<SolvedCell>& cells, const Budget& budget) {
+  for (const SolvedCell& c : cells) {
+    if (c.trials == 0 || c.solved > 0) continue;
+    std::fprintf(stderr,
+                 "study: warning: %s / %s: no trial solved the problem (0 of %d) within %s; try a "
+                 "larger budget, e.g. %s\n",
+                 c.problem.c_str(), c.planner.c_str(), c.trials, budget.describe().c_str(),
+                 largerBudget(budget).c_str());
+  }
 }
 
 // A mode that takes only the options `allowed`.
@@ -231,7 +207,6 @@ void run(const StudyArgs& a, const CLI::App& cmd) {
         "not both");
 
   // Inputs first: nothing is created before they are all known to be good.
-  const std::vector<StudyProblemFile> problems = loadProblems(a.problems);
   StudyAxes axes;
   axes.n_s = parseInts("--n-s", a.n_s, limits::kAttempts);
   axes.directions = parseInts("--directions", a.directions, limits::kDirections);
@@ -244,6 +219,13 @@ void run(const StudyArgs& a, const CLI::App& cmd) {
   const std::vector<PlannerConfig> planners = expandPlanners(a.planners, axes);
   const int trials =
       !a.trials.empty() ? parseInt("--trials", a.trials, limits::kTrials) : (a.quick ? 2 : 10);
+  const std::vector<StudyProblemFile> problems = loadStudyProblems(
+      a.problems, std::any_of(planners.begin(), planners.end(),
+                              [](const PlannerConfig& c) { return c.usesReachLibrary(); }));
+  for (const PlannerConfig& c : planners) {
+    checkStudyName(c.label(), "--strategies: planner label '" + c.label() + "'");
+    for (const StudyProblemFile& p : problems) checkStudyPaths(dir, p.name, c.label(), trials);
+  }
   Budget budget;
   if (!a.iterations.empty()) {
     budget.iterations = parseUnsigned("--iterations", a.iterations, limits::kIterations);
@@ -282,7 +264,9 @@ void run(const StudyArgs& a, const CLI::App& cmd) {
   for (const StudyProblemFile& p : problems) wanted.problems[p.name] = {p.file, p.sha256};
   for (const PlannerConfig& c : planners) wanted.planners[c.label()] = toJson(c);
 
-  // The folder: created, locked, free of an active submission, consistent (or rebuilt).
+  // The folder: a study's or new (nothing of anyone else's is touched), created, locked, free of
+  // an active submission, consistent (or rebuilt).
+  claimStudyFolder(dir);
   std::error_code ec;
   fs::create_directories(dir, ec);
   if (ec)
@@ -326,7 +310,6 @@ void run(const StudyArgs& a, const CLI::App& cmd) {
     summary.ran = outcome.ran;
     summary.failed = outcome.failed;
   } else {
-    store.writeDerived();  // a previous run may have been killed between a record and these
     TrialSettings settings;
     settings.budget = budget;
     settings.clock = a.clock == "cpu" ? ClockKind::process_cpu : ClockKind::wall;
@@ -338,7 +321,16 @@ void run(const StudyArgs& a, const CLI::App& cmd) {
     summary.ran = counts.ran;
     summary.failed = counts.failed;
   }
-  for (const fs::path& f : store.writeDerived()) summary.files.push_back(f.string());
+  // The logs from every record (results.csv is up to date: appended per trial, or rederived by
+  // the Slurm collection job, once more here).
+  const std::vector<TrialRecord> records = store.loadAll();
+  const std::vector<fs::path> files = slurm ? store.writeDerived() : store.writeLogs(records);
+  for (const fs::path& f : files) summary.files.push_back(f.string());
+  std::vector<std::string> names, labels;
+  for (const StudyProblemFile& p : problems) names.push_back(p.name);
+  for (const PlannerConfig& c : planners) labels.push_back(c.label());
+  summary.solved = solvedCells(records, names, labels, trials);
+  warnUnsolved(summary.solved, budget);
   printJson(toJson(summary));
   if (summary.failed)
     throw EngineError("study: " + std::to_string(summary.failed) + " trial(s) failed");

@@ -1,10 +1,14 @@
 #include "tie/frontend/input_files.hpp"
 
+#include <fcntl.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
 #include <algorithm>
+#include <cerrno>
 #include <cstdlib>
+#include <cstring>
 #include <filesystem>
-#include <fstream>
-#include <sstream>
 
 #include "tie/engine/input_error.hpp"
 
@@ -12,12 +16,57 @@ namespace fs = std::filesystem;
 
 namespace tie::frontend {
 
-std::string readTextFile(const std::string& path) {
-  std::ifstream f(path, std::ios::binary);
-  if (!f) throw InputError(path + ": cannot read");
-  std::ostringstream o;
-  o << f.rdbuf();
-  return o.str();
+namespace {
+
+const char* fileKind(mode_t mode) {
+  if (S_ISDIR(mode)) return "a folder";
+  if (S_ISFIFO(mode)) return "a FIFO";
+  if (S_ISCHR(mode)) return "a character device";
+  if (S_ISBLK(mode)) return "a block device";
+  if (S_ISSOCK(mode)) return "a socket";
+  return "not a regular file";
+}
+
+}  // namespace
+
+std::string readRegularFile(const std::string& path, std::int64_t max_bytes) {
+  const auto refuse = [&](const std::string& why) -> std::string {
+    throw InputError(path + ": cannot read: " + why);
+  };
+  const int fd = ::open(path.c_str(), O_RDONLY | O_NOFOLLOW | O_NONBLOCK | O_CLOEXEC);
+  if (fd < 0) {
+    const int e = errno;
+    struct stat st {};
+    if (e == ELOOP && ::lstat(path.c_str(), &st) == 0 && S_ISLNK(st.st_mode))
+      return refuse("a symbolic link (not followed)");
+    return refuse(std::strerror(e));
+  }
+  struct FdCloser {
+    int fd;
+    ~FdCloser() { ::close(fd); }
+  } closer{fd};
+  struct stat st {};
+  if (::fstat(fd, &st) != 0) return refuse(std::strerror(errno));
+  if (!S_ISREG(st.st_mode)) return refuse(fileKind(st.st_mode));
+  const std::string limit = "larger than " + std::to_string(max_bytes) + " bytes";
+  if (st.st_size > max_bytes) return refuse(limit);
+  // Read to the end, but never past the limit: the file may grow while it is read.
+  std::string text(std::size_t(st.st_size), '\0');
+  std::size_t done = 0;
+  for (;;) {
+    if (done == text.size()) {
+      if (std::int64_t(text.size()) > max_bytes) return refuse(limit);
+      text.resize(text.size() + 4096);
+    }
+    const ssize_t n = ::read(fd, text.data() + done, text.size() - done);
+    if (n < 0 && errno == EINTR) continue;
+    if (n < 0) return refuse(std::strerror(errno));
+    if (n == 0) break;
+    done += std::size_t(n);
+  }
+  text.resize(done);
+  if (std::int64_t(done) > max_bytes) return refuse(limit);
+  return text;
 }
 
 std::string dataDir(const char* env, const char* installed, const char* probe,

@@ -8,10 +8,12 @@
 #include <csignal>
 #include <cstdio>
 #include <map>
+#include <optional>
 #include <thread>
 
 #include "tie/engine/input_error.hpp"
 #include "tie/study/run_trial.hpp"
+#include "tie/study/study_folder.hpp"
 
 namespace tie::study {
 namespace {
@@ -58,8 +60,9 @@ RunCounts runLocally(const StudyStore& store, const std::vector<TrialSpec>& pend
               force);
   };
   bool changed = true;  // a trial ended: show the line once the next ones have started
-  while (next < pending.size() || !running.empty()) {
-    while (next < pending.size() && int(running.size()) < run.jobs) {
+  std::optional<std::string> write_error;  // results.csv could not be appended to
+  while ((next < pending.size() && !write_error) || !running.empty()) {
+    while (next < pending.size() && !write_error && int(running.size()) < run.jobs) {
       std::fflush(nullptr);
       const pid_t pid = ::fork();
       if (pid < 0) throw EngineError("study: fork failed");
@@ -79,10 +82,24 @@ RunCounts runLocally(const StudyStore& store, const std::vector<TrialSpec>& pend
     if (it == running.end()) continue;
     const auto [spec, started] = it->second;
     running.erase(it);
-    if (WIFEXITED(status) && WEXITSTATUS(status) == 0 && store.finished(spec)) {
+    const std::optional<TrialRecord> record =
+        WIFEXITED(status) && WEXITSTATUS(status) == 0 ? store.load(spec) : std::nullopt;
+    if (record && run.append_results) {
+      try {
+        store.appendResults(*record);
+      } catch (const InputError& e) {
+        store.remove(spec);
+        ++counts.failed;
+        write_error = e.what();
+        line.message("study: " + describe(spec) + ": its rows could not be added to " +
+                     kResultsFile + ", so its record was removed; rerun the command to retry it");
+        changed = true;
+        continue;
+      }
+    }
+    if (record) {
       ++counts.ran;
       finished_wall += std::chrono::duration<double>(Wall::now() - started).count();
-      if (run.derive_outputs) store.writeDerived();
     } else {
       ++counts.failed;
       line.message("study: " + describe(spec) + " failed (" +
@@ -94,6 +111,9 @@ RunCounts runLocally(const StudyStore& store, const std::vector<TrialSpec>& pend
   }
   progress(true);
   line.finish();
+  if (write_error)
+    throw InputError(*write_error + " (" + std::to_string(counts.failed) +
+                     " trial(s) not recorded; rerun the command once it can be written)");
   return counts;
 }
 

@@ -2,9 +2,9 @@
 
 #include <charconv>
 
-#include "tie/frontend/input_files.hpp"
 #include "tie/study/json_fields.hpp"
 #include "tie/study/study_config.hpp"
+#include "tie/study/study_folder.hpp"
 
 namespace tie::study {
 namespace fs = std::filesystem;
@@ -52,7 +52,7 @@ std::variant<TrialRecord, Defect> checkRecordFile(const fs::path& dir, const fs:
 
   TrialRecord r;
   try {
-    r = recordFromJson(parseDocument(frontend::readTextFile(file.string())));
+    r = recordFromJson(parseDocument(readStudyFile(file)));
   } catch (const std::exception& e) {
     return defect("", std::string("not a trial record (") + e.what() + ")");
   }

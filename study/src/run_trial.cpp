@@ -14,11 +14,13 @@
 #include "tie/engine/input_error.hpp"
 #include "tie/engine/problem_file.hpp"
 #include "tie/engine/reach_library.hpp"
-#include "tie/frontend/input_files.hpp"
 #include "tie/ompl/ompl_problem.hpp"
 #include "tie/ompl/time_informed_state_sampler.hpp"
 #include "tie/planners/plan_setup.hpp"
+#include "tie/planners/problem_preflight.hpp"
+#include "tie/planners/problem_validity_checker.hpp"
 #include "tie/study/sha256.hpp"
+#include "tie/study/study_problems.hpp"
 
 namespace tie::study {
 namespace {
@@ -91,8 +93,15 @@ void reachSettings(const TieParams& t, TrialRecord& r) {
   r.settings.emplace_back("directions", std::to_string(t.directions));
 }
 
-// Our SST through PlanSetup; the library (if the strategy needs one) is built by setup(), before
-// the budget starts, and counted in the trial's setup time.
+using Wall = std::chrono::steady_clock;
+
+double secondsSince(Wall::time_point start) {
+  return std::chrono::duration<double>(Wall::now() - start).count();
+}
+
+// Our SST through PlanSetup; the library (if the strategy needs one) is built before the budget
+// starts, timed on its own (library_seconds) and counted in the trial's setup time, not in its
+// budget.
 void runOurs(const Problem& p, const PlanConfig& config, const TrialSpec& spec,
              const TrialSettings& settings, TrialRecord& r, const std::function<void()>& set_up) {
   const PlannerConfig& c = spec.planner;
@@ -110,6 +119,13 @@ void runOurs(const Problem& p, const PlanConfig& config, const TrialSpec& spec,
   r.settings.emplace_back("threads", std::to_string(s.threads));
   for (const StrategyOption& o : setup.strategyInfo().options)
     r.settings.emplace_back(o.key, c.options.value(o));
+  if (setup.strategyInfo().uses_library) {
+    // setup() checks the problem before it builds the library: so does this, in the same order.
+    checkProblemUpFront(p, ProblemValidityChecker(p), setup.reachOptions());
+    const auto start = Wall::now();
+    setup.library();  // kept by setup() below: the inputs are the same
+    r.library_seconds = secondsSince(start);
+  }
   setup.setup();
   set_up();
   BatchSST& sst = setup.planner();
@@ -209,7 +225,6 @@ void runOmpl(const Problem& p, const PlanConfig& config,
 }  // namespace
 
 TrialRecord runTrial(const TrialSpec& spec, const TrialSettings& settings) {
-  using Wall = std::chrono::steady_clock;
   const auto start = Wall::now();
   TrialRecord r;
   r.problem_file = spec.problem_file;
@@ -223,7 +238,7 @@ TrialRecord runTrial(const TrialSpec& spec, const TrialSettings& settings) {
   r.clock = clockName(settings.clock);
 
   // The record names the bytes the trial ran on: hashed and parsed from one read of the file.
-  const std::string text = frontend::readTextFile(spec.problem_file);
+  const std::string text = readProblemText(spec.problem_file);
   r.problem_sha256 = sha256Hex(text);
   if (r.problem_sha256 != spec.problem_sha256)
     throw InputError(spec.problem_file + ": changed since the study was set up (SHA-256 " +
@@ -240,17 +255,24 @@ TrialRecord runTrial(const TrialSpec& spec, const TrialSettings& settings) {
   commonSettings(config.planner, r);
   if (spec.planner.usesReachLibrary()) reachSettings(config.tie, r);
   if (spec.planner.isOmpl()) {
+    // The problem's own check, as our planners' setup() makes it, before the library: OMPL would
+    // plan a start inside an obstacle for the whole budget ("There are no valid initial states!").
+    const ReachOptions options = ReachOptions::fromParams(config.tie);
+    const bool library_needed = spec.planner.usesReachLibrary();
+    checkProblemUpFront(p, ProblemValidityChecker(p),
+                        library_needed ? std::optional(options) : std::nullopt);
     std::shared_ptr<const ReachLibrary> library;
-    if (spec.planner.usesReachLibrary())
-      library = std::make_shared<const ReachLibrary>(
-          ReachLibrary::build(p, ReachOptions::fromParams(config.tie)));
-    r.setup_seconds = std::chrono::duration<double>(Wall::now() - start).count();
+    if (library_needed) {
+      const auto built = Wall::now();
+      library = std::make_shared<const ReachLibrary>(ReachLibrary::build(p, options));
+      r.library_seconds = secondsSince(built);
+    }
+    r.setup_seconds = secondsSince(start);
     runOmpl(p, config, library, spec, settings, r);
   } else {
-    runOurs(p, config, spec, settings, r,
-            [&] { r.setup_seconds = std::chrono::duration<double>(Wall::now() - start).count(); });
+    runOurs(p, config, spec, settings, r, [&] { r.setup_seconds = secondsSince(start); });
   }
-  r.wall_seconds = std::chrono::duration<double>(Wall::now() - start).count();
+  r.wall_seconds = secondsSince(start);
   return r;
 }
 

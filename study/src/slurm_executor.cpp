@@ -199,7 +199,7 @@ int runSlurmTask(const StudyStore& store, int task) {
   settings.clock = store.header().clock == "cpu" ? ClockKind::process_cpu : ClockKind::wall;
   LocalRun run;
   run.jobs = 1;
-  run.derive_outputs = false;  // the collection job does it once
+  run.append_results = false;  // the collection job rederives results.csv once
   run.total = int(tasks[std::size_t(task)].size());
   run.skipped = run.total - int(pending.size());
   return runLocally(store, pending, settings, run).failed;

@@ -3,9 +3,10 @@
 #include <nlohmann/json.hpp>
 
 #include "tie/engine/input_error.hpp"
+#include "tie/engine/limits.hpp"
 #include "tie/frontend/atomic_file.hpp"
-#include "tie/frontend/input_files.hpp"
 #include "tie/study/json_fields.hpp"
+#include "tie/study/study_folder.hpp"
 
 namespace tie::study {
 namespace fs = std::filesystem;
@@ -26,9 +27,10 @@ fs::path slurmFolder(const fs::path& dir) {
 
 std::optional<Submission> readSubmission(const fs::path& dir) {
   const fs::path file = submissionFile(dir);
-  if (!fs::exists(file)) return std::nullopt;
+  std::error_code ec;
+  if (fs::symlink_status(file, ec).type() == fs::file_type::not_found) return std::nullopt;
   try {
-    const json j = parseDocument(frontend::readTextFile(file.string()));
+    const json j = parseDocument(readStudyFile(file));
     return Submission{unsignedValue(field(j, "array"), fieldName("array")),
                       unsignedValue(field(j, "collect"), fieldName("collect")),
                       boolValue(field(j, "collected"), fieldName("collected"))};
@@ -55,17 +57,22 @@ std::size_t writeTasks(const fs::path& dir, const std::vector<TrialSpec>& pendin
       chunk.push_back(toJson(pending[k]));
     tasks.push_back(chunk);
   }
-  std::error_code ec;
-  fs::create_directories(slurmFolder(dir), ec);
-  if (ec) throw InputError(slurmFolder(dir).string() + ": cannot create it (" + ec.message() + ")");
-  frontend::writeFileAtomically(tasksFile(dir), ordered_json{{"tasks", tasks}}.dump() + "\n");
+  makeStudyFolders(dir, slurmFolder(dir).lexically_relative(dir));
+  const std::string text = ordered_json{{"tasks", tasks}}.dump() + "\n";
+  // Every task reads the list back, which it could not do past the limit of a study's files.
+  if (std::int64_t(text.size()) > limits::kStudyFileBytes)
+    throw InputError(tasksFile(dir).string() + ": the task list of " +
+                     std::to_string(pending.size()) + " trials would be larger than " +
+                     std::to_string(limits::kStudyFileBytes) +
+                     " bytes; submit the study in parts (fewer problems or planners at a time)");
+  frontend::writeFileAtomically(tasksFile(dir), text);
   return tasks.size();
 }
 
 std::vector<std::vector<TrialSpec>> readTasks(const fs::path& dir) {
   const fs::path file = tasksFile(dir);
   try {
-    const json j = parseDocument(frontend::readTextFile(file.string()));
+    const json j = parseDocument(readStudyFile(file));
     std::vector<std::vector<TrialSpec>> tasks;
     for (const json& chunk : arrayValue(field(j, "tasks"), fieldName("tasks"))) {
       tasks.emplace_back();

@@ -23,20 +23,40 @@ std::string opt(const std::optional<std::uint64_t>& c) {
 
 }  // namespace
 
-std::string resultsCsv(std::vector<const TrialRecord*> records) {
-  std::sort(records.begin(), records.end(), byKey);
+std::string resultsRows(const TrialRecord& r) {
   std::ostringstream out;
-  out << kResultsCsvHeader << '\n';
-  for (const TrialRecord* r : records) {
-    for (const Snapshot& s : r->snapshots) {
-      out << r->problem << ',' << r->label << ',' << r->trial << ',' << r->seed << ','
-          << num(s.time) << ',' << (std::isfinite(s.best_cost) ? num(s.best_cost) : "") << ','
-          << s.iterations << ',' << s.vertices << ',' << opt(s.candidates) << ','
-          << opt(s.rejected_by_inclusion) << ',' << opt(s.sampler_calls) << ',' << opt(s.fallbacks)
-          << '\n';
-    }
+  for (const Snapshot& s : r.snapshots) {
+    out << r.problem << ',' << r.label << ',' << r.trial << ',' << r.seed << ',' << num(s.time)
+        << ',' << (std::isfinite(s.best_cost) ? num(s.best_cost) : "") << ',' << s.iterations << ','
+        << s.vertices << ',' << opt(s.candidates) << ',' << opt(s.rejected_by_inclusion) << ','
+        << opt(s.sampler_calls) << ',' << opt(s.fallbacks) << '\n';
   }
   return out.str();
+}
+
+std::string resultsCsv(std::vector<const TrialRecord*> records) {
+  std::sort(records.begin(), records.end(), byKey);
+  std::string out = std::string(kResultsCsvHeader) + '\n';
+  for (const TrialRecord* r : records) out += resultsRows(*r);
+  return out;
+}
+
+std::vector<SolvedCell> solvedCells(const std::vector<TrialRecord>& records,
+                                    const std::vector<std::string>& problems,
+                                    const std::vector<std::string>& labels, int trials) {
+  std::map<std::pair<std::string, std::string>, SolvedCell> cells;
+  for (const std::string& p : problems)
+    for (const std::string& l : labels) cells[{p, l}] = {p, l, 0, 0};
+  for (const TrialRecord& r : records) {
+    const auto it = cells.find({r.problem, r.label});
+    if (it == cells.end() || r.trial > trials) continue;
+    ++it->second.trials;
+    it->second.solved += r.solved;
+  }
+  std::vector<SolvedCell> out;
+  for (const std::string& p : problems)
+    for (const std::string& l : labels) out.push_back(cells.at({p, l}));
+  return out;
 }
 
 nlohmann::ordered_json toJson(const RunSummary& s) {
@@ -54,6 +74,13 @@ nlohmann::ordered_json toJson(const RunSummary& s) {
     j["iterations"] = s.budget.iterations.value_or(0);
   }
   j["clock"] = s.clock;
+  nlohmann::ordered_json solved = nlohmann::ordered_json::array();
+  for (const SolvedCell& c : s.solved)
+    solved.push_back({{"problem", c.problem},
+                      {"planner", c.planner},
+                      {"solved", c.solved},
+                      {"trials", c.trials}});
+  j["solved"] = solved;
   j["files"] = s.files;
   return j;
 }
@@ -113,7 +140,8 @@ std::string omplLog(const std::string& problem, std::vector<const TrialRecord*> 
                                          "fallback ratio REAL",
                                          "seed INTEGER",
                                          "trial INTEGER",
-                                         "setup time REAL"};
+                                         "setup time REAL",
+                                         "library time REAL"};
   static const char* kProgressProperties[] = {"time REAL", "best cost REAL", "iterations INTEGER",
                                               "graph states INTEGER", "fallback ratio REAL"};
   for (const auto& [label, runs] : planners) {
@@ -133,7 +161,8 @@ std::string omplLog(const std::string& problem, std::vector<const TrialRecord*> 
           << f.vertices << "; " << opt(f.candidates) << "; " << opt(f.rejected_by_inclusion) << "; "
           << opt(f.sampler_calls) << "; " << opt(f.fallbacks) << "; "
           << (f.sampler_calls ? num(r->fallbackRatio()) : "") << "; " << r->seed << "; " << r->trial
-          << "; " << num(r->setup_seconds) << "; \n";
+          << "; " << num(r->setup_seconds) << "; "
+          << (r->library_seconds ? num(*r->library_seconds) : "") << "; \n";
     }
     out << std::size(kProgressProperties) << " progress properties for each run\n";
     for (const char* p : kProgressProperties) out << p << "\n";

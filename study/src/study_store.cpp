@@ -2,13 +2,17 @@
 
 #include <algorithm>
 #include <ctime>
+#include <map>
+#include <sstream>
 
 #include "tie/engine/input_error.hpp"
+#include "tie/engine/limits.hpp"
 #include "tie/frontend/atomic_file.hpp"
-#include "tie/frontend/input_files.hpp"
 #include "tie/study/json_fields.hpp"
 #include "tie/study/sha256.hpp"
+#include "tie/study/study_folder.hpp"
 #include "tie/study/study_outputs.hpp"
+#include "tie/study/study_problems.hpp"
 
 namespace tie::study {
 namespace fs = std::filesystem;
@@ -16,11 +20,9 @@ using nlohmann::json;
 
 namespace {
 
-const char* kHeaderFile = "study.json";
-
 StudyHeader readHeader(const fs::path& file) {
   try {
-    return headerFromJson(parseDocument(frontend::readTextFile(file.string())));
+    return headerFromJson(parseDocument(readStudyFile(file)));
   } catch (const InputError&) {
     throw;
   } catch (const std::exception& e) {
@@ -33,19 +35,39 @@ fs::path staleFolder(const fs::path& dir) {
   const std::time_t t = std::time(nullptr);
   char stamp[32];
   std::strftime(stamp, sizeof stamp, "%Y%m%dT%H%M%SZ", std::gmtime(&t));
-  fs::path folder = dir / "stale" / stamp;
-  for (int n = 2; fs::exists(folder); ++n)
-    folder = dir / "stale" / (stamp + ("-" + std::to_string(n)));
+  fs::path folder = dir / kStaleFolder / stamp;
+  std::error_code ec;
+  for (int n = 2; fs::symlink_status(folder, ec).type() != fs::file_type::not_found; ++n)
+    folder = dir / kStaleFolder / (stamp + ("-" + std::to_string(n)));
   return folder;
 }
 
-void moveAside(const fs::path& from, const fs::path& to) {
+// Moves the entry itself (a link is moved, not what it points to).
+void moveAside(const fs::path& dir, const fs::path& from, const fs::path& to) {
+  makeStudyFolders(dir, to.parent_path().lexically_relative(dir));
   std::error_code ec;
-  fs::create_directories(to.parent_path(), ec);
-  if (!ec) fs::rename(from, to, ec);
+  fs::rename(from, to, ec);
   if (ec)
     throw InputError(from.string() + ": cannot move it to " + to.string() + " (" + ec.message() +
                      ")");
+}
+
+// The lines of a CSV text but its header, sorted: two files with the same rows in any order
+// compare equal, and a row written twice does not.
+std::vector<std::string> sortedRows(const std::string& text) {
+  std::vector<std::string> rows;
+  std::istringstream in(text);
+  std::string line;
+  std::getline(in, line);  // the header
+  while (std::getline(in, line)) rows.push_back(line);
+  std::sort(rows.begin(), rows.end());
+  return rows;
+}
+
+std::vector<const TrialRecord*> pointers(const std::vector<TrialRecord>& records) {
+  std::vector<const TrialRecord*> all;
+  for (const TrialRecord& r : records) all.push_back(&r);
+  return all;
 }
 
 }  // namespace
@@ -55,7 +77,8 @@ StudyStore::StudyStore(fs::path dir, StudyHeader header)
 
 StudyStore StudyStore::open(const fs::path& dir) {
   const fs::path file = dir / kHeaderFile;
-  if (!fs::is_regular_file(file))
+  std::error_code ec;
+  if (fs::symlink_status(file, ec).type() == fs::file_type::not_found)
     throw InputError(file.string() + ": no study header here (is " + dir.string() +
                      " a study folder?)");
   return StudyStore(dir, readHeader(file));
@@ -63,14 +86,11 @@ StudyStore StudyStore::open(const fs::path& dir) {
 
 StudyStore StudyStore::openForRun(const fs::path& dir, const StudyHeader& wanted, bool rebuild,
                                   std::vector<fs::path>& moved) {
-  std::error_code ec;
-  fs::create_directories(dir / "trials", ec);
-  if (ec)
-    throw InputError(dir.string() + ": cannot create the study folder (" + ec.message() + ")");
   const fs::path file = dir / kHeaderFile;
   StudyHeader header = wanted;
   std::vector<fs::path> stale_files;  // moved aside with a rebuild
-  if (fs::exists(file)) {
+  std::error_code ec;
+  if (fs::symlink_status(file, ec).type() != fs::file_type::not_found) {
     std::optional<StudyHeader> existing;
     try {
       existing = readHeader(file);
@@ -90,26 +110,36 @@ StudyStore StudyStore::openForRun(const fs::path& dir, const StudyHeader& wanted
     }
   }
   StudyStore store(dir, header);
-  const std::vector<Defect> defects = store.check();
-  if (!defects.empty() && !rebuild)
+  // The study's own names are never moved: what stands there is the user's to remove.
+  if (const std::vector<Defect> own = ownNameDefects(dir, header); !own.empty())
+    throw InputError(defectList(dir.string() + " has entries a study cannot use at the names of "
+                                               "its own files (remove or rename them):",
+                                own));
+  Scan scan = store.scan();
+  if (!scan.defects.empty() && !rebuild)
     throw InputError(defectList(
         dir.string() + " holds records that are not finished trials of this study (use "
                        "--rebuild to move them aside and rerun their trials, or another --out):",
-        defects));
-  for (const Defect& d : defects) stale_files.push_back(d.file);
+        scan.defects));
+  for (const Defect& d : scan.defects) stale_files.push_back(d.file);
   if (!stale_files.empty()) {
     const fs::path stale = staleFolder(dir);
     for (const fs::path& f : stale_files) {
       const fs::path to = stale / f.lexically_relative(dir);
-      moveAside(f, to);
+      moveAside(dir, f, to);
       moved.push_back(to);
     }
   }
   // Temporaries of a killed run are never part of the results.
-  for (const auto& e : fs::recursive_directory_iterator(dir / "trials", ec))
-    if (e.is_regular_file() && frontend::isAtomicTemporary(e.path())) fs::remove(e.path(), ec);
+  for (const fs::path& t : scan.temporaries) fs::remove(t, ec);
 
   frontend::writeFileAtomically(file, toJson(header).dump(2) + "\n");
+  makeStudyFolders(dir, kTrialsFolder);
+  // A run killed between a record and its rows left results.csv behind the records: it is
+  // rederived once here, so that appending keeps it equal to them.
+  if (fs::symlink_status(dir / kResultsFile, ec).type() == fs::file_type::not_found ||
+      store.resultsDefect(scan.records))
+    frontend::writeFileAtomically(dir / kResultsFile, resultsCsv(pointers(scan.records)));
   return store;
 }
 
@@ -117,65 +147,104 @@ fs::path StudyStore::recordPath(const TrialSpec& s) const {
   return study::recordPath(dir_, s.problem, s.planner.label(), s.trial);
 }
 
-bool StudyStore::finished(const TrialSpec& spec) const {
+std::optional<TrialRecord> StudyStore::load(const TrialSpec& spec) const {
   const fs::path path = recordPath(spec);
-  return fs::exists(path) &&
-         std::holds_alternative<TrialRecord>(checkRecordFile(dir_, path, header_));
+  std::error_code ec;
+  if (!noLinkedFolders(dir_, path.parent_path().lexically_relative(dir_)) ||
+      fs::symlink_status(path, ec).type() != fs::file_type::regular)
+    return std::nullopt;
+  auto result = checkRecordFile(dir_, path, header_);
+  if (auto* r = std::get_if<TrialRecord>(&result)) return std::move(*r);
+  return std::nullopt;
 }
 
 void StudyStore::write(const TrialSpec& spec, const TrialRecord& record) const {
   const fs::path path = recordPath(spec);
-  fs::create_directories(path.parent_path());
-  frontend::writeFileAtomically(path, toJson(record).dump() + "\n");
+  makeStudyFolders(dir_, path.parent_path().lexically_relative(dir_));
+  const std::string text = toJson(record).dump() + "\n";
+  // What could not be read back is not written.
+  if (std::int64_t(text.size()) > limits::kStudyFileBytes)
+    throw InputError(path.string() + ": cannot write: the record would have " +
+                     std::to_string(text.size()) + " bytes, more than a study's files may have (" +
+                     std::to_string(limits::kStudyFileBytes) + ")");
+  frontend::writeFileAtomically(path, text);
 }
 
-std::vector<fs::path> StudyStore::trialFiles() const {
-  std::vector<fs::path> files;
+void StudyStore::remove(const TrialSpec& spec) const {
   std::error_code ec;
-  for (const auto& e : fs::recursive_directory_iterator(dir_ / "trials", ec))
-    if (!e.is_directory() && !frontend::isAtomicTemporary(e.path())) files.push_back(e.path());
-  std::sort(files.begin(), files.end());
-  return files;
+  fs::remove(recordPath(spec), ec);
+}
+
+void StudyStore::appendResults(const TrialRecord& record) const {
+  frontend::appendToFile(dir_ / kResultsFile, resultsRows(record));
+}
+
+StudyStore::Scan StudyStore::scan() const {
+  Scan s;
+  TrialsScan trials = scanTrials(dir_);
+  s.defects = std::move(trials.defects);
+  s.temporaries = std::move(trials.temporaries);
+  for (const fs::path& f : trials.files) {
+    auto result = checkRecordFile(dir_, f, header_);
+    if (auto* d = std::get_if<Defect>(&result)) {
+      s.defects.push_back(std::move(*d));
+    } else {
+      s.records.push_back(std::move(std::get<TrialRecord>(result)));
+    }
+  }
+  std::sort(s.defects.begin(), s.defects.end(),
+            [](const Defect& a, const Defect& b) { return a.file < b.file; });
+  return s;
 }
 
 std::vector<Defect> StudyStore::check() const {
-  std::vector<Defect> defects;
-  for (const fs::path& f : trialFiles()) {
-    auto result = checkRecordFile(dir_, f, header_);
-    if (auto* d = std::get_if<Defect>(&result)) defects.push_back(std::move(*d));
-  }
+  std::vector<Defect> defects = ownNameDefects(dir_, header_);
+  for (Defect& d : scan().defects) defects.push_back(std::move(d));
   return defects;
 }
 
 std::vector<TrialRecord> StudyStore::loadAll() const {
-  std::vector<TrialRecord> records;
-  std::vector<Defect> defects;
-  for (const fs::path& f : trialFiles()) {
-    auto result = checkRecordFile(dir_, f, header_);
-    if (auto* d = std::get_if<Defect>(&result)) {
-      defects.push_back(std::move(*d));
-    } else {
-      records.push_back(std::move(std::get<TrialRecord>(result)));
-    }
-  }
+  Scan s = scan();
+  std::vector<Defect> defects = ownNameDefects(dir_, header_);
+  defects.insert(defects.end(), s.defects.begin(), s.defects.end());
   if (!defects.empty())
     throw InputError(defectList(dir_.string() + " is not a consistent study:", defects));
-  return records;
+  return std::move(s.records);
+}
+
+std::optional<Defect> StudyStore::resultsDefect(const std::vector<TrialRecord>& records) const {
+  const fs::path csv = dir_ / kResultsFile;
+  std::error_code ec;
+  if (fs::symlink_status(csv, ec).type() == fs::file_type::not_found) return std::nullopt;
+  std::string text;
+  try {
+    text = readStudyFile(csv);
+  } catch (const InputError& e) {
+    return Defect{csv, "", e.what()};
+  }
+  const std::string expected = resultsCsv(pointers(records));
+  if (!text.starts_with(std::string(kResultsCsvHeader) + "\n") || !text.ends_with("\n") ||
+      sortedRows(text) != sortedRows(expected))
+    return Defect{csv, "",
+                  "not derived from the current records (rederive it with tie study --out " +
+                      dir_.string() + " --collect)"};
+  return std::nullopt;
 }
 
 std::vector<fs::path> StudyStore::writeDerived() const {
   const std::vector<TrialRecord> records = loadAll();
-  std::vector<const TrialRecord*> all;
+  frontend::writeFileAtomically(dir_ / kResultsFile, resultsCsv(pointers(records)));
+  return writeLogs(records);
+}
+
+std::vector<fs::path> StudyStore::writeLogs(const std::vector<TrialRecord>& records) const {
   std::map<std::string, std::vector<const TrialRecord*>> by_problem;
   std::map<std::string, std::map<std::string, int>> runs;  // problem -> label -> runs
   for (const TrialRecord& r : records) {
-    all.push_back(&r);
     by_problem[r.problem].push_back(&r);
     ++runs[r.problem][r.label];
   }
-  std::vector<fs::path> written;
-  frontend::writeFileAtomically(dir_ / "results.csv", resultsCsv(all));
-  written.push_back(dir_ / "results.csv");
+  std::vector<fs::path> written{dir_ / kResultsFile};
   for (const auto& [problem, recs] : by_problem) {
     LogContext c;
     c.host = header_.host;
@@ -185,7 +254,7 @@ std::vector<fs::path> StudyStore::writeDerived() const {
     const StudyProblem& p = header_.problems.at(problem);
     std::string text;
     try {
-      text = frontend::readTextFile(p.file);
+      text = readProblemText(p.file);
     } catch (const InputError&) {
     }
     c.problem_text =

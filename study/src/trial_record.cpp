@@ -79,6 +79,8 @@ nlohmann::ordered_json toJson(const TrialRecord& r) {
           {"planning_seconds", r.planning_seconds},
           {"wall_seconds", r.wall_seconds},
           {"setup_seconds", r.setup_seconds},
+          {"library_seconds",
+           r.library_seconds ? ordered_json(*r.library_seconds) : ordered_json(nullptr)},
           {"settings", settings},
           {"improvements", improvements},
           {"snapshots", snapshots},
@@ -107,6 +109,9 @@ TrialRecord recordFromJson(const nlohmann::json& j) {
   r.planning_seconds = seconds("planning_seconds");
   r.wall_seconds = seconds("wall_seconds");
   r.setup_seconds = seconds("setup_seconds");
+  r.library_seconds.reset();
+  if (j.contains("library_seconds") && !j["library_seconds"].is_null())
+    r.library_seconds = seconds("library_seconds");
   for (const json& kv : arrayValue(field(j, "settings"), fieldName("settings"))) {
     if (!kv.is_array() || kv.size() != 2)
       throw std::runtime_error("field 'settings': not a list of [key, value]");

@@ -6,6 +6,7 @@
 #include <signal.h>
 #include <sys/wait.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdlib>
@@ -202,8 +203,12 @@ TEST(Study, IterationBudgetsGiveTheSameResultsWhateverRunsAlongside) {
   EXPECT_EQ(summary["iterations"], 1010);
   EXPECT_FALSE(summary.contains("time_limit"));
 
+  // The same rows; their order is the order the trials finished in (appended as each one does).
   const Csv a = readCsv(one / "results.csv"), b = readCsv(two / "results.csv");
-  EXPECT_EQ(rowsWithoutTime(a), rowsWithoutTime(b));
+  auto rows_a = rowsWithoutTime(a), rows_b = rowsWithoutTime(b);
+  std::sort(rows_a.begin(), rows_a.end());
+  std::sort(rows_b.begin(), rows_b.end());
+  EXPECT_EQ(rows_a, rows_b);
   std::map<std::pair<std::string, std::string>, std::vector<std::uint64_t>> iterations;
   for (const auto& row : b.rows) iterations[{row[1], row[2]}].push_back(std::stoull(row[6]));
   ASSERT_EQ(iterations.size(), 8u);

@@ -100,6 +100,17 @@ inline constexpr std::int64_t kSteerEntries = std::int64_t(1) << 22;
 // ---- studies ----
 // Arrays and objects nested inside each other in a study's JSON files (a task list nests five).
 inline constexpr std::int64_t kJsonDepth = 32;
+// A file of a study folder that tie reads back (the header, a trial record, the task list,
+// results.csv for --verify) is read up to this size (256 MiB): a record of the longest time
+// budget holds 2e6 snapshots, about 200 MB; a larger file is not one tie wrote.
+inline constexpr std::int64_t kStudyFileBytes = std::int64_t{256} << 20;
+// Bytes of a problem name or planner label in a study: each names a folder (trials/<problem>/,
+// trials/<problem>/<label>/) and the problem a file, "<problem>.log" and its temporary
+// "<problem>.log.tmp.<pid>", all within a file name's 255 bytes (NAME_MAX).
+inline constexpr IntegerLimit kStudyName{1, 200};
+// Bytes of the longest path a study writes (PATH_MAX is 4096 with the terminating zero): the
+// study folder's own path bounds what is left for the names under it.
+inline constexpr std::int64_t kStudyPathBytes = 4095;
 // Trials per planner and problem.
 inline constexpr IntegerLimit kTrials{1, 100'000};
 // Trials run at once by the local executor.

@@ -1,7 +1,8 @@
 #pragma once
 // Files a front end reads on a user's behalf: problems named by a path or by a shipped name,
-// whole text files (study records), and the folders of the data that ships with tie (plotting
+// whole files of its own (study records), and the folders of the data that ships with tie (plotting
 // scripts, problems).
+#include <cstdint>
 #include <string>
 #include <vector>
 
@@ -9,8 +10,13 @@
 
 namespace tie::frontend {
 
-// The whole file (InputError naming the path if it cannot be read).
-std::string readTextFile(const std::string& path);
+// The whole of the regular file `path` if it has at most `max_bytes` bytes; otherwise InputError
+// "<path>: cannot read: <why>" (a symbolic link, a FIFO, a device, a folder, larger than the
+// limit, or the system's reason). The file is opened without following a link in its last
+// component and without blocking, and checked (fstat) before a byte is read, so a FIFO cannot
+// hang the reader nor /dev/zero fill its memory. For the files a program keeps for itself (a
+// study's records, header and task list): they are never links, and never larger than it writes.
+std::string readRegularFile(const std::string& path, std::int64_t max_bytes);
 
 // Where the executable's data lives (plotting scripts, shipped problems): the environment
 // variable `env` if set, else `installed` (relative to this executable, e.g.

@@ -14,7 +14,11 @@ namespace tie::study {
 
 struct LocalRun {
   int jobs = 1;
-  bool derive_outputs = true;  // rewrite results.csv and the logs after every finished trial
+  // Append each finished trial's rows to results.csv (the tasks of a Slurm array do not: the
+  // collection job rederives it once). A failed append removes that trial's record, so that
+  // results.csv stays exactly the records' rows, starts no more trials, and ends the run with an
+  // InputError naming results.csv once the running trials have ended.
+  bool append_results = true;
   int total = 0, skipped = 0;  // for the progress line: the study's trials, finished before
 };
 

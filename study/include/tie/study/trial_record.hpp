@@ -33,7 +33,11 @@ struct TrialRecord {
   double first_solution = 0.0;    // time of the first solution; +infinity when unsolved
   double planning_seconds = 0.0;  // time the planner ran, on the study's clock
   double wall_seconds = 0.0;      // wall time of the whole trial, setup included
-  double setup_seconds = 0.0;     // problem loading and reachability library (not in the budget)
+  // Before the budget starts, on the wall clock and not in the budget: loading and checking the
+  // problem and building the reachability library (setup_seconds), of which the library alone
+  // (library_seconds: 0 for planners without one; absent from records of an earlier tie).
+  double setup_seconds = 0.0;
+  std::optional<double> library_seconds = 0.0;
   std::vector<std::pair<std::string, std::string>> settings;  // planner parameters
   std::vector<std::pair<double, double>> improvements;        // (time, best cost)
   std::vector<Snapshot> snapshots;  // at the budget's record points (Budget::recordPoints)
