@@ -1,8 +1,11 @@
 // tie plan: batch-aware SST with a chosen exploration strategy on a problem file.
 #include <unistd.h>
 
+#include <cerrno>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
@@ -62,20 +65,28 @@ nlohmann::ordered_json plotDocument(const Problem& p, double step,
 }
 
 // The plotting script runs without a shell (an argument vector, so no character of the paths is
-// interpreted); its own output goes to stderr, never to stdout.
+// interpreted); its own output goes to stderr, never to stdout. The plan's document goes to a
+// private folder (mkdtemp: created with mode 0700 under a fresh name), so nothing planted in the
+// shared temporary folder is written through or read by the script.
 void writePlot(const nlohmann::ordered_json& doc, const std::string& out) {
-  const auto tmp =
-      std::filesystem::temp_directory_path() / ("tie-plot-" + std::to_string(::getpid()) + ".json");
-  writeFileAtomically(tmp, doc.dump());
+  std::string pattern = (std::filesystem::temp_directory_path() / "tie-plot-XXXXXX").string();
+  if (::mkdtemp(pattern.data()) == nullptr)
+    throw InputError("--plot: cannot create a temporary folder " + pattern + " (" +
+                     std::strerror(errno) + ")");
+  const std::filesystem::path folder = pattern;
+  const std::filesystem::path tmp = folder / "plan.json";
   const std::string script = scriptsDir() + "/plot_plan.py";
   ProgramOutput r;
   try {
+    writeFileAtomically(tmp, doc.dump());
     r = runProgram("/usr/bin/python3", {script, tmp.string(), "--out", out});
   } catch (...) {
-    std::filesystem::remove(tmp);
+    std::error_code ec;
+    std::filesystem::remove_all(folder, ec);
     throw;
   }
-  std::filesystem::remove(tmp);
+  std::error_code ec;
+  std::filesystem::remove_all(folder, ec);
   std::fputs(r.out.c_str(), stderr);
   std::fputs(r.err.c_str(), stderr);
   if (r.status != 0)

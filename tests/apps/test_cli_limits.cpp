@@ -268,4 +268,50 @@ TEST(CliLimits, PlanPlotRunsNoShell) {
   std::filesystem::remove_all(dir);
 }
 
+// The plot's temporary file is never written through a link planted in the shared temporary
+// folder: before, the document went to $TMPDIR/tie-plot-<pid>.json.tmp.<pid> opened with O_TRUNC,
+// so a link planted there replaced the file it pointed to.
+TEST(CliLimits, PlanPlotTemporaryIsNotWrittenThroughAPlantedLink) {
+  namespace fs = std::filesystem;
+  const fs::path tmp =
+      fs::path(::testing::TempDir()) / ("tie_plot_tmp_" + std::to_string(getpid()));
+  fs::remove_all(tmp);
+  fs::create_directories(tmp);
+  const fs::path victim = tmp / "victim.txt";
+  std::ofstream(victim) << "precious\n";
+  const std::string out = (tmp / "plan.png").string();
+  const pid_t pid = fork();
+  ASSERT_GE(pid, 0);
+  if (pid == 0) {
+    // exec keeps the pid: the links stand at the names the old code used for this process.
+    const std::string me = std::to_string(getpid());
+    for (const std::string& name :
+         {"tie-plot-" + me + ".json", "tie-plot-" + me + ".json.tmp." + me}) {
+      std::error_code ec;
+      fs::create_symlink(victim, tmp / name, ec);
+      if (ec) _exit(125);
+    }
+    if (setenv("TMPDIR", tmp.c_str(), 1) != 0) _exit(126);
+    tie_test::execTie({"plan", problemPath("toy2d"), "--strategy", "uniform", "--iterations", "200",
+                       "--plot", out});
+  }
+  int status = 0;
+  ASSERT_EQ(waitpid(pid, &status, 0), pid);
+  ASSERT_TRUE(WIFEXITED(status));
+  EXPECT_EQ(WEXITSTATUS(status), 0);
+  EXPECT_EQ(readFile(victim.string()), "precious\n");
+  EXPECT_TRUE(fs::exists(out));
+  int links = 0, left = 0;  // the planted links stay; the private folder is removed
+  for (const auto& e : fs::directory_iterator(tmp)) {
+    const std::string name = e.path().filename().string();
+    if (e.is_symlink())
+      ++links;
+    else if (name.starts_with("tie-plot-"))
+      ++left;
+  }
+  EXPECT_EQ(links, 2);
+  EXPECT_EQ(left, 0);
+  fs::remove_all(tmp);
+}
+
 }  // namespace
