@@ -8,6 +8,7 @@ tie_add_library(frontend
   src/atomic_file.cpp
   src/subprocess.cpp
   src/input_files.cpp
+  src/version.cpp
 )
 target_link_libraries(tie_frontend PUBLIC tie::engine tie::planners nlohmann_json::nlohmann_json)
 # Where a build-tree front end finds the plotting scripts and the shipped problems
@@ -15,3 +16,5 @@ target_link_libraries(tie_frontend PUBLIC tie::engine tie::planners nlohmann_jso
 # where an installed `tie` finds them).
 target_compile_definitions(tie_frontend PRIVATE TIE_SCRIPTS_DIR="${PROJECT_SOURCE_DIR}/scripts"
                                                 TIE_PROBLEMS_DIR="${PROJECT_SOURCE_DIR}/problems")
+# The version for `tie --version` (src/version.cpp).
+target_compile_definitions(tie_frontend PRIVATE TIE_VERSION="${PROJECT_VERSION}")

@@ -8,6 +8,8 @@ add_executable(tie
   points_file.cpp
   cmd_tightness.cpp
   cmd_plan.cpp
+  plan_outputs.cpp
+  interrupt.cpp
   cmd_bound.cpp
   strategy_flags.cpp
   cmd_study.cpp

@@ -92,7 +92,7 @@ void addBoundCommand(CLI::App& app) {
   CLI::App* cmd = app.add_subcommand(
       "bound",
       "Lower and upper bounds on the minimum time to the goal (ZOH controls, obstacles ignored)");
-  cmd->add_option("problem", args->problem, "Problem file (YAML)")->required();
+  addProblemArgument(*cmd, args->problem);
   CLI::Option* from =
       cmd->add_option("--from", args->from, "Start state x1,...,xn (default: the problem's start)");
   CLI::Option* step = cmd->add_option("--step", args->step,

@@ -76,7 +76,7 @@ void addInsideCommand(CLI::App& app) {
   auto args = std::make_shared<InsideArgs>();
   CLI::App* cmd = app.add_subcommand(
       "inside", "Algorithm 2 (vertex inclusion) for each row t,x1..xn of a CSV file, as JSON");
-  cmd->add_option("problem", args->problem, "Problem file (YAML)")->required();
+  addProblemArgument(*cmd, args->problem);
   cmd->add_option("--cost", args->cost, "Current best cost T (> 0, finite)")->required();
   cmd->add_option("--points", args->points,
                   "CSV file of rows t,x1,...,xn ('-' for stdin); '#' lines and blank lines "

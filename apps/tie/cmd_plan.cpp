@@ -1,20 +1,24 @@
 // tie plan: batch-aware SST with a chosen exploration strategy on a problem file.
+//
+// Order of work: options, output paths, the problem, the set-up (the reachability library,
+// timed and reported apart from the budget), planning (SIGINT / SIGTERM end it after the current
+// round), then --save-tree, the plan on stdout and --plot. Whatever fails after planning is one
+// line on stderr; the plan is printed all the same (README, "tie plan").
 #include <unistd.h>
 
 #include <cmath>
+#include <csignal>
 #include <cstdio>
-#include <filesystem>
-#include <fstream>
-#include <iostream>
+#include <optional>
 
 #include "cli_common.hpp"
+#include "interrupt.hpp"
+#include "plan_outputs.hpp"
 #include "strategy_flags.hpp"
 #include "tie/engine/input_error.hpp"
 #include "tie/engine/limits.hpp"
-#include "tie/frontend/atomic_file.hpp"
 #include "tie/frontend/option_values.hpp"
 #include "tie/frontend/plan_request.hpp"
-#include "tie/frontend/subprocess.hpp"
 #include "tie/planners/plan_setup.hpp"
 
 namespace tie::cli {
@@ -27,60 +31,99 @@ struct PlanArgs {
   StrategyOptionFlags options;
 };
 
-// The tree for the plot: every live vertex's edge from its parent as a re-simulated polyline.
-nlohmann::ordered_json treeJson(const Problem& p, double step, const BatchSST& sst) {
-  const SearchTree& tree = sst.tree();
-  const LinearPropagator prop(p.system, step);
-  nlohmann::ordered_json edges = nlohmann::ordered_json::array();
-  Eigen::VectorXd a(p.dimension()), b(p.dimension());
-  for (VertexId v = 0; v < tree.capacity(); ++v) {
-    if (!tree.alive(v) || tree.parent(v) == kNoVertex) continue;
-    a = tree.state(tree.parent(v));
-    nlohmann::ordered_json line = nlohmann::ordered_json::array({toJson(a)});
-    for (int s = 0; s < tree.steps(v); ++s) {
-      prop.step(a, tree.control(v), b);
-      std::swap(a, b);
-      line.push_back(toJson(a));
-    }
-    edges.push_back({{"active", tree.active(v)}, {"points", line}});
+// A line on stderr at most once a second: the time, the iterations and the best cost so far
+// (with the step's decimals, as the document has it). On a terminal it rewrites itself.
+class ProgressLine {
+ public:
+  ProgressLine(const SstSettings& settings, double step)
+      : step_(step), tty_(::isatty(STDERR_FILENO)) {
+    if (settings.time_limit) of_ = " of " + std::to_string(int(*settings.time_limit));
   }
-  return edges;
+  ~ProgressLine() {
+    if (tty_ && next_ > 1.0) std::fputc('\n', stderr);
+  }
+  ProgressLine(const ProgressLine&) = delete;
+  ProgressLine& operator=(const ProgressLine&) = delete;
+
+  void setupTook(double seconds) const {
+    // Only a build long enough to notice is worth a line; setup_seconds has every one.
+    if (seconds >= 1.0)
+      std::fprintf(stderr, "plan: library built in %.1f s (not part of the budget)\n", seconds);
+  }
+  void round(std::uint64_t iterations, double seconds, double best) {
+    if (seconds < next_) return;
+    next_ = seconds + 1.0;
+    std::fprintf(stderr, "%splan: %.0f s%s, %llu iterations, best %s%s", tty_ ? "\r" : "", seconds,
+                 of_.c_str(), static_cast<unsigned long long>(iterations),
+                 costText(best, step_).c_str(), tty_ ? "" : "\n");
+  }
+
+ private:
+  double step_;
+  bool tty_;
+  std::string of_;
+  double next_ = 1.0;
+};
+
+PlanRequest planRequest(const PlanArgs& args, bool time_given, bool iterations_given,
+                        bool directions_given) {
+  PlanRequest request;
+  request.strategy = args.strategy;
+  request.options = strategyOptionsFrom(findStrategy(args.strategy), args.options);
+  if (directions_given)
+    request.parameters["directions"] =
+        parseInt("--directions", args.directions, limits::kDirections);
+  // --iterations or --time (exclusive); neither: kDefaultSeconds.
+  if (iterations_given)
+    request.iterations = parseUnsigned("--iterations", args.iterations, limits::kIterations);
+  if (time_given) request.time = parseSeconds("--time", args.time, limits::kSeconds);
+  request.seed = parseSeed("--seed", args.seed);
+  request.threads = parseInt("--threads", args.threads, limits::kThreads);
+  request.batch = parseInt("--batch", args.batch, limits::kBatch);
+  return request;
 }
 
-nlohmann::ordered_json plotDocument(const Problem& p, double step,
-                                    const nlohmann::ordered_json& plan, const BatchSST& sst) {
-  nlohmann::ordered_json doc = plan;
-  doc["tree"] = treeJson(p, step, sst);
-  nlohmann::ordered_json boxes = nlohmann::ordered_json::array();
-  for (const auto& b : p.obstacles.state_boxes) boxes.push_back({toJson(b.lower), toJson(b.upper)});
-  doc["problem_geometry"] = {
-      {"state_bounds", {toJson(p.state_bounds.lower), toJson(p.state_bounds.upper)}},
-      {"state_boxes", boxes},
-      {"start", toJson(p.start)},
-      {"goal", {{"center", toJson(p.goal.center)}, {"radius", p.goal.radius}}}};
-  return doc;
-}
-
-// The plotting script runs without a shell (an argument vector, so no character of the paths is
-// interpreted); its own output goes to stderr, never to stdout.
-void writePlot(const nlohmann::ordered_json& doc, const std::string& out) {
-  const auto tmp =
-      std::filesystem::temp_directory_path() / ("tie-plot-" + std::to_string(::getpid()) + ".json");
-  writeFileAtomically(tmp, doc.dump());
-  const std::string script = scriptsDir() + "/plot_plan.py";
-  ProgramOutput r;
-  try {
-    r = runProgram("/usr/bin/python3", {script, tmp.string(), "--out", out});
-  } catch (...) {
-    std::filesystem::remove(tmp);
-    throw;
+void runPlanCommand(const PlanArgs& args, const PlanRequest& request) {
+  if (!args.save_tree.empty()) checkOutputFile("--save-tree", args.save_tree);
+  if (!args.plot.empty()) checkPlotFile(args.plot);
+  const auto [problem, config] = loadProblemArgument(args.problem);
+  if (!args.plot.empty() && problem.dimension() != 2) {
+    throw InputError("--plot: only 2-D problems can be drawn; " + problem.name + " is " +
+                     std::to_string(problem.dimension()) + "-D");
   }
-  std::filesystem::remove(tmp);
-  std::fputs(r.out.c_str(), stderr);
-  std::fputs(r.err.c_str(), stderr);
-  if (r.status != 0)
-    throw EngineError("--plot: the plotting script " + script + " failed with exit status " +
-                      std::to_string(r.status));
+  PlanSetup setup = makePlanSetup(problem, config, request);
+  const Interrupt interrupt;
+  setup.settings().stop = [&interrupt] { return interrupt.caught() != 0; };
+  std::optional<ProgressLine> progress;
+  progress.emplace(setup.settings(), setup.config().planner.step);
+  PlanRun run = runPlan(setup, [&](BatchSST& sst, double setup_seconds) {
+    progress->setupTook(setup_seconds);
+    sst.onRound([&](std::uint64_t it, double s, double best) { progress->round(it, s, best); });
+  });
+  progress.reset();
+  const int stopped_by = interrupt.caught();
+  run.interrupted = stopped_by != 0;
+  const nlohmann::ordered_json doc = planDocument(problem, args.strategy, request.seed, run);
+
+  // The plan first where it is cheap to keep (the tree file), then on stdout, then the figure.
+  bool side_failed = false;
+  const auto report = [&](const std::optional<std::string>& failure) {
+    if (!failure) return;
+    std::fprintf(stderr, "tie: error: %s (the plan is on stdout)\n", failure->c_str());
+    side_failed = true;
+  };
+  std::optional<nlohmann::ordered_json> plot_doc;
+  if (!args.plot.empty() || !args.save_tree.empty())
+    plot_doc = plotDocument(problem, setup.config().planner.step, doc, setup.planner());
+  if (!args.save_tree.empty()) report(saveTree(args.save_tree, *plot_doc));
+  printJson(doc);
+  if (!args.plot.empty()) report(drawPlot(args.plot, *plot_doc));
+  if (stopped_by != 0) {
+    std::fprintf(stderr, "tie: plan: interrupted by %s; the best plan so far is on stdout\n",
+                 stopped_by == SIGINT ? "SIGINT" : "SIGTERM");
+    throw ExitWith(128 + stopped_by);
+  }
+  if (side_failed) throw ExitWith(kExitSideOutput);
 }
 
 }  // namespace
@@ -89,13 +132,14 @@ void addPlanCommand(CLI::App& app) {
   auto args = std::make_shared<PlanArgs>();
   CLI::App* cmd =
       app.add_subcommand("plan", "Plan with batch-aware SST and print the path as JSON");
-  cmd->add_option("problem", args->problem, "Problem file (YAML)")->required();
+  addProblemArgument(*cmd, args->problem);
   addStrategyFlag(*cmd, args->strategy)->required();
   addStrategyOptionFlags(*cmd, args->options, false);
   auto* time = cmd->add_option("--time", args->time,
-                               "Planning time budget in seconds (> 0, at most 1e6; default 5)");
-  auto* iters =
-      cmd->add_option("--iterations", args->iterations, "Iteration (sample) budget, 1 to 10^12");
+                               "Planning time budget in seconds, " + limits::kSeconds.rangeText() +
+                                   " (default 5; the library build is not part of it)");
+  auto* iters = cmd->add_option("--iterations", args->iterations,
+                                "Iteration (sample) budget, " + limits::kIterations.rangeText());
   time->excludes(iters);
   cmd->add_option("--seed", args->seed, "Random seed, 0 to 2^64 - 1 (default 1)");
   cmd->add_option("--threads", args->threads,
@@ -107,55 +151,15 @@ void addPlanCommand(CLI::App& app) {
       cmd->add_option("--directions", args->directions,
                       "Direction-tight ellipsoids per grid point, " +
                           limits::kDirections.rangeText() + " (tie; default from the problem)");
-  cmd->add_option("--plot", args->plot, "Draw the tree and the path to this PNG (2-D problems)");
+  cmd->add_option("--plot", args->plot,
+                  "Draw the tree and the path to this image (2-D problems; .png, .pdf, .svg, ...)");
   cmd->add_option(
       "--save-tree", args->save_tree,
       "Write the plan with its tree (the plot document, for scripts/plot_plan.py) here");
   cmd->callback([args, time, iters, directions] {
-    // Options first (cheap, and independent of the file), then the problem.
-    PlanRequest request;
-    request.strategy = args->strategy;
-    request.options = strategyOptionsFrom(findStrategy(args->strategy), args->options);
-    if (directions->count())
-      request.parameters["directions"] =
-          parseInt("--directions", args->directions, limits::kDirections);
-    // --iterations or --time (exclusive); neither: kDefaultSeconds.
-    if (iters->count())
-      request.iterations = parseUnsigned("--iterations", args->iterations, limits::kIterations);
-    if (time->count()) request.time = parseSeconds("--time", args->time, limits::kSeconds);
-    request.seed = parseSeed("--seed", args->seed);
-    request.threads = parseInt("--threads", args->threads, limits::kThreads);
-    request.batch = parseInt("--batch", args->batch, limits::kBatch);
-    const auto [problem, config] = loadProblemArgument(args->problem);
-    if (!args->plot.empty() && problem.dimension() != 2) {
-      throw InputError("--plot: only 2-D problems can be drawn; " + problem.name + " is " +
-                       std::to_string(problem.dimension()) + "-D");
-    }
-    PlanSetup setup = makePlanSetup(problem, config, request);
-    const SstSettings& settings = setup.settings();
-    setup.setup();  // the library is built here, before the planning clock starts
-    BatchSST& sst = setup.planner();
-    const bool tty = ::isatty(STDERR_FILENO);
-    double next_report = 1.0;
-    sst.onRound([&](std::uint64_t it, double s, double best) {
-      if (s < next_report) return;
-      next_report = s + 1.0;
-      std::fprintf(
-          stderr, "%splan: %.0f s%s, %llu iterations, best %s%s", tty ? "\r" : "", s,
-          settings.time_limit ? (" of " + std::to_string(int(*settings.time_limit))).c_str() : "",
-          static_cast<unsigned long long>(it),
-          std::isfinite(best) ? std::to_string(best).c_str() : "none", tty ? "" : "\n");
-    });
-    const PlanResult result = setup.solve();
-    if (tty && next_report > 1.0) std::fputc('\n', stderr);
-    const nlohmann::ordered_json doc = planDocument(problem, args->strategy, request.seed, result);
-    if (!args->plot.empty() || !args->save_tree.empty()) {
-      const nlohmann::ordered_json plot_doc =
-          plotDocument(problem, setup.config().planner.step, doc, sst);
-      if (!args->save_tree.empty()) writeFileAtomically(args->save_tree, plot_doc.dump());
-      if (!args->plot.empty()) writePlot(plot_doc, args->plot);
-    }
-    printJson(doc);
+    // Options first (cheap, and independent of the file), then the rest.
+    runPlanCommand(
+        *args, planRequest(*args, time->count() > 0, iters->count() > 0, directions->count() > 0));
   });
 }
 

@@ -89,7 +89,7 @@ void addReachCommand(CLI::App& app) {
   auto args = std::make_shared<ReachArgs>();
   CLI::App* cmd = app.add_subcommand(
       "reach", "Print the reachability library (forward and backward ellipsoids) as JSON");
-  cmd->add_option("problem", args->problem, "Problem file (YAML)")->required();
+  addProblemArgument(*cmd, args->problem);
   CLI::Option* method =
       cmd->add_option("--method", args->method, "Library method: ellipsoid (default) or sphere");
   CLI::Option* directions =

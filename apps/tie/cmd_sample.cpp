@@ -13,7 +13,6 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
-#include <cstdio>
 #include <memory>
 #include <nlohmann/json.hpp>
 #include <span>
@@ -47,38 +46,45 @@ struct SampleArgs {
   std::string sampler = "paper", proposal;  // proposal: the sampler's default if not given
 };
 
-// "key": value pairs of the document, written as they come (the document is one JSON object).
+// "key": value pairs of the document, written as they come (the document is one JSON object),
+// through writeStdout in pieces of about kFlushBytes: every write is checked.
 class StreamedObject {
  public:
-  StreamedObject() { std::fputc('{', stdout); }
+  StreamedObject() { text_ = "{"; }
   void field(const char* key, const nlohmann::ordered_json& value) {
     begin(key);
-    write(value.dump());
+    text_ += value.dump();
   }
   void beginArray(const char* key) {
     begin(key);
-    std::fputc('[', stdout);
+    text_ += '[';
     first_item_ = true;
   }
   void item(const nlohmann::ordered_json& value) {
-    if (!first_item_) std::fputc(',', stdout);
+    if (!first_item_) text_ += ',';
     first_item_ = false;
-    write(value.dump());
+    text_ += value.dump();
+    if (text_.size() >= kFlushBytes) flush();
   }
-  void endArray() { std::fputc(']', stdout); }
+  void endArray() { text_ += ']'; }
   void close() {
-    std::fputs("}\n", stdout);
-    std::fflush(stdout);
+    text_ += "}\n";
+    flush();
   }
 
  private:
+  static constexpr std::size_t kFlushBytes = std::size_t(1) << 16;
   void begin(const char* key) {
-    if (!first_) std::fputc(',', stdout);
+    if (!first_) text_ += ',';
     first_ = false;
-    write(nlohmann::ordered_json(key).dump());
-    std::fputc(':', stdout);
+    text_ += nlohmann::ordered_json(key).dump();
+    text_ += ':';
   }
-  static void write(const std::string& text) { std::fwrite(text.data(), 1, text.size(), stdout); }
+  void flush() {
+    writeStdout(text_);
+    text_.clear();
+  }
+  std::string text_;
   bool first_ = true, first_item_ = true;
 };
 
@@ -145,7 +151,7 @@ void addSampleCommand(CLI::App& app) {
   CLI::App* cmd = app.add_subcommand(
       "sample",
       "Draw samples of the time-informed set (Algorithm 1 or the uniform sampler), as JSON");
-  cmd->add_option("problem", args->problem, "Problem file (YAML)")->required();
+  addProblemArgument(*cmd, args->problem);
   cmd->add_option("--cost", args->cost, "Current best cost T (> 0, finite)")->required();
   cmd->add_option("--count", args->count, "Number of samples N, " + limits::kSamples.rangeText())
       ->required();

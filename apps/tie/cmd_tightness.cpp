@@ -4,7 +4,6 @@
 #include <CLI/CLI.hpp>
 #include <cmath>
 #include <cstdio>
-#include <iostream>
 #include <limits>
 #include <memory>
 #include <nlohmann/json.hpp>
@@ -126,9 +125,7 @@ void runTightness(const TightnessArgs& args, bool method_given, bool directions_
   for (const TightnessRow& row : results.front()) grid_times.push_back(cleanTime(row.t));
 
   if (args.table) {
-    const std::string text = markdownTable(grid_times, specs, results);
-    std::cout.write(text.data(), static_cast<std::streamsize>(text.size()));
-    std::cout.flush();
+    writeStdout(markdownTable(grid_times, specs, results));
     return;
   }
   nlohmann::ordered_json rows = nlohmann::ordered_json::array();
@@ -153,7 +150,7 @@ void addTightnessCommand(CLI::App& app) {
   CLI::App* cmd = app.add_subcommand(
       "tightness",
       "Area of the stored forward sets over the exact forward sets (2-D problems only)");
-  cmd->add_option("problem", args->problem, "Problem file (YAML)")->required();
+  addProblemArgument(*cmd, args->problem);
   cmd->add_option("--times", args->times, "Times at which to compare, comma separated")
       ->delimiter(',')
       ->capture_default_str();

@@ -5,9 +5,11 @@
 namespace tie::cli {
 namespace {
 
-// A CLI11 validator from a registry lookup: the registry's own message when it throws.
+// A CLI11 validator from a registry lookup: the registry's own message when it throws. Its help
+// text is empty: --help shows the value's name (STRATEGY, nameOptionValues) and the help lists
+// the values.
 template <class Lookup>
-CLI::Validator registryValidator(std::string description, Lookup lookup) {
+CLI::Validator registryValidator(std::string name, Lookup lookup) {
   return CLI::Validator(
       [lookup](std::string& value) {
         try {
@@ -17,13 +19,13 @@ CLI::Validator registryValidator(std::string description, Lookup lookup) {
           return std::string(e.what());
         }
       },
-      std::move(description));
+      "", std::move(name));
 }
 
 }  // namespace
 
 CLI::Validator optionValidator(const StrategyOption& option) {
-  return CLI::Validator([&option](std::string& v) { return option.check(v); },
+  return CLI::Validator([&option](std::string& v) { return option.check(v); }, "",
                         std::string(option.key));
 }
 

@@ -1,5 +1,7 @@
 #include "tie/frontend/plan_request.hpp"
 
+#include <chrono>
+
 namespace tie::frontend {
 
 PlanSetup makePlanSetup(const Problem& problem, const PlanConfig& config,
@@ -17,6 +19,18 @@ PlanSetup makePlanSetup(const Problem& problem, const PlanConfig& config,
     settings.time_limit = request.time ? *request.time : kDefaultSeconds;
   }
   return setup;
+}
+
+PlanRun runPlan(PlanSetup& setup,
+                const std::function<void(BatchSST& planner, double setup_seconds)>& attach) {
+  PlanRun run;
+  const auto start = std::chrono::steady_clock::now();
+  setup.setup();
+  run.setup_seconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  if (attach) attach(setup.planner(), run.setup_seconds);
+  run.result = setup.solve();
+  return run;
 }
 
 }  // namespace tie::frontend

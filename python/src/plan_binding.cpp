@@ -61,8 +61,9 @@ py::object fromJson(const nlohmann::ordered_json& j) {
 // `tie plan`'s document with "controls" as {"u": (K, m), "steps": (K,)}, "states" as (S, n) and
 // "progress" as (P, 2) arrays.
 py::dict planDict(const Problem& problem, const std::string& strategy, std::uint64_t seed,
-                  const PlanResult& result) {
-  py::dict doc = fromJson(frontend::planDocument(problem, strategy, seed, result)).cast<py::dict>();
+                  const frontend::PlanRun& run) {
+  const PlanResult& result = run.result;
+  py::dict doc = fromJson(frontend::planDocument(problem, strategy, seed, run)).cast<py::dict>();
   std::vector<Eigen::VectorXd> u;
   py::array_t<std::int64_t> steps(static_cast<py::ssize_t>(result.controls.size()));
   for (std::size_t i = 0; i < result.controls.size(); ++i) {
@@ -77,7 +78,7 @@ py::dict planDict(const Problem& problem, const std::string& strategy, std::uint
   py::array_t<double> progress({static_cast<py::ssize_t>(result.progress.size()), py::ssize_t(2)});
   for (std::size_t i = 0; i < result.progress.size(); ++i) {
     progress.mutable_data()[2 * i] = result.progress[i].first;
-    progress.mutable_data()[2 * i + 1] = result.progress[i].second;
+    progress.mutable_data()[2 * i + 1] = frontend::planCost(result.progress[i].second, result.step);
   }
   doc["progress"] = progress;
   return doc;
@@ -145,7 +146,8 @@ struct PythonHooks {
     if (!progress || error) return;
     py::gil_scoped_acquire gil;
     try {
-      (*progress)(result.progress.back().first, result.progress.back().second);
+      (*progress)(result.progress.back().first,
+                  frontend::planCost(result.progress.back().second, result.step));
     } catch (py::error_already_set&) {
       error = std::current_exception();
     }
@@ -171,15 +173,16 @@ py::dict plan(const std::shared_ptr<ProblemFile>& file, const std::string& strat
   PlanSetup setup = frontend::makePlanSetup(problem, file->config, request);
   PythonHooks hooks{progress, nullptr, {}};
   setup.settings().stop = [&hooks] { return hooks.stop(); };
-  PlanResult result;
+  frontend::PlanRun run;
   {
     py::gil_scoped_release released;
-    setup.setup();  // the library is built here, before the planning clock starts
-    setup.planner().onImprovement([&hooks](const PlanResult& r) { hooks.improved(r); });
-    result = setup.solve();
+    // The library is built first, before the planning clock starts (setup_seconds).
+    run = frontend::runPlan(setup, [&hooks](BatchSST& planner, double) {
+      planner.onImprovement([&hooks](const PlanResult& r) { hooks.improved(r); });
+    });
   }
   if (hooks.error) std::rethrow_exception(hooks.error);
-  return planDict(problem, strategy, request.seed, result);
+  return planDict(problem, strategy, request.seed, run);
 }
 
 py::dict strategies() {

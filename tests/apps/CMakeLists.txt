@@ -9,6 +9,10 @@ target_link_libraries(test_cli_bound PRIVATE nlohmann_json::nlohmann_json)
 # The limits of every input (numbers, problem sizes, magnitudes) and the shell-free plot.
 tie_add_test(test_cli_limits)
 add_dependencies(test_cli_limits tie)
+# What tie writes and when: output paths, full stdout, signals, --version, --help, costs.
+tie_add_test(test_cli_outputs)
+add_dependencies(test_cli_outputs tie)
+target_link_libraries(test_cli_outputs PRIVATE tie::frontend nlohmann_json::nlohmann_json)
 # Mutated problem and points files through reach/plan/sample/inside: exit 0 or 2 only, no crash,
 # hang or memory blow-up (mutation_check.py; `--count 1500` is the full run).
 # (Under AddressSanitizer, whose shadow memory needs terabytes of address space, the memory limit

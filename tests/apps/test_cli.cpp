@@ -402,8 +402,10 @@ TEST(CliPlan, DocumentHasExactlyTheDocumentedKeysAndAReplayablePath) {
                            "30000", "--seed", "3", "--batch", "8", "--threads", "2"});
   ASSERT_EQ(r.status, 0) << r.err;
   const json d = parseStdout(r);
-  EXPECT_EQ(keysOf(d), (std::set<std::string>{"problem", "strategy", "seed", "solved", "cost",
-                                              "step", "controls", "states", "progress", "stats"}));
+  EXPECT_EQ(keysOf(d), (std::set<std::string>{"problem", "strategy", "seed", "solved",
+                                              "interrupted", "cost", "step", "controls", "states",
+                                              "setup_seconds", "progress", "stats"}));
+  EXPECT_EQ(d["interrupted"], false);
   EXPECT_EQ(keysOf(d["stats"]),
             (std::set<std::string>{"iterations", "vertices", "candidates", "rejected_by_inclusion",
                                    "sampler_calls", "fallbacks", "threads", "batch"}));
@@ -430,6 +432,7 @@ TEST(CliPlan, DocumentHasExactlyTheDocumentedKeysAndAReplayablePath) {
   ASSERT_EQ(again.status, 0);
   json a = parseStdout(again), b = d;
   a["progress"] = b["progress"] = nullptr;  // wall-clock times differ
+  a["setup_seconds"] = b["setup_seconds"] = nullptr;
   a["stats"]["threads"] = b["stats"]["threads"] = nullptr;
   EXPECT_EQ(a, b);
 }
@@ -478,8 +481,16 @@ TEST(CliPlan, BadArgumentsExitTwo) {
 // The top level
 
 TEST(CliTopLevel, UnknownSubcommandAndNoSubcommand) {
-  expectUsageError(runTie({"frobnicate", problemPath("toy2d")}));
-  expectUsageError(runTie({}));
+  const Result unknown = runTie({"frobnicate", problemPath("toy2d")});
+  expectUsageError(unknown);
+  EXPECT_EQ(unknown.err,
+            "tie: unknown subcommand 'frobnicate' (expected one of reach, sample, inside, "
+            "tightness, plan, study, bound; see tie --help)\n");
+  // No subcommand at all: what tie is and what it can do, not an error.
+  const Result none = runTie({});
+  EXPECT_EQ(none.status, 0);
+  EXPECT_EQ(none.err, "");
+  EXPECT_EQ(none.out, runTie({"--help"}).out);
 }
 
 TEST(CliTopLevel, HelpExitsZero) {

@@ -5,6 +5,7 @@
 // over the problem file's suggested configuration, the budget (iterations, or seconds: 5 when
 // neither is given), seed, threads and batch size.
 #include <cstdint>
+#include <functional>
 #include <map>
 #include <optional>
 #include <string>
@@ -34,5 +35,21 @@ inline constexpr double kDefaultSeconds = 5.0;
 // yet set up (InputError for an unknown strategy or parameter).
 PlanSetup makePlanSetup(const Problem& problem, const PlanConfig& config,
                         const PlanRequest& request);
+
+// A finished run as the front ends report it.
+struct PlanRun {
+  PlanResult result;
+  // Wall seconds of PlanSetup::setup(), the reachability library's build above all. They are not
+  // part of the time budget, which is the planner's own (a study compares planners on it), so
+  // they are reported apart.
+  double setup_seconds = 0.0;
+  // The front end's stop predicate ended the run (a signal, Ctrl-C in Python) before its budget.
+  bool interrupted = false;
+};
+
+// Sets the run up (timed: setup_seconds), hands the planner to `attach` (progress callbacks:
+// it exists only now) together with setup_seconds, and plans.
+PlanRun runPlan(PlanSetup& setup,
+                const std::function<void(BatchSST& planner, double setup_seconds)>& attach = {});
 
 }  // namespace tie::frontend
