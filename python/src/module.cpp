@@ -2,6 +2,8 @@
 #include <pybind11/pybind11.h>
 
 #include "bindings.hpp"
+#include "tie/frontend/version.hpp"
+#include "tie/kernels/isa.hpp"
 
 PYBIND11_MODULE(_tie, m) {
   m.doc() =
@@ -12,4 +14,9 @@ PYBIND11_MODULE(_tie, m) {
   tie::python::addProblem(m);
   tie::python::addLibrary(m);
   tie::python::addPlan(m);
+  // The CLI's `tie --version`: the version, and the vector ISA the kernels run with.
+  m.attr("__version__") = tie::frontend::version();
+  m.def(
+      "version", [] { return tie::frontend::versionLine(tie::kernels::isaDescription()); },
+      "The line `tie --version` prints: the version and the kernels' vector ISA.");
 }

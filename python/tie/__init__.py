@@ -6,12 +6,14 @@ The same C++ engine as the ``tie`` command-line tool (docs/python.md):
 * ``ReachLibrary.build(problem, ...)``: its reachability library, with ``sample`` (Algorithm 1)
   and ``inside`` (Algorithm 2) on numpy arrays, bit-identical to ``tie sample`` / ``tie inside``;
 * ``plan(problem, strategy, ...)``: the batch-aware SST, the document of ``tie plan``;
-* ``strategies()``: the exploration strategies and their options.
+* ``strategies()``: the exploration strategies and their options;
+* ``__version__`` and ``version()`` (the line of ``tie --version``, with the kernels' vector ISA).
 
 Bad input raises ValueError (FileNotFoundError for a missing problem file) with the engine's
 message. The GIL is released while libraries are built, kernels run and plans are made.
 """
 
-from ._tie import Problem, ReachLibrary, load_problem, plan, strategies
+from ._tie import Problem, ReachLibrary, __version__, load_problem, plan, strategies, version
 
-__all__ = ["Problem", "ReachLibrary", "load_problem", "plan", "strategies"]
+__all__ = ["Problem", "ReachLibrary", "__version__", "load_problem", "plan", "strategies",
+           "version"]

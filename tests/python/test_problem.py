@@ -1,6 +1,7 @@
 """tie.load_problem and tie.Problem: the problem-file reader's checks and messages."""
 
 import json
+import subprocess
 
 import numpy as np
 import pytest
@@ -154,3 +155,9 @@ def test_values_no_problem_file_can_hold_are_type_errors():
     )
     with pytest.raises(TypeError):
         tie.Problem(toy_fields())  # positional
+
+
+def test_version_is_the_clis(cli):
+    done = subprocess.run([cli, "--version"], capture_output=True, text=True, check=True)
+    assert done.stdout == tie.version() + "\n"
+    assert tie.version().startswith("tie " + tie.__version__ + "; SIMD: ")
