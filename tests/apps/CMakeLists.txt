@@ -39,3 +39,8 @@ add_test(NAME docs_api_snippets
                  ${PROJECT_SOURCE_DIR}/docs/api.md)
 # One table of limits: no front end writes a limit of its own (tools/checks/check_limits.py).
 add_test(NAME limits_table COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/tools/checks/check_limits.py)
+# docs/cli.md and `tie --help` agree: every option of every subcommand is documented under its
+# subcommand, and every documented option exists (check_cli_doc.py).
+add_test(NAME cli_doc
+         COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/check_cli_doc.py $<TARGET_FILE:tie>
+                 ${PROJECT_SOURCE_DIR}/docs/cli.md)
