@@ -9,6 +9,10 @@ target_link_libraries(test_cli_bound PRIVATE nlohmann_json::nlohmann_json)
 # The limits of every input (numbers, problem sizes, magnitudes) and the shell-free plot.
 tie_add_test(test_cli_limits)
 add_dependencies(test_cli_limits tie)
+# What tie writes and when: output paths, full stdout, signals, --version, --help, costs.
+tie_add_test(test_cli_outputs)
+add_dependencies(test_cli_outputs tie)
+target_link_libraries(test_cli_outputs PRIVATE tie::frontend nlohmann_json::nlohmann_json)
 # Mutated problem and points files through reach/plan/sample/inside: exit 0 or 2 only, no crash,
 # hang or memory blow-up (mutation_check.py; `--count 1500` is the full run).
 # (Under AddressSanitizer, whose shadow memory needs terabytes of address space, the memory limit
@@ -41,3 +45,8 @@ add_test(NAME docs_api_snippets
                  ${PROJECT_SOURCE_DIR}/docs/api.md)
 # One table of limits: no front end writes a limit of its own (tools/checks/check_limits.py).
 add_test(NAME limits_table COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/tools/checks/check_limits.py)
+# docs/cli.md and `tie --help` agree: every option of every subcommand is documented under its
+# subcommand, and every documented option exists (check_cli_doc.py).
+add_test(NAME cli_doc
+         COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/check_cli_doc.py $<TARGET_FILE:tie>
+                 ${PROJECT_SOURCE_DIR}/docs/cli.md)
