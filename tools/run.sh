@@ -18,7 +18,7 @@ PACKAGES=(
   libboost-filesystem-dev libboost-system-dev libfcl-dev libbenchmark-dev libgtest-dev
   libyaml-cpp-dev nlohmann-json3-dev libcli11-dev librandom123-dev python3-matplotlib ompl-demos
   clang-format libnanoflann-dev pybind11-dev python3-dev python3-numpy python3-pytest libssl-dev
-  coinor-libclp-dev libglpk-dev
+  coinor-libclp-dev libglpk-dev python3-yaml
 )
 BUILD_DIR="${TIE_BUILD_DIR:-build}"  # override only to keep several build trees apart
 TIE="$BUILD_DIR/apps/tie/tie"

@@ -35,3 +35,16 @@ add_test(NAME docs_api_snippets
                  ${PROJECT_SOURCE_DIR}/docs/api.md)
 # One table of limits: no front end writes a limit of its own (tools/checks/check_limits.py).
 add_test(NAME limits_table COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/tools/checks/check_limits.py)
+# The public benchmarks of problems/benchmarks/ (docs/benchmarks.md): scripts/import_benchmarks.py
+# run into a temporary folder reproduces them byte for byte (skipped where the published data is
+# not next to the clone), and every file carries its source's licence and passes `tie bound`.
+set(TIE_BENCHMARK_SOURCE "${PROJECT_SOURCE_DIR}/../shared/benchmarks"
+    CACHE PATH "The published benchmark data that scripts/import_benchmarks.py reads")
+add_test(NAME benchmark_import
+         COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/check_benchmark_import.py reproduce
+                 --source ${TIE_BENCHMARK_SOURCE})
+set_tests_properties(benchmark_import PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 120)
+add_test(NAME benchmark_files
+         COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/check_benchmark_import.py files
+                 --tie $<TARGET_FILE:tie>)
+set_tests_properties(benchmark_files PROPERTIES TIMEOUT 120)
