@@ -50,3 +50,16 @@ add_test(NAME limits_table COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/tools/
 add_test(NAME cli_doc
          COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/check_cli_doc.py $<TARGET_FILE:tie>
                  ${PROJECT_SOURCE_DIR}/docs/cli.md)
+# The public benchmarks of problems/benchmarks/ (docs/benchmarks.md): scripts/import_benchmarks.py
+# run into a temporary folder reproduces them byte for byte (skipped where the published data is
+# not next to the clone), and every file carries its source's licence and passes `tie bound`.
+set(TIE_BENCHMARK_SOURCE "${PROJECT_SOURCE_DIR}/../shared/benchmarks"
+    CACHE PATH "The published benchmark data that scripts/import_benchmarks.py reads")
+add_test(NAME benchmark_import
+         COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/check_benchmark_import.py reproduce
+                 --source ${TIE_BENCHMARK_SOURCE})
+set_tests_properties(benchmark_import PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 120)
+add_test(NAME benchmark_files
+         COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/check_benchmark_import.py files
+                 --tie $<TARGET_FILE:tie>)
+set_tests_properties(benchmark_files PROPERTIES TIMEOUT 120)
