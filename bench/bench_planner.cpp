@@ -1,14 +1,22 @@
 // Planner throughput: SST iterations per second for batch sizes 1 and 64 with 1 and 2 threads,
 // each run planning from an empty tree for a fixed iteration budget (so the work is the same for
-// every thread count: the plans are identical).
+// every thread count: the plans are identical). BM_PlanLong plans for a fixed time instead and
+// reports the rate at the start and at the end of the run, as the tree grows.
 #include <benchmark/benchmark.h>
 
+#include <algorithm>
+#include <cstdint>
+#include <memory>
 #include <optional>
+#include <string>
+#include <utility>
+#include <vector>
 
 #include "tie/engine/problem_file.hpp"
 #include "tie/ompl/ompl_problem.hpp"
 #include "tie/planners/plan_setup.hpp"
 
+#include <ompl/control/PathControl.h>
 #include <ompl/util/Console.h>
 
 namespace {
@@ -33,13 +41,24 @@ void BM_Plan(benchmark::State& state, std::string problem_name, std::string stra
   state.counters["best_cost"] = cost;
 }
 
+// The cost of the best exact solution OMPL's planner found, kNoSolution without one (as BM_Plan).
+// PathControl::cost is not implemented in OMPL 1.5.2 (it logs an error and returns the identity
+// cost, 0), so the path's states are summed with the objective's motion cost (here the time
+// difference) as a geometric path.
+double omplBestCost(ompl::control::SimpleSetup& setup) {
+  if (!setup.haveExactSolutionPath()) return tie::kNoSolution;
+  const auto& pdef = setup.getProblemDefinition();
+  const auto& path = static_cast<const ompl::control::PathControl&>(*pdef->getSolutionPath());
+  return path.asGeometric().cost(pdef->getOptimizationObjective()).value();
+}
+
 // OMPL 1.5.2's control::SST on the same problem, propagation, validity and time cost, for the
 // same number of iterations (its loop evaluates the termination condition once per iteration).
 void BM_OmplSst(benchmark::State& state, std::string problem_name) {
   ompl::msg::setLogLevel(ompl::msg::LOG_WARN);
   const tie::ProblemFile file =
       tie::loadProblemFile(std::string(TIE_SOURCE_DIR) + "/problems/" + problem_name + ".yaml");
-  double cost = 0.0;
+  std::shared_ptr<ompl::control::SimpleSetup> last;  // the last iteration's, for its cost
   for (auto _ : state) {
     auto setup = tie::ompl_adapter::makeSimpleSetup(file.problem, file.config.planner);
     setup->setPlanner(tie::ompl_adapter::makeOmplSst(setup, file.config.planner));
@@ -47,15 +66,79 @@ void BM_OmplSst(benchmark::State& state, std::string problem_name) {
     std::uint64_t evaluations = 0;
     const ompl::base::PlannerTerminationCondition ptc([&] { return evaluations++ >= kIterations; });
     setup->solve(ptc);
-    cost = setup->haveExactSolutionPath()
-               ? setup->getProblemDefinition()
-                     ->getSolutionPath()
-                     ->cost(setup->getProblemDefinition()->getOptimizationObjective())
-                     .value()
-               : 0.0;
+    last = std::move(setup);
   }
   state.SetItemsProcessed(state.iterations() * kIterations);
+  state.counters["best_cost"] = last ? omplBestCost(*last) : tie::kNoSolution;
+}
+
+// The (iterations, seconds) of a run's rounds, one point per millisecond or more, and the last.
+class RateTrace {
+ public:
+  void add(std::uint64_t iterations, double seconds) {
+    if (points_.empty() || seconds - points_.back().second >= 1e-3)
+      points_.emplace_back(iterations, seconds);
+    last_ = {iterations, seconds};
+  }
+  // Iterations per second over the first `seconds` of the run, and over its last `seconds`.
+  double firstRate(double seconds) const { return rate({0, 0.0}, pointAt(seconds)); }
+  double lastRate(double seconds) const { return rate(pointAt(last_.second - seconds), last_); }
+  double wholeRate() const { return rate({0, 0.0}, last_); }
+
+ private:
+  using Point = std::pair<std::uint64_t, double>;
+  // The first recorded point at or after `seconds` (the last one if none).
+  Point pointAt(double seconds) const {
+    const auto it = std::lower_bound(points_.begin(), points_.end(), seconds,
+                                     [](const Point& p, double s) { return p.second < s; });
+    return it == points_.end() ? last_ : *it;
+  }
+  static double rate(const Point& from, const Point& to) {
+    return to.second > from.second ? double(to.first - from.first) / (to.second - from.second)
+                                   : 0.0;
+  }
+  std::vector<Point> points_;
+  Point last_{0, 0.0};
+};
+
+constexpr double kLongSeconds = 10.0;
+
+// One plan of kLongSeconds (wall clock) per benchmark iteration, from an empty tree: the
+// iterations per second over the whole run (it_per_s), over its first and its last second
+// (it_per_s_first, it_per_s_last, from the planner's per-round progress) and their ratio
+// (first_over_last: 1 if the rate holds as the tree grows); best_cost and the tree's vertices at
+// the end.
+void BM_PlanLong(benchmark::State& state, std::string problem_name, std::string strategy_name,
+                 int batch, int threads) {
+  tie::PlanSetup setup(
+      tie::loadProblem(std::string(TIE_SOURCE_DIR) + "/problems/" + problem_name + ".yaml"));
+  setup.setStrategy(strategy_name);
+  setup.settings().iterations.reset();
+  setup.settings().time_limit = kLongSeconds;
+  setup.settings().batch = batch;
+  setup.settings().threads = threads;
+  setup.setup();  // the library, built once and kept by clear()
+  RateTrace trace;
+  double cost = 0.0;
+  std::uint64_t iterations = 0, vertices = 0;
+  for (auto _ : state) {
+    setup.clear();
+    setup.setup();
+    trace = RateTrace();
+    setup.planner().onRound([&](std::uint64_t it, double s, double) { trace.add(it, s); });
+    const tie::PlanResult result = setup.solve();
+    cost = result.cost;
+    iterations += result.stats.iterations;
+    vertices = result.stats.vertices;
+  }
+  state.SetItemsProcessed(std::int64_t(iterations));
+  const double first = trace.firstRate(1.0), last = trace.lastRate(1.0);
+  state.counters["it_per_s"] = trace.wholeRate();
+  state.counters["it_per_s_first"] = first;
+  state.counters["it_per_s_last"] = last;
+  state.counters["first_over_last"] = last > 0.0 ? first / last : 0.0;
   state.counters["best_cost"] = cost;
+  state.counters["vertices"] = double(vertices);
 }
 
 const bool plan_benchmarks_registered = [] {
@@ -80,6 +163,12 @@ const bool plan_benchmarks_registered = [] {
       }
     }
   }
+  // One iteration (a 10 s plan) each; part of the full sweep (no CI job runs tie_bench).
+  benchmark::RegisterBenchmark("BM_PlanLong/quadrotor/tie/B1/T1", BM_PlanLong, "quadrotor", "tie",
+                               1, 1)
+      ->Unit(benchmark::kSecond)
+      ->UseRealTime()
+      ->Iterations(1);
   return true;
 }();
 
