@@ -86,19 +86,23 @@ nlohmann::ordered_json planDocument(const Problem& problem, std::string_view str
   for (const auto& [name, value] : st.counters) stats[name] = value;
   stats["threads"] = st.threads;
   stats["batch"] = st.batch;
-  return {{"problem", problem.name},
-          {"strategy", std::string(strategy)},
-          {"seed", seed},
-          {"solved", result.solved},
-          {"interrupted", run.interrupted},
-          {"cost", result.solved ? nlohmann::ordered_json(planCost(result.cost, result.step))
-                                 : nlohmann::ordered_json(nullptr)},
-          {"step", result.step},
-          {"controls", controls},
-          {"states", states},
-          {"setup_seconds", run.setup_seconds},
-          {"progress", progress},
-          {"stats", stats}};
+  nlohmann::ordered_json doc = {
+      {"problem", problem.name},
+      {"strategy", std::string(strategy)},
+      {"seed", seed},
+      {"solved", result.solved},
+      {"interrupted", run.interrupted},
+      {"cost", result.solved ? nlohmann::ordered_json(planCost(result.cost, result.step))
+                             : nlohmann::ordered_json(nullptr)},
+      {"step", result.step},
+      {"controls", controls},
+      {"states", states},
+      {"setup_seconds", run.setup_seconds},
+      {"progress", progress},
+      {"stats", stats}};
+  // Why the run ended before its budget, when the planner stopped it (the vertex cap).
+  if (!result.stopped.empty()) doc["stopped"] = result.stopped;
+  return doc;
 }
 
 }  // namespace tie::frontend

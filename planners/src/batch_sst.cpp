@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include "batch_sst_impl.hpp"
 #include "tie/engine/ball_sampler.hpp"
@@ -48,10 +49,12 @@ BatchSST::Impl::Impl(const Problem& p, const StateValidityChecker& v, Exploratio
       B(std::max(1, st.batch)),
       sample_seed(domainSeed(st.seed, 0)),
       extend_seed(domainSeed(st.seed, 1)),
-      vertex_cap(std::size_t(std::min<std::int64_t>(
-          limits::kVertices,
-          limits::kTreeBytes /
-              std::int64_t(BatchSST::vertexBytes(p.dimension(), p.system.controlDimension()))))),
+      vertex_cap(
+          std::min(st.max_vertices.value_or(std::numeric_limits<std::size_t>::max()),
+                   std::size_t(std::min<std::int64_t>(
+                       limits::kVertices,
+                       limits::kTreeBytes / std::int64_t(BatchSST::vertexBytes(
+                                                p.dimension(), p.system.controlDimension())))))),
       tree(n, m),
       scratch([dim = p.dimension(), mm = p.system.controlDimension()] {
         return Scratch{Eigen::VectorXd(dim), Eigen::VectorXd(dim), Eigen::VectorXd(dim),
@@ -361,9 +364,9 @@ void BatchSST::Impl::run() {
     // Every slot may add a vertex, steering two chains more: stop before the cap is passed.
     const std::size_t steered = steering ? 2 * std::size_t(limits::kSteerSteps.max) : 0;
     if (std::size_t(tree.capacity()) + std::size_t(count) + steered > vertex_cap) {
-      result.stopped = "the tree reached the vertex cap of " + std::to_string(vertex_cap) +
-                       " vertices (limits::kVertices, and kTreeBytes at about " +
-                       std::to_string(BatchSST::vertexBytes(n, m)) + " bytes per vertex)";
+      result.stopped = "the tree reached its cap of " + std::to_string(vertex_cap) +
+                       " vertices (about " + std::to_string(BatchSST::vertexBytes(n, m)) +
+                       " bytes each)";
       break;
     }
     const StateBatch batch(samples.data(), n, count);

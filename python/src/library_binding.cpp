@@ -16,6 +16,7 @@
 #include <optional>
 #include <span>
 #include <tuple>
+#include <vector>
 
 #include "arguments.hpp"
 #include "bindings.hpp"
@@ -194,8 +195,11 @@ std::string shapeText(const py::array& a) {
 }
 
 // The cost-to-come values and states of library.inside, checked as `tie inside` checks its rows:
-// finite numbers, t >= 0.
-void checkPoints(const DoubleArray& t, const DoubleArray& x, int n) {
+// finite numbers, t >= 0. Checked and used as copies the call owns (`tv`, `xv`): the kernels run
+// with the GIL released, when another Python thread may write to the caller's arrays, so what
+// was checked must be what is used.
+void checkPoints(const DoubleArray& t, const DoubleArray& x, int n, const std::vector<double>& tv,
+                 const std::vector<double>& xv) {
   if (t.ndim() != 1) fail("t: expected a 1-D array of costs-to-come, got shape " + shapeText(t));
   if (x.ndim() != 2 || x.shape(1) != n) {
     fail("x: expected an array of shape (N, " + std::to_string(n) + "), got shape " + shapeText(x));
@@ -204,14 +208,12 @@ void checkPoints(const DoubleArray& t, const DoubleArray& x, int n) {
     fail("t and x: " + std::to_string(t.shape(0)) + " costs-to-come for " +
          std::to_string(x.shape(0)) + " states");
   }
-  const double* tv = t.data();
   for (py::ssize_t i = 0; i < t.shape(0); ++i) {
     if (!std::isfinite(tv[i]) || tv[i] < 0.0) {
       fail("t[" + std::to_string(i) + "]: the cost-to-come must be >= 0 and finite, got " +
            input::numberText(tv[i]));
     }
   }
-  const double* xv = x.data();
   for (py::ssize_t i = 0; i < x.shape(0) * n; ++i) {
     if (!std::isfinite(xv[i])) {
       fail("x[" + std::to_string(i / n) + ", " + std::to_string(i % n) +
@@ -222,12 +224,18 @@ void checkPoints(const DoubleArray& t, const DoubleArray& x, int n) {
 
 py::array_t<bool> inside(const Library& lib, double cost, const DoubleArray& t,
                          const DoubleArray& x, int threads) {
-  checkPoints(t, x, lib.library().dimension());
+  const int n = lib.library().dimension();
+  // The shapes first (a copy of a wrongly shaped array would read past it), then the copies.
+  const bool shaped = t.ndim() == 1 && x.ndim() == 2 && x.shape(1) == n && x.shape(0) == t.shape(0);
+  const std::vector<double> tv =
+      shaped ? std::vector<double>(t.data(), t.data() + t.shape(0)) : std::vector<double>();
+  const std::vector<double> xv =
+      shaped ? std::vector<double>(x.data(), x.data() + x.shape(0) * n) : std::vector<double>();
+  checkPoints(t, x, n, tv, xv);
   const auto count = static_cast<std::size_t>(t.shape(0));
   py::array_t<bool> keep(t.shape(0));
-  const kernels::StatesView states(
-      std::span<const double>(x.data(), count * std::size_t(x.shape(1))), int(x.shape(1)), count);
-  const std::span<const double> cost_to_come(t.data(), count);
+  const kernels::StatesView states(std::span<const double>(xv.data(), xv.size()), n, count);
+  const std::span<const double> cost_to_come(tv.data(), count);
   const std::span<std::uint8_t> out(reinterpret_cast<std::uint8_t*>(keep.mutable_data()), count);
   runKernel(
       threads, [&] { lib.inclusion().include(states, cost_to_come, cost, out); },
@@ -335,8 +343,14 @@ The kernels write into these arrays directly, without the GIL.
               fail("start: expected a state of shape (" + std::to_string(l.library().dimension()) +
                    ",), got shape " + shapeText(*start));
             }
-            return l.library().lowerBound(
-                Eigen::Map<const Eigen::VectorXd>(start->data(), start->shape(0)));
+            const Eigen::VectorXd x =
+                Eigen::Map<const Eigen::VectorXd>(start->data(), start->shape(0));
+            for (Eigen::Index i = 0; i < x.size(); ++i) {
+              if (!std::isfinite(x[i]))
+                fail("start[" + std::to_string(i) + "]: must be a finite number, got " +
+                     input::numberText(x[i]));
+            }
+            return l.library().lowerBound(x);
           },
           py::arg("start") = py::none(), R"doc(
 The library's lower bound on the cost from `start` (default: the problem's start) to the goal:

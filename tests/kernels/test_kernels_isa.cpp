@@ -74,8 +74,9 @@ TEST(KernelIsa, RefusesWhatItCannotRun) {
 }
 
 // Run in a child process by the test below (TIE_ISA_TEST_CHILD set): prints the choice the
-// process made at its first kernel call, or the error.
-TEST(KernelIsa, ChildPrintsItsChoice) {
+// process made at its first kernel call, or the error. DISABLED_: not a test of its own (CTest
+// does not list it), only the child's entry point.
+TEST(KernelIsa, DISABLED_ChildPrintsItsChoice) {
   if (!std::getenv("TIE_ISA_TEST_CHILD")) GTEST_SKIP() << "run by TieIsaChoosesAtStartUp";
   try {
     std::printf("\nactive=%s\n", std::string(kernels::activeIsa()).c_str());
@@ -85,12 +86,13 @@ TEST(KernelIsa, ChildPrintsItsChoice) {
 }
 
 // What a fresh process (this test binary) chooses with TIE_ISA=`value` (unset when empty): the
-// line ChildPrintsItsChoice printed.
+// line DISABLED_ChildPrintsItsChoice printed.
 std::string childChoice(const std::string& value) {
   const std::string self = std::filesystem::read_symlink("/proc/self/exe").string();
-  const std::string command = "TIE_ISA_TEST_CHILD=1 " +
-                              (value.empty() ? "env -u TIE_ISA" : "TIE_ISA=" + value) + " '" +
-                              self + "' --gtest_filter=KernelIsa.ChildPrintsItsChoice";
+  const std::string command =
+      "TIE_ISA_TEST_CHILD=1 " + (value.empty() ? "env -u TIE_ISA" : "TIE_ISA=" + value) + " '" +
+      self +
+      "' --gtest_also_run_disabled_tests --gtest_filter=KernelIsa.DISABLED_ChildPrintsItsChoice";
   FILE* pipe = popen(command.c_str(), "r");
   if (!pipe) return "popen failed";
   std::string line, choice;

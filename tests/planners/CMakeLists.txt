@@ -17,3 +17,6 @@ target_link_libraries(test_library_limits PRIVATE tie::planners tie::kernels)
 # The planner's exact steering and directed controls: valid paths, the lower bound, determinism.
 tie_add_test(test_planner_steering)
 target_link_libraries(test_planner_steering PRIVATE tie::planners)
+# What ends a run besides its budget: the vertex cap, a start in the goal.
+tie_add_test(test_planner_budgets)
+target_link_libraries(test_planner_budgets PRIVATE tie::planners)

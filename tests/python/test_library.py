@@ -192,6 +192,8 @@ def test_bad_arguments_raise_value_error_with_a_message(toy2d):
         "t[1]: the cost-to-come must be >= 0 and finite, got -1")
     assert message(lambda: toy2d.inside(5, [0.0], [[0.0, float("nan")]])) == (
         "x[0, 1]: must be a finite number, got nan")
+    assert message(lambda: toy2d.lower_bound(np.array([float("nan"), 0.0]))) == (
+        "start[0]: must be a finite number, got nan")
     assert message(lambda: toy2d.forward(toy2d.size)) == (
         f"k: must be an integer from 0 to {toy2d.size - 1}, got {toy2d.size}")
     problem = tie.load_problem(problem_path("toy2d"))

@@ -3,6 +3,7 @@
 // study folder, and `tie study` argument lists.
 #include <gtest/gtest.h>
 #include <unistd.h>
+#include <algorithm>
 
 #include <filesystem>
 #include <fstream>
@@ -73,6 +74,13 @@ inline std::multiset<RowKey> rowKeys(const Csv& csv) {
 inline std::vector<std::vector<std::string>> rowsWithoutTime(const Csv& csv) {
   std::vector<std::vector<std::string>> rows = csv.rows;
   for (auto& r : rows) r.erase(r.begin() + 4);
+  return rows;
+}
+// The same, sorted: results.csv holds its rows in the order the trials finished (appended as
+// each one does) and --collect sorts them, so two folders agree on the rows, not their order.
+inline std::vector<std::vector<std::string>> sortedRowsWithoutTime(const Csv& csv) {
+  std::vector<std::vector<std::string>> rows = rowsWithoutTime(csv);
+  std::sort(rows.begin(), rows.end());
   return rows;
 }
 

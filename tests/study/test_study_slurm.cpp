@@ -157,8 +157,8 @@ TEST(StudySlurm, WaitEndsWithExactlyTheLocalExecutorsTrialsAndResults) {
   // The same trials with the same final results, and the same rows but for CPU times.
   EXPECT_EQ(finals(slurm), finals(local));
   EXPECT_EQ(finals(slurm).size(), 6u);
-  EXPECT_EQ(rowsWithoutTime(readCsv(slurm / "results.csv")),
-            rowsWithoutTime(readCsv(local / "results.csv")));
+  EXPECT_EQ(sortedRowsWithoutTime(readCsv(slurm / "results.csv")),
+            sortedRowsWithoutTime(readCsv(local / "results.csv")));
   const Result v = runTie({"study", "--verify", slurm.string()});
   EXPECT_EQ(v.status, 0) << v.err;
   // 3 tasks of 2 trials, each with its output file, and the collection job's.
@@ -228,7 +228,7 @@ TEST(StudySlurm, ACancelledSubmissionSubmittedAgainEndsWithEveryTrialOnce) {
   EXPECT_EQ(std::set<RowKey>(keys.begin(), keys.end()).size(), keys.size());  // no duplicates
   ASSERT_EQ(runTie(iterationStudy(local, 4, "uniform,tie", 60000)).status, 0);
   EXPECT_EQ(finals(dir), finals(local));
-  EXPECT_EQ(rowsWithoutTime(csv), rowsWithoutTime(readCsv(local / "results.csv")));
+  EXPECT_EQ(sortedRowsWithoutTime(csv), sortedRowsWithoutTime(readCsv(local / "results.csv")));
 }
 
 TEST(StudySlurm, AFailedTrialIsReportedWithItsTaskOutputAndNotRecorded) {
@@ -349,8 +349,8 @@ TEST(StudySlurm, TasksRunTheirChunksLikeTheLocalExecutor) {
   ASSERT_EQ(c.status, 0) << c.err;
   EXPECT_EQ(json::parse(c.out)["records"], 6);
   EXPECT_EQ(finals(dir), finals(local));
-  EXPECT_EQ(rowsWithoutTime(readCsv(dir / "results.csv")),
-            rowsWithoutTime(readCsv(local / "results.csv")));
+  EXPECT_EQ(sortedRowsWithoutTime(readCsv(dir / "results.csv")),
+            sortedRowsWithoutTime(readCsv(local / "results.csv")));
   // A task whose trials are all recorded runs nothing.
   const Result again = runTie({"study", "--out", dir.string(), "--run-task", "0"});
   EXPECT_EQ(again.status, 0) << again.err;

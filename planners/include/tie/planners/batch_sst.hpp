@@ -35,6 +35,9 @@ struct SstSettings {
   // Checked once per round, before it: the run stops when it returns true (e.g. an OMPL
   // PlannerTerminationCondition). It counts as a budget: with it, the other two may be unset.
   std::function<bool()> stop;
+  // A vertex cap below the table's (limits::kVertices and kTreeBytes), e.g. for a memory budget
+  // of the caller's; the run stops, PlanResult::stopped says why, before a round could pass it.
+  std::optional<std::size_t> max_vertices;
 };
 
 struct PlanControl {

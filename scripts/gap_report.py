@@ -1,0 +1,109 @@
+#!/usr/bin/python3
+"""The gap to the optimum of a `tie study`: best cost / minimum time, per planner and time.
+
+    /usr/bin/python3 scripts/gap_report.py STUDY_DIR [--tie build/apps/tie/tie] [--times 1,2,5,10]
+                                           [--plot gap.png] > gap.md
+
+For every problem of the study (its file as study.json names it) the bound is `tie bound`'s: the
+minimum time to the goal with obstacles ignored, an LP over zero-order-hold controls at the
+planner's step (docs/steering.md). No valid plan is faster, so cost / bound >= 1 and 1 is the
+optimum where the obstacles do not bind (quadrotor_free, Kino-PAX's empty set). The table gives,
+per planner, the median best cost and its ratio to the bound at each time, the solved count at the
+last time, the median time to the first solution, and the two-sided Mann-Whitney p-value of the
+last column against the first planner of the problem (unsolved trials count as +infinity).
+"""
+import argparse
+import json
+import math
+import os
+import subprocess
+import sys
+
+import numpy as np
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+import study_data  # noqa: E402
+from study_report import rank_sum_p  # noqa: E402
+
+ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+
+
+def bound(tie, problem_file):
+    out = subprocess.run([tie, "bound", problem_file], capture_output=True, text=True)
+    if out.returncode != 0:
+        sys.exit(f"gap_report: tie bound {problem_file}: {out.stderr.strip()}")
+    doc = json.loads(out.stdout)
+    return doc["lower"], doc["upper"]
+
+
+def median_inf(values):
+    v = np.array([math.inf if math.isnan(x) else x for x in values])
+    m = float(np.median(v))
+    return math.inf if math.isnan(m) else m
+
+
+def first_solution(run):
+    solved = np.where(~np.isnan(run.best))[0]
+    return float(run.times[solved[0]]) if len(solved) else math.inf
+
+
+def fmt(x, digits=2):
+    return "∞" if math.isinf(x) else f"{x:.{digits}f}"
+
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
+    ap.add_argument("study")
+    ap.add_argument("--tie", default=os.path.join(ROOT, "build", "apps", "tie", "tie"))
+    ap.add_argument("--times", default="1,2,5,10")
+    ap.add_argument("--plot")
+    args = ap.parse_args()
+    times = [float(t) for t in args.times.split(",")]
+    header = json.load(open(os.path.join(args.study, "study.json")))
+    runs = study_data.load(args.study)
+    figures = []
+    for problem, planners in runs.items():
+        lower, upper = bound(args.tie, header["problems"][problem]["file"])
+        print(f"### {problem}: minimum time {fmt(lower)} s"
+              + ("" if lower == upper else f" (≤ {fmt(upper)} s)") + ", obstacles ignored\n")
+        print("| planner | " + " | ".join(f"{t:g} s: cost (/ bound)" for t in times)
+              + " | solved | first solution, s | p vs first |")
+        print("|---|" + "---|" * (len(times) + 3))
+        names = study_data.strategy_order(list(planners))
+        last = {}
+        for name in names:
+            cells = []
+            for t in times:
+                m = median_inf([r.best_at(t) for r in planners[name]])
+                cells.append(f"{fmt(m)} ({fmt(m / lower)})")
+            last[name] = [r.best_at(times[-1]) for r in planners[name]]
+            solved = sum(not math.isnan(x) for x in last[name])
+            first = median_inf([first_solution(r) for r in planners[name]])
+            p = "" if name == names[0] else f"{rank_sum_p(last[names[0]], last[name]):.3f}"
+            print(f"| {name} | " + " | ".join(cells)
+                  + f" | {solved}/{len(planners[name])} | {fmt(first)} | {p} |")
+        print()
+        figures.append((problem, lower, planners, names))
+    if args.plot:
+        import matplotlib
+        matplotlib.use("Agg")
+        import matplotlib.pyplot as plt
+        fig, axes = plt.subplots(1, len(figures), figsize=(5 * len(figures), 3.8), squeeze=False)
+        for ax, (problem, lower, planners, names) in zip(axes[0], figures):
+            grid = np.linspace(0, max(times), 200)
+            for name in names:
+                med = [median_inf([r.best_at(t) for r in planners[name]]) / lower for t in grid]
+                ax.plot(grid, med, label=name)
+            ax.axhline(1.0, color="k", lw=0.8, ls=":")
+            ax.set_title(problem)
+            ax.set_xlabel("time, s")
+            ax.set_ylabel("median best cost / minimum time")
+            ax.set_ylim(0.95, None)
+        axes[0][0].legend(fontsize=7)
+        fig.tight_layout()
+        fig.savefig(args.plot, dpi=120)
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
