@@ -1,11 +1,14 @@
 #!/usr/bin/env bash
 # The one entry point of the README's Quick start.
 #
-#   bash tools/run.sh demo    install what is missing, build, plan toy2d with TIE and with uniform
-#                             exploration, print both costs, write out/toy2d_plans.png (Fig. 1)
-#                             and out/toy2d_reach.png (Fig. 2)
-#   bash tools/run.sh test    install what is missing, build, run the whole test suite (ctest)
-#   bash tools/run.sh build   install what is missing, build
+#   bash tools/run.sh demo    install what is missing, build only the `tie` executable, plan toy2d
+#                             with TIE and with uniform exploration, print both costs, write
+#                             out/toy2d_plans.png (Fig. 1) and out/toy2d_reach.png (Fig. 2)
+#   bash tools/run.sh test    install what is missing, build everything, run the whole test suite
+#   bash tools/run.sh build   install what is missing, build everything (tests, benchmarks, Python)
+#
+# The demo needs nothing but `tie` (its plots are scripts/*.py under /usr/bin/python3 with
+# matplotlib and numpy, not the Python package), so it skips the tests, benchmarks and bindings.
 #
 # Debian packages are installed only if one of them is missing (dpkg-query first, so a ready
 # machine never touches apt); sudo is used only when not running as root.
@@ -44,10 +47,10 @@ install_packages() {
   DEBIAN_FRONTEND=noninteractive "${sudo[@]}" apt-get install -y "${PACKAGES[@]}"
 }
 
-build() {
-  # A unity build, for a fresh tree's build time (README, "Options": CMAKE_UNITY_BUILD).
+build() {  # [TARGET]: everything, or only TARGET
+  # A unity build, for a fresh tree's build time (docs/building.md, "Options": CMAKE_UNITY_BUILD).
   cmake -S . -B "$BUILD_DIR" -DCMAKE_BUILD_TYPE=Release -DTIE_WERROR=ON -DCMAKE_UNITY_BUILD=ON
-  cmake --build "$BUILD_DIR" -j"$(nproc)"
+  cmake --build "$BUILD_DIR" -j"$(nproc)" ${1:+--target "$1"}
 }
 
 demo() {
@@ -77,7 +80,7 @@ demo() {
 case "$1" in
   demo)
     install_packages
-    build
+    build tie
     demo
     ;;
   test)

@@ -18,7 +18,7 @@ namespace tie::cli {
 // The CLI is the front-end library's first client: its names are the CLI's own.
 using namespace tie::frontend;
 
-// Exit statuses besides 0 (README, "CLI reference").
+// Exit statuses besides 0 (docs/cli.md, "General").
 inline constexpr int kExitInternal = 1;    // a failure of the engine on valid input
 inline constexpr int kExitInput = 2;       // bad input or usage; stdout could not be written
 inline constexpr int kExitSideOutput = 3;  // the result is on stdout, --plot / --save-tree failed

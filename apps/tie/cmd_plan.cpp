@@ -3,7 +3,7 @@
 // Order of work: options, output paths, the problem, the set-up (the reachability library,
 // timed and reported apart from the budget), planning (SIGINT / SIGTERM end it after the current
 // round), then --save-tree, the plan on stdout and --plot. Whatever fails after planning is one
-// line on stderr; the plan is printed all the same (README, "tie plan").
+// line on stderr; the plan is printed all the same (docs/cli.md, `tie plan`).
 #include <unistd.h>
 
 #include <cmath>

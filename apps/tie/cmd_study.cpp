@@ -37,7 +37,7 @@ std::vector<std::string> withOmplSst(std::vector<std::string> names) {
   return names;
 }
 
-// Limits of the numeric options (README, `tie study`).
+// Limits of the numeric options (docs/cli.md, `tie study`).
 
 // As given on the command line; every number still text, read strictly in run().
 struct StudyArgs {

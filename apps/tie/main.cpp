@@ -1,4 +1,4 @@
-// tie: the command-line entry point. Exit status (README, "CLI reference"): 0 ok, 2 bad input
+// tie: the command-line entry point. Exit status (docs/cli.md, "General"): 0 ok, 2 bad input
 // or usage or a failed write to stdout (message on stderr), 1 internal failure; `tie plan` adds 3
 // (its plan is on stdout, --plot or --save-tree failed) and 128 + the signal when interrupted.
 #include <CLI/CLI.hpp>

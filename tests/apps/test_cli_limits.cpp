@@ -1,4 +1,4 @@
-// The limits of every input of the `tie` executable (README's CLI reference, docs/problem-files.md
+// The limits of every input of the `tie` executable (docs/cli.md, docs/problem-files.md
 // "Limits"): each numeric option refuses NaN, infinities, negative values, fractions and exponents
 // where an integer is meant, and values out of range, before any work (exit 2, nothing on stdout,
 // one exact message); problem files beyond the limits are refused at validation naming the field;

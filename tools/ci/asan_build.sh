@@ -8,7 +8,7 @@
 # double the compile time). The Python module is left out: an instrumented extension needs
 # libasan preloaded into an uninstrumented interpreter; the Release job runs the Python tests.
 # Benchmarks are left out: they measure, they test nothing. A unity build, as every CI build
-# (README, "Options": CMAKE_UNITY_BUILD).
+# (docs/building.md, "Options": CMAKE_UNITY_BUILD).
 asan_configure() {  # asan_configure [extra cmake args...]
   cmake -S . -B build-asan -DCMAKE_BUILD_TYPE=RelWithDebInfo \
     -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -gline-tables-only" -DCMAKE_CXX_COMPILER=clang++-14 \

@@ -36,7 +36,7 @@ case "$job" in
     ;;
   tsan)
     # GCC 12 (the compiler of the Release build), -O1 with line tables (-g1), asserts on; a unity
-    # build like CI's others (README, "Options": CMAKE_UNITY_BUILD).
+    # build like CI's others (docs/building.md, "Options": CMAKE_UNITY_BUILD).
     cmake -S . -B build-tsan -DCMAKE_BUILD_TYPE=RelWithDebInfo \
       -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -g1" -DTIE_WERROR=ON -DTIE_SANITIZE=thread \
       -DTIE_BUILD_BENCH=OFF -DTIE_BUILD_PYTHON=OFF -DTIE_BUILD_EXAMPLES=OFF -DCMAKE_UNITY_BUILD=ON
