@@ -10,10 +10,13 @@ def summary(path):
     s = d["stats"]
     if not d["solved"]:
         return f"{d['strategy']:<8} unsolved after {s['iterations']} iterations"
-    return (f"{d['strategy']:<8} best time {d['cost']:.2f} s  ({len(d['progress'])} improvements, "
-            f"{s['vertices']} vertices, {s['candidates']} candidates, "
-            f"{s['rejected_by_inclusion']} rejected by Alg. 2, "
-            f"{s['fallbacks']}/{s['sampler_calls']} sampler fallbacks)")
+    # A counter the strategy cannot report (uniform: no time-informed sampler) is left out of
+    # `stats`, and so out of the line.
+    parts = [f"{len(d['progress'])} improvements", f"{s['vertices']} vertices",
+             f"{s['candidates']} candidates", f"{s['rejected_by_inclusion']} rejected by Alg. 2"]
+    if "fallbacks" in s and "sampler_calls" in s:
+        parts.append(f"{s['fallbacks']}/{s['sampler_calls']} sampler fallbacks")
+    return f"{d['strategy']:<8} best time {d['cost']:.2f} s  ({', '.join(parts)})"
 
 
 if __name__ == "__main__":

@@ -60,11 +60,11 @@ demo() {
   local strategy
   echo
   echo "toy2d, batch-aware SST, seed 1, 150000 iterations each:"
-  for strategy in uniform tie; do
+  for strategy in uniform tie; do  # each run's line as soon as it ends
     "$TIE" plan problems/toy2d.yaml --strategy "$strategy" --iterations 150000 --seed 1 \
       --save-tree "out/toy2d_$strategy.json" > "out/toy2d_${strategy}_plan.json"
+    "$PYTHON" scripts/summarize_plan.py "out/toy2d_${strategy}_plan.json"
   done
-  "$PYTHON" scripts/summarize_plan.py out/toy2d_uniform_plan.json out/toy2d_tie_plan.json
   "$PYTHON" scripts/plot_plan.py out/toy2d_uniform.json out/toy2d_tie.json --out out/toy2d_plans.png
   echo "Trees and paths (uniform | tie): out/toy2d_plans.png"
   # The reachability library behind TIE: F(t), B(T - t) and their intersection (Fig. 2).
