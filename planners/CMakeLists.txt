@@ -7,6 +7,7 @@ tie_add_library(planners
   src/propagator.cpp
   src/workspace_collision.cpp
   src/problem_validity_checker.cpp
+  src/problem_preflight.cpp
   src/uniform_sampling.cpp
   src/kernel_library.cpp
   src/time_informed_sampling.cpp
@@ -15,6 +16,8 @@ tie_add_library(planners
   src/strategy_registry.cpp
   src/plan_setup.cpp
   src/batch_sst.cpp
+  src/sst_steering.cpp
+  src/path_steering.cpp
   src/plan_clock.cpp
 )
 target_link_libraries(tie_planners PUBLIC tie::engine PRIVATE tie::kernels TBB::tbb fcl

@@ -33,6 +33,12 @@ add_test(NAME install_consumer
 set_tests_properties(install_consumer PROPERTIES TIMEOUT 900)
 # The layers of docs/architecture.md: no include (or Python import) crosses one the wrong way.
 add_test(NAME layers COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/tools/checks/check_layers.py)
+# No source file over 600 lines, no issue numbers in comments (tools/checks/check_house_rules.py).
+add_test(NAME house_rules COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/tools/checks/check_house_rules.py)
+# docs/architecture.md names only files and functions that exist (tools/checks/check_architecture_doc.py).
+add_test(NAME docs_architecture
+         COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/tools/checks/check_architecture_doc.py
+                 ${PROJECT_SOURCE_DIR}/docs/architecture.md)
 # docs/api.md quotes compiled sources only: every code block equals its doc:begin/doc:end region.
 add_test(NAME docs_api_snippets
          COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/tools/checks/check_api_doc.py
@@ -44,3 +50,16 @@ add_test(NAME limits_table COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/tools/
 add_test(NAME cli_doc
          COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/check_cli_doc.py $<TARGET_FILE:tie>
                  ${PROJECT_SOURCE_DIR}/docs/cli.md)
+# The public benchmarks of problems/benchmarks/ (docs/benchmarks.md): scripts/import_benchmarks.py
+# run into a temporary folder reproduces them byte for byte (skipped where the published data is
+# not next to the clone), and every file carries its source's licence and passes `tie bound`.
+set(TIE_BENCHMARK_SOURCE "${PROJECT_SOURCE_DIR}/../shared/benchmarks"
+    CACHE PATH "The published benchmark data that scripts/import_benchmarks.py reads")
+add_test(NAME benchmark_import
+         COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/check_benchmark_import.py reproduce
+                 --source ${TIE_BENCHMARK_SOURCE})
+set_tests_properties(benchmark_import PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 120)
+add_test(NAME benchmark_files
+         COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/check_benchmark_import.py files
+                 --tie $<TARGET_FILE:tie>)
+set_tests_properties(benchmark_files PROPERTIES TIMEOUT 120)

@@ -88,6 +88,11 @@ inline constexpr IntegerLimit kThreads{1, 256};
 inline constexpr IntegerLimit kIterations{1, 1'000'000'000'000};
 // Time budget of a run, seconds.
 inline constexpr RealLimit kSeconds{0.0, 1e6, true};
+// Vertices of a planner's tree (ids are 32-bit), and the memory its tree and witnesses may take:
+// a run stops (PlanResult::stopped says why) when the next round could exceed either. The
+// memory estimate per vertex is BatchSST's vertexBytes(n, m) (about 8 (2n + m) + 64 bytes).
+inline constexpr std::int64_t kVertices = std::int64_t{1} << 30;
+inline constexpr std::int64_t kTreeBytes = std::int64_t{8} << 30;
 
 // ---- steering (zoh_steering.hpp) ----
 // Steps of one ZohSteering search (max_steps, tie bound --max-steps): the search may solve an LP
@@ -100,6 +105,17 @@ inline constexpr std::int64_t kSteerEntries = std::int64_t(1) << 22;
 // ---- studies ----
 // Arrays and objects nested inside each other in a study's JSON files (a task list nests five).
 inline constexpr std::int64_t kJsonDepth = 32;
+// A file of a study folder that tie reads back (the header, a trial record, the task list,
+// results.csv for --verify) is read up to this size (256 MiB): a record of the longest time
+// budget holds 2e6 snapshots, about 200 MB; a larger file is not one tie wrote.
+inline constexpr std::int64_t kStudyFileBytes = std::int64_t{256} << 20;
+// Bytes of a problem name or planner label in a study: each names a folder (trials/<problem>/,
+// trials/<problem>/<label>/) and the problem a file, "<problem>.log" and its temporary
+// "<problem>.log.tmp.<pid>", all within a file name's 255 bytes (NAME_MAX).
+inline constexpr IntegerLimit kStudyName{1, 200};
+// Bytes of the longest path a study writes (PATH_MAX is 4096 with the terminating zero): the
+// study folder's own path bounds what is left for the names under it.
+inline constexpr std::int64_t kStudyPathBytes = 4095;
 // Trials per planner and problem.
 inline constexpr IntegerLimit kTrials{1, 100'000};
 // Trials run at once by the local executor.
