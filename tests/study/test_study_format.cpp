@@ -1,4 +1,4 @@
-// The study folder as a format with an owner (README.md): `--out` writes only into a new
+// The study folder as a format with an owner (docs/cli.md): `--out` writes only into a new
 // or empty folder or a tie study; links, FIFOs and devices inside a study are refused by every
 // reader and writer alike, never followed or opened; problem files and names are checked before
 // anything is written; a problem whose start or goal no plan can use is refused before any trial.

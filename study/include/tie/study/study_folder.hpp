@@ -1,5 +1,5 @@
 #pragma once
-// The study folder as a format with an owner (README.md, `tie study`).
+// The study folder as a format with an owner (docs/cli.md, `tie study`).
 //
 // Ownership: a folder is a tie study iff its study.json is a regular file holding a study header
 // of tie (this version's, or an earlier tie's), or it has no study.json but a real trials/ folder

@@ -1,5 +1,5 @@
 #pragma once
-// A study's folder (the format and its owner: study_folder.hpp, README.md). The trial
+// A study's folder (the format and its owner: study_folder.hpp, docs/cli.md). The trial
 // records are the truth; everything else is derived from them:
 //   DIR/study.json                        the header every record must match (study_header.hpp)
 //   DIR/trials/<problem>/<label>/trial-<k>.json   one finished trial, written atomically
