@@ -8,7 +8,7 @@
 #   STUDY_ARGS="--executor slurm --wait" bash scripts/paper_studies.sh /shared/paper   on Slurm
 #                                                        (docs/cluster.md)
 #   STUDIES="dimension samplers" bash scripts/paper_studies.sh   only the studies named (default all:
-#       convergence candidates fallback directions taugrid parallel recheck dimension samplers)
+#       convergence candidates fallback directions taugrid parallel recheck dimension samplers gap)
 #
 # Budgets are CPU seconds of each single-threaded trial (--clock cpu), so a busy machine
 # stretches the wall time but not the work per trial; the thread-scaling study uses wall time.
@@ -24,7 +24,10 @@ SWEEP_TRIALS="${SWEEP_TRIALS:-5}"
 SWEEP_TIME="${SWEEP_TIME:-10}"
 SAMPLER_TIME="${SAMPLER_TIME:-$TIME}"  # seconds per trial of study (g)
 read -r -a STUDY_ARGS <<< "${STUDY_ARGS:-}"  # added to every `tie study` (words split on spaces)
-STUDIES=" ${STUDIES:-convergence candidates fallback directions taugrid parallel recheck dimension samplers} "
+# The paper's TIE, for the studies that reproduce it (a)-(g) and Fig. 1: tie's steering (goal
+# connection, refinement; on by default) off. Study (h) varies them.
+PAPER=(--goal-connection off --refinement off)
+STUDIES=" ${STUDIES:-convergence candidates fallback directions taugrid parallel recheck dimension samplers gap} "
 mkdir -p "$OUT"
 
 selected() { [[ "$STUDIES" == *" $1 "* ]]; }
@@ -39,24 +42,24 @@ study() {  # study NAME ARGS...: one `tie study` into $OUT/NAME, its summary in 
 
 # (a) Convergence of the best cost, all four paper problems, our SST with each strategy and
 #     OMPL's control::SST with and without tie's sampler.
-study convergence --problems toy2d,eightd,moonlander,quadrotor \
+study convergence "${PAPER[@]}" --problems toy2d,eightd,moonlander,quadrotor \
   --strategies uniform,ip,tie,ompl-sst,ompl-sst+tie-sampler --trials "$TRIALS" --time "$TIME"
 # (b) Candidate vertices generated, uniform vs tie, on the obstacle-free quadrotor.
-study candidates --problems quadrotor_free --strategies uniform,tie --trials "$TRIALS" --time "$TIME"
+study candidates "${PAPER[@]}" --problems quadrotor_free --strategies uniform,tie --trials "$TRIALS" --time "$TIME"
 # (c) Fallback ratio of Alg. 1 vs n_s.
-study fallback --problems toy2d,quadrotor_free --strategies tie --n-s 1,2,5,10,20,50 \
+study fallback "${PAPER[@]}" --problems toy2d,quadrotor_free --strategies tie --n-s 1,2,5,10,20,50 \
   --trials "$SWEEP_TRIALS" --time "$SWEEP_TIME"
 # (d) Beyond the paper: tightness (extra direction-tight ellipsoids), the paper's literal tau grid
 #     vs our sound one, and batch size x threads (wall clock, one trial at a time).
-study directions --problems toy2d,quadrotor --strategies tie --directions 0,2,8,16 \
+study directions "${PAPER[@]}" --problems toy2d,quadrotor --strategies tie --directions 0,2,8,16 \
   --trials "$SWEEP_TRIALS" --time "$SWEEP_TIME"
-study taugrid --problems toy2d,quadrotor --strategies tie --tau-grid sound,paper \
+study taugrid "${PAPER[@]}" --problems toy2d,quadrotor --strategies tie --tau-grid sound,paper \
   --trials "$SWEEP_TRIALS" --time "$SWEEP_TIME"
-study parallel --problems quadrotor --strategies tie --batch 1,16,64 --threads 1,2 \
+study parallel "${PAPER[@]}" --problems quadrotor --strategies tie --batch 1,16,64 --threads 1,2 \
   --trials "$SWEEP_TRIALS" --time "$SWEEP_TIME" --clock wall --jobs 1
 # (e) TIE's tree recheck after an improvement (default) vs the paper's candidates-only TIE, next
 #     to uniform and IP, at the planner issue's 8 s budget.
-study recheck --problems toy2d,quadrotor --strategies uniform,ip,tie --tree-recheck on,off \
+study recheck "${PAPER[@]}" --problems toy2d,quadrotor --strategies uniform,ip,tie --tree-recheck on,off \
   --trials "$TRIALS" --time 8
 # (f) Alg. 1's fallback ratio and the samplers' acceptance vs the state dimension (2 to 12):
 #     paper-member, paper-fused and uniform, through the Python module (the batched kernels).
@@ -66,9 +69,15 @@ if selected dimension; then
 fi
 # (g) Convergence of tie with each sampler and proposal, next to uniform and IP, on the
 #     problems where sampling is hard (6- to 12-D).
-study samplers --problems quadrotor,eightd,moonlander,chain8,quadrotor3d \
+study samplers "${PAPER[@]}" --problems quadrotor,eightd,moonlander,chain8,quadrotor3d \
   --strategies uniform,ip,tie --sampler paper,uniform --proposal member,fused \
   --trials "$TRIALS" --time "$SAMPLER_TIME"
+# (h) The gap to the optimum: best cost / the LP's minimum time (obstacles ignored, `tie bound`)
+#     for uniform, OMPL's SST and tie with goal connection and refinement on and off, on the
+#     obstacle-free quadrotor and two Kino-PAX sets (arrive at rest; docs/benchmarks.md).
+study gap --problems quadrotor_free,problems/benchmarks/kinopax_empty_rest.yaml,problems/benchmarks/kinopax_trees_rest.yaml \
+  --strategies uniform,tie,ompl-sst --goal-connection off,on --refinement off,on \
+  --trials "$SWEEP_TRIALS" --time "$SWEEP_TIME"
 
 # Figures and the report's tables.
 mkdir -p "$OUT/figures"
@@ -79,9 +88,14 @@ mkdir -p "$OUT/figures"
   --problem-yaml problems/toy2d.yaml --out "$OUT/figures/reach_toy2d.png"
 # Fig. 1: the trees of uniform and tie exploration on toy2d (same seed and iteration budget).
 for strategy in uniform tie; do
-  "$TIE" plan problems/toy2d.yaml --strategy "$strategy" --iterations 150000 --seed 1 \
+  paper=()
+  [[ $strategy == tie ]] && paper=("${PAPER[@]}")
+  "$TIE" plan problems/toy2d.yaml --strategy "$strategy" --iterations 150000 --seed 1 "${paper[@]}" \
     --save-tree "$OUT/tree_$strategy.json" > /dev/null
 done
 "$PYTHON" scripts/plot_plan.py "$OUT/tree_uniform.json" "$OUT/tree_tie.json" --out "$OUT/figures/tree_toy2d.png"
 "$PYTHON" scripts/study_report.py "$OUT" > "$OUT/tables.md"
+if selected gap; then
+  "$PYTHON" scripts/gap_report.py "$OUT/gap" --tie "$TIE" --plot "$OUT/figures/gap.png" > "$OUT/gap.md"
+fi
 echo "figures: $OUT/figures, tables: $OUT/tables.md" >&2

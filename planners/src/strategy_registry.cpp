@@ -43,17 +43,19 @@ const StrategyOption kProposal{
     .values = {"member", "fused"}};
 
 // The planner's steering and extension features (PlannerFeatures), options of TIE: goal connection
-// orders its attempts by Alg. 2's backward sets.
+// orders its attempts by Alg. 2's backward sets. Goal connection and refinement are on by default:
+// the gap-to-optimum study (docs/results.md, study (h)) finds them best on every problem it ran;
+// the paper's TIE is goal_connection=off refinement=off.
 const StrategyOption kGoalConnection{
     .key = "goal_connection",
     .label = "connect",
     .description = "Steer promising new vertices into the goal set with the exact ZOH steering LP",
-    .values = {"off", "on"}};
+    .values = {"on", "off"}};
 const StrategyOption kRefinement{
     .key = "refinement",
     .label = "refine",
     .description = "Shortcut the best path with steered segments after every improvement",
-    .values = {"off", "on"}};
+    .values = {"on", "off"}};
 const StrategyOption kDirectedControls{
     .key = "directed_controls",
     .label = "directed",

@@ -228,8 +228,9 @@ every improvement; an exception it raises ends the plan and propagates.
 Returns `tie plan`'s JSON document as a dict: "problem", "strategy", "seed", "solved", "cost"
 (None if unsolved), "step", "controls" {"u": (K, m), "steps": (K,) int64}, "states" (S, n) (the
 start, then the state after every step), "progress" (P, 2) rows (seconds, best cost), "stats"
-{"iterations", "vertices", "candidates", "rejected_by_inclusion", "sampler_calls", "fallbacks",
-"threads", "batch"}.
+{"iterations", "vertices", "candidates", "rejected_by_inclusion", then the strategy's counters
+(tie: "sampler_calls", "fallbacks" and, with its steering on, "steer_attempts", "steer_found",
+"steer_lps", "goal_connections", "refinements"), "threads", "batch"}.
 
 The GIL is released while it plans, so Python threads can plan concurrently; Ctrl-C ends it
 within 20 ms plus one round (KeyboardInterrupt).

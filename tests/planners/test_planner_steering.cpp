@@ -17,6 +17,8 @@ namespace tie {
 namespace {
 
 const StrategyOptions kSteered{{"goal_connection", "on"}, {"refinement", "on"}};
+// The paper's TIE: no steering.
+const StrategyOptions kPaper{{"goal_connection", "off"}, {"refinement", "off"}};
 
 PlanResult plan(const ProblemFile& f, const StrategyOptions& options, std::uint64_t iterations,
                 int threads = 1, int batch = 16, std::uint64_t seed = 1) {
@@ -37,8 +39,9 @@ class SteeredPlans : public ::testing::TestWithParam<std::string> {};
 TEST_P(SteeredPlans, ValidResimulatedPathsNeverBelowTheLowerBound) {
   const ProblemFile f = test::shippedFile(GetParam());
   for (const StrategyOptions& options :
-       {kSteered, StrategyOptions{{"goal_connection", "on"}},
-        StrategyOptions{{"refinement", "on"}, {"directed_controls", "4"}}}) {
+       {kSteered, StrategyOptions{{"goal_connection", "on"}, {"refinement", "off"}},
+        StrategyOptions{
+            {"goal_connection", "off"}, {"refinement", "on"}, {"directed_controls", "4"}}}) {
     const PlanResult r = plan(f, options, 40000, 2);
     SCOPED_TRACE(GetParam() + " " + options.values().begin()->first);
     test::expectValidPlan(f.problem, f.config.planner, r);
@@ -53,7 +56,7 @@ INSTANTIATE_TEST_SUITE_P(Shipped, SteeredPlans, ::testing::ValuesIn(test::kShipp
 
 TEST(PlannerSteering, GoalConnectionAndRefinementDoTheirWork) {
   const ProblemFile f = test::shippedFile("quadrotor_free");
-  const PlanResult off = plan(f, {}, 20000);
+  const PlanResult off = plan(f, kPaper, 20000);
   const PlanResult on = plan(f, kSteered, 20000);
   ASSERT_TRUE(on.solved);
   EXPECT_EQ(off.stats.steer_attempts, 0u);
@@ -62,6 +65,10 @@ TEST(PlannerSteering, GoalConnectionAndRefinementDoTheirWork) {
   EXPECT_GT(on.stats.goal_connections, 0u);
   EXPECT_GT(on.stats.steer_lps, 0u);
   EXPECT_LE(on.cost, off.cost);
+  // Both are TIE's defaults.
+  const PlanResult defaults = plan(f, {}, 20000);
+  EXPECT_EQ(defaults.cost, on.cost);
+  EXPECT_EQ(defaults.stats.steer_lps, on.stats.steer_lps);
 }
 
 // quadrotor_free has no obstacles: its minimum time is the LP's, 2.75 s, and the steering
@@ -79,7 +86,7 @@ TEST(PlannerSteering, IdenticalPlansForOneAndTwoThreads) {
   for (const std::string name : {"toy2d", "quadrotor"}) {
     const ProblemFile f = test::shippedFile(name);
     for (const StrategyOptions& options :
-         {kSteered, StrategyOptions{{"directed_controls", "4"}, {"goal_connection", "on"}}}) {
+         {kSteered, StrategyOptions{{"directed_controls", "4"}, {"refinement", "off"}}}) {
       for (int batch : {1, 64}) {
         const PlanResult a = plan(f, options, 10000, 1, batch, 7);
         const PlanResult b = plan(f, options, 10000, 2, batch, 7);

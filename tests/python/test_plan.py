@@ -26,8 +26,13 @@ def assert_plan_equals_cli(plan, doc):
 
 # (problem, strategy, iterations, seed, keyword arguments, CLI flags, solved within the budget)
 CASES = [
-    ("quadrotor", "tie", 20000, 3, {}, [], False),  # the case: not solved yet
-    ("quadrotor", "tie", 100000, 3, {}, [], True),
+    # The paper's TIE (no steering) leaves this budget unsolved; TIE's defaults (goal connection,
+    # refinement) solve it.
+    ("quadrotor", "tie", 20000, 3, {"goal_connection": "off", "refinement": "off"},
+     ["--goal-connection", "off", "--refinement", "off"], False),
+    ("quadrotor", "tie", 20000, 3, {}, [], True),
+    ("quadrotor", "tie", 100000, 3, {"goal_connection": "off", "refinement": "off"},
+     ["--goal-connection", "off", "--refinement", "off"], True),
     ("toy2d", "uniform", 6000, 2, {"batch": 4, "threads": 2}, ["--batch", 4, "--threads", 2],
      True),
     ("toy2d", "tie", 20000, 1, {"tau_grid": "paper", "tree_recheck": "off"},
