@@ -147,7 +147,10 @@ std::string StrategyInfo::lacksOption(const StrategyOption& option) const {
 }
 
 void StrategyInfo::checkOptions(const StrategyOptions& given) const {
-  for (const auto& [key, value] : given.values()) {
+  for (const auto& entry : given.values()) {
+    // (Not a structured binding: clang 14, CI's sanitizer compiler, cannot capture one.)
+    const std::string& key = entry.first;
+    const std::string& value = entry.second;
     const StrategyOption* own = option(key);
     if (!own) {
       const auto& all = strategyOptionTable();
