@@ -356,10 +356,15 @@ void BatchSST::Impl::run() {
   auto seconds = [&] { return elapsed_before + clock.seconds(); };
   const std::uint64_t budget_end =
       settings.iterations ? iteration + *settings.iterations : ~std::uint64_t{0};
+  // The time budget or the caller's stop, checked before every round and between the steering's
+  // calls (steeringBudgetLeft), so a round with many steers does not overrun either.
+  halted = [&] {
+    return (settings.time_limit && seconds() >= *settings.time_limit) ||
+           (settings.stop && settings.stop());
+  };
   // A path of cost 0 (the start in the goal) cannot be improved: nothing to plan.
   while (iteration < budget_end && best > 0.0) {
-    if (settings.time_limit && seconds() >= *settings.time_limit) break;
-    if (settings.stop && settings.stop()) break;
+    if (halted()) break;
     const int count = static_cast<int>(std::min<std::uint64_t>(B, budget_end - iteration));
     // Every slot may add a vertex, steering two chains more: stop before the cap is passed.
     const std::size_t steered = steering ? 2 * std::size_t(limits::kSteerSteps.max) : 0;
@@ -405,6 +410,7 @@ void BatchSST::Impl::run() {
     iteration += std::uint64_t(count);
     if (on_round) on_round(iteration, seconds(), best);
   }
+  halted = nullptr;  // it refers to this call's clock
   elapsed_before = seconds();
 }
 

@@ -110,6 +110,8 @@ struct BatchSST::Impl {
   double elapsed_before = 0.0;
   std::function<void(const PlanResult&)> on_improvement;
   std::function<void(std::uint64_t, double, double)> on_round;
+  // During run(): whether the time budget is spent or the caller's stop predicate holds.
+  std::function<bool()> halted;
 
   Impl(const Problem& p, const StateValidityChecker& v, ExplorationStrategy& s, SstSettings st);
 

@@ -27,7 +27,10 @@ std::vector<PlanControl> held(const SteeredSegment& segment) {
 }  // namespace
 
 bool BatchSST::Impl::steeringBudgetLeft() const {
-  return steering && steering->lpSolves() < kBaseLps + iteration / kIterationsPerLp;
+  // The LP budget, then the run's own end (time or stop: these end the run, so they cost no
+  // determinism; with an iteration budget alone they never hold).
+  return steering && steering->lpSolves() < kBaseLps + iteration / kIterationsPerLp &&
+         !(halted && halted());
 }
 
 std::vector<VertexId> BatchSST::Impl::insertChain(VertexId from,
