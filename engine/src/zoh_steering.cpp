@@ -1,6 +1,7 @@
 #include "tie/engine/zoh_steering.hpp"
 
 #include <cmath>
+#include <functional>
 #include <limits>
 #include <string>
 
@@ -73,6 +74,8 @@ bool SteerTarget::contains(const Eigen::VectorXd& x) const {
 }
 
 struct ZohSteering::Impl {
+  // Checked before every N of a search: when it holds, the search ends, nothing found.
+  std::function<bool()> interrupt;
   LinearSystem system;
   ZeroOrderHold zoh;
   Box bounds;
@@ -223,6 +226,7 @@ ZohSteering::Impl::Search ZohSteering::Impl::search(const Eigen::VectorXd& x0,
     }
   }
   for (int steps = hold; steps <= max_steps; steps += hold) {
+    if (interrupt && interrupt()) break;
     screen.advance();
     if (!screen.mayReach(t.center, t.indices, r)) continue;
     lp.setSteps(steps);
@@ -288,6 +292,10 @@ const ZeroOrderHold& ZohSteering::zeroOrderHold() const {
 }
 long ZohSteering::lpSolves() const {
   return impl_->lp.solves();
+}
+
+void ZohSteering::setInterrupt(std::function<bool()> interrupt) {
+  impl_->interrupt = std::move(interrupt);
 }
 
 SteerResult ZohSteering::steer(const Eigen::VectorXd& x0, const SteerTarget& target,

@@ -362,6 +362,7 @@ void BatchSST::Impl::run() {
     return (settings.time_limit && seconds() >= *settings.time_limit) ||
            (settings.stop && settings.stop());
   };
+  if (steering) steering->setInterrupt([this] { return halted(); });
   // A path of cost 0 (the start in the goal) cannot be improved: nothing to plan.
   while (iteration < budget_end && best > 0.0) {
     if (halted()) break;
@@ -410,6 +411,7 @@ void BatchSST::Impl::run() {
     iteration += std::uint64_t(count);
     if (on_round) on_round(iteration, seconds(), best);
   }
+  if (steering) steering->setInterrupt(nullptr);
   halted = nullptr;  // it refers to this call's clock
   elapsed_before = seconds();
 }

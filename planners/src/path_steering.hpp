@@ -12,6 +12,7 @@
 // on the machine's speed either.
 #include <Eigen/Dense>
 #include <cstdint>
+#include <functional>
 #include <optional>
 #include <vector>
 
@@ -55,6 +56,10 @@ class PathSteering {
   std::uint64_t attempts() const { return attempts_; }
   std::uint64_t found() const { return found_; }
   std::uint64_t lpSolves() const { return std::uint64_t(steering_.lpSolves()); }
+  // Ends a search between its LPs when it holds (ZohSteering::setInterrupt).
+  void setInterrupt(std::function<bool()> interrupt) {
+    steering_.setInterrupt(std::move(interrupt));
+  }
 
  private:
   std::optional<SteeredSegment> validated(const Eigen::VectorXd& x, const SteerResult& r);

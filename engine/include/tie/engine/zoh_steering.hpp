@@ -38,6 +38,7 @@
 // only), so it is used from ONE thread at a time: keep one per thread, or call it from serial
 // code. Bad input is an InputError naming the field.
 #include <Eigen/Dense>
+#include <functional>
 #include <memory>
 #include <vector>
 
@@ -110,6 +111,10 @@ class ZohSteering {
 
   // LPs solved since construction (for benchmarks and tests of the warm starts).
   long lpSolves() const;
+  // A predicate checked before every step count of a search (steer, minimumTime): when it holds,
+  // the search ends as if nothing were found. For a caller whose budget runs out mid-search (a
+  // planner's time limit or stop); none by default.
+  void setInterrupt(std::function<bool()> interrupt);
 
  private:
   struct Impl;
