@@ -85,6 +85,7 @@ strip_times() {
 import json, sys
 d = json.load(sys.stdin)
 d["progress"] = [row[1] for row in d.get("progress", [])]
+d.pop("setup_seconds", None)  # the library build's wall-clock time
 print(json.dumps(d, sort_keys=True))'
 }
 
@@ -94,10 +95,7 @@ names=(plan "sample_paper_member" "sample_paper_fused" "sample_uniform_fused")
 outputs() {  # $1: the tie binary, $2: label, then the command prefix (env, qemu; may be empty)
   local bin=$1 label=$2
   shift 2
-  # The paper's TIE: with the steering on, a Nehalem's plan differed from the host's with the
-  # same libm (the steering LP, COIN-OR CLP, is outside what this check makes identical).
   "$@" "$bin" plan "$src/problems/quadrotor.yaml" --strategy tie --iterations 3000 \
-    --goal-connection off --refinement off \
     2>"$work/plan.$label.err" | strip_times >"$work/plan.$label" || fail "$label: tie plan"
   for sampler in "${samplers[@]}"; do
     read -r s p <<<"$sampler"
