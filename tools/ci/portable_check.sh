@@ -85,7 +85,7 @@ strip_times() {
 import json, sys
 d = json.load(sys.stdin)
 d["progress"] = [row[1] for row in d.get("progress", [])]
-d.pop("setup_seconds", None)  # the library build's wall-clock time
+d.pop("setup_seconds", None)  # the wall-clock time of the library build
 print(json.dumps(d, sort_keys=True))'
 }
 
