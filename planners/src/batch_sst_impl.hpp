@@ -157,7 +157,11 @@ struct BatchSST::Impl {
   // from the first dominated one on.
   std::vector<VertexId> insertChain(VertexId from, const std::vector<PlanControl>& tail,
                                     const std::vector<Eigen::VectorXd>& states, double cost);
-  // `tail` from best_path state `from` as the new best path, its states into the tree.
+  // `tail` from tree vertex `attach` (cost-to-come t0) as the new best path, its states into the
+  // tree (best_path.vertices names those that joined it).
+  void adoptTail(VertexId attach, double t0, const std::vector<PlanControl>& tail,
+                 const std::vector<Eigen::VectorXd>& states, double seconds);
+  // The same from best_path state `from`.
   void takePath(std::size_t from, const std::vector<PlanControl>& tail,
                 const std::vector<Eigen::VectorXd>& states, double seconds);
 };

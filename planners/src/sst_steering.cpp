@@ -49,17 +49,18 @@ std::vector<VertexId> BatchSST::Impl::insertChain(VertexId from,
   return ids;
 }
 
-// Records `tail` from the best-path state `from` (index into best_path) as the new best path and
-// inserts its states into the tree.
-void BatchSST::Impl::takePath(std::size_t from, const std::vector<PlanControl>& tail,
-                              const std::vector<Eigen::VectorXd>& states, double seconds) {
-  const VertexId attach = best_path.vertices[from];
-  double cost = best_path.costs[from];
+void BatchSST::Impl::adoptTail(VertexId attach, double t0, const std::vector<PlanControl>& tail,
+                               const std::vector<Eigen::VectorXd>& states, double seconds) {
+  double cost = t0;
   for (const PlanControl& c : tail) cost += c.steps * settings.planner.step;
-  const double t0 = best_path.costs[from];
   recordPath(attach, tail, cost, seconds);
   const std::vector<VertexId> ids = insertChain(attach, tail, states, t0);
   std::copy(ids.begin(), ids.end(), best_path.vertices.end() - std::ptrdiff_t(ids.size()));
+}
+
+void BatchSST::Impl::takePath(std::size_t from, const std::vector<PlanControl>& tail,
+                              const std::vector<Eigen::VectorXd>& states, double seconds) {
+  adoptTail(best_path.vertices[from], best_path.costs[from], tail, states, seconds);
 }
 
 bool BatchSST::Impl::connectToGoal(double seconds) {
@@ -95,10 +96,7 @@ bool BatchSST::Impl::connectToGoal(double seconds) {
   for (const PlanControl& c : tail) cost += c.steps * step;
   if (!(cost < best)) return false;
   ++connections;
-  recordPath(pick, tail, cost, seconds);
-  const std::vector<Eigen::VectorXd> states(segment->states.begin() + 1, segment->states.end());
-  const std::vector<VertexId> ids = insertChain(pick, tail, states, t);
-  std::copy(ids.begin(), ids.end(), best_path.vertices.end() - std::ptrdiff_t(ids.size()));
+  adoptTail(pick, t, tail, {segment->states.begin() + 1, segment->states.end()}, seconds);
   return true;
 }
 

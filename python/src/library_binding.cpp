@@ -194,12 +194,8 @@ std::string shapeText(const py::array& a) {
   return s + (a.ndim() == 1 ? ",)" : ")");
 }
 
-// The cost-to-come values and states of library.inside, checked as `tie inside` checks its rows:
-// finite numbers, t >= 0. Checked and used as copies the call owns (`tv`, `xv`): the kernels run
-// with the GIL released, when another Python thread may write to the caller's arrays, so what
-// was checked must be what is used.
-void checkPoints(const DoubleArray& t, const DoubleArray& x, int n, const std::vector<double>& tv,
-                 const std::vector<double>& xv) {
+// The shapes of library.inside's arrays: t (N,), x (N, n).
+void checkShapes(const DoubleArray& t, const DoubleArray& x, int n) {
   if (t.ndim() != 1) fail("t: expected a 1-D array of costs-to-come, got shape " + shapeText(t));
   if (x.ndim() != 2 || x.shape(1) != n) {
     fail("x: expected an array of shape (N, " + std::to_string(n) + "), got shape " + shapeText(x));
@@ -208,15 +204,21 @@ void checkPoints(const DoubleArray& t, const DoubleArray& x, int n, const std::v
     fail("t and x: " + std::to_string(t.shape(0)) + " costs-to-come for " +
          std::to_string(x.shape(0)) + " states");
   }
-  for (py::ssize_t i = 0; i < t.shape(0); ++i) {
+}
+
+// Their values, as `tie inside` checks its rows: finite numbers, t >= 0. Checked on the copies
+// the call owns and then uses: the kernels run with the GIL released, when another Python thread
+// may write to the caller's arrays, so what was checked must be what is used.
+void checkValues(const std::vector<double>& tv, const std::vector<double>& xv, int n) {
+  for (std::size_t i = 0; i < tv.size(); ++i) {
     if (!std::isfinite(tv[i]) || tv[i] < 0.0) {
       fail("t[" + std::to_string(i) + "]: the cost-to-come must be >= 0 and finite, got " +
            input::numberText(tv[i]));
     }
   }
-  for (py::ssize_t i = 0; i < x.shape(0) * n; ++i) {
+  for (std::size_t i = 0; i < xv.size(); ++i) {
     if (!std::isfinite(xv[i])) {
-      fail("x[" + std::to_string(i / n) + ", " + std::to_string(i % n) +
+      fail("x[" + std::to_string(i / std::size_t(n)) + ", " + std::to_string(i % std::size_t(n)) +
            "]: must be a finite number, got " + input::numberText(xv[i]));
     }
   }
@@ -225,13 +227,10 @@ void checkPoints(const DoubleArray& t, const DoubleArray& x, int n, const std::v
 py::array_t<bool> inside(const Library& lib, double cost, const DoubleArray& t,
                          const DoubleArray& x, int threads) {
   const int n = lib.library().dimension();
-  // The shapes first (a copy of a wrongly shaped array would read past it), then the copies.
-  const bool shaped = t.ndim() == 1 && x.ndim() == 2 && x.shape(1) == n && x.shape(0) == t.shape(0);
-  const std::vector<double> tv =
-      shaped ? std::vector<double>(t.data(), t.data() + t.shape(0)) : std::vector<double>();
-  const std::vector<double> xv =
-      shaped ? std::vector<double>(x.data(), x.data() + x.shape(0) * n) : std::vector<double>();
-  checkPoints(t, x, n, tv, xv);
+  checkShapes(t, x, n);
+  const std::vector<double> tv(t.data(), t.data() + t.shape(0));
+  const std::vector<double> xv(x.data(), x.data() + x.shape(0) * n);
+  checkValues(tv, xv, n);
   const auto count = static_cast<std::size_t>(t.shape(0));
   py::array_t<bool> keep(t.shape(0));
   const kernels::StatesView states(std::span<const double>(xv.data(), xv.size()), n, count);

@@ -280,14 +280,7 @@ TEST(BatchSST, IdenticalPlansForOneAndTwoThreads) {
         const PlanResult a = plan(p, config, strategy, 20000, 1, batch, 7);
         const PlanResult b = plan(p, config, strategy, 20000, 2, batch, 7);
         SCOPED_TRACE(name + " " + strategy + " batch " + std::to_string(batch));
-        EXPECT_EQ(a.solved, b.solved);
-        EXPECT_EQ(a.cost, b.cost);
-        ASSERT_EQ(a.states.size(), b.states.size());
-        for (std::size_t i = 0; i < a.states.size(); ++i) EXPECT_EQ(a.states[i], b.states[i]);
-        EXPECT_EQ(a.stats.vertices, b.stats.vertices);
-        EXPECT_EQ(a.stats.candidates, b.stats.candidates);
-        EXPECT_EQ(a.stats.rejected_by_inclusion, b.stats.rejected_by_inclusion);
-        EXPECT_EQ(a.stats.counters, b.stats.counters);
+        test::expectSamePlan(a, b);
       }
     }
   }

@@ -91,11 +91,7 @@ TEST(PlannerSteering, IdenticalPlansForOneAndTwoThreads) {
         const PlanResult a = plan(f, options, 10000, 1, batch, 7);
         const PlanResult b = plan(f, options, 10000, 2, batch, 7);
         SCOPED_TRACE(name + " batch " + std::to_string(batch));
-        EXPECT_EQ(a.solved, b.solved);
-        EXPECT_EQ(a.cost, b.cost);
-        ASSERT_EQ(a.states.size(), b.states.size());
-        for (std::size_t i = 0; i < a.states.size(); ++i) EXPECT_EQ(a.states[i], b.states[i]);
-        EXPECT_EQ(a.stats.vertices, b.stats.vertices);
+        test::expectSamePlan(a, b);
         EXPECT_EQ(a.stats.steer_lps, b.stats.steer_lps);
         EXPECT_EQ(a.stats.goal_connections, b.stats.goal_connections);
         EXPECT_EQ(a.stats.refinements, b.stats.refinements);

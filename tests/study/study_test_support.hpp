@@ -84,6 +84,21 @@ inline std::vector<std::vector<std::string>> sortedRowsWithoutTime(const Csv& cs
   return rows;
 }
 
+// The expected refusal of a run whose folder holds records that do not belong.
+inline std::string refusal(const fs::path& out, const std::vector<std::string>& defects) {
+  std::string s = "tie: error: " + out.string() +
+                  " holds records that are not finished trials of this study (use --rebuild to "
+                  "move them aside and rerun their trials, or another --out):";
+  for (const std::string& d : defects) s += "\n  " + d;
+  return s + "\n";
+}
+// The expected refusal of `tie study --verify` on a folder with those defects.
+inline std::string verifyRefusal(const fs::path& out, const std::vector<std::string>& defects) {
+  std::string s = "tie: error: " + out.string() + " is not a consistent study:";
+  for (const std::string& d : defects) s += "\n  " + d;
+  return s + "\n";
+}
+
 // The record files under DIR/trials, by path relative to DIR.
 inline std::map<std::string, nlohmann::json> records(const fs::path& dir) {
   std::map<std::string, nlohmann::json> out;

@@ -26,21 +26,6 @@ using namespace tie_test;
 
 const std::string kToy2d = std::string(TIE_SOURCE_DIR) + "/problems/toy2d.yaml";
 
-// The expected refusal of a run whose folder holds records that do not belong.
-std::string refusal(const fs::path& out, const std::vector<std::string>& defects) {
-  std::string s = "tie: error: " + out.string() +
-                  " holds records that are not finished trials of this study (use --rebuild to "
-                  "move them aside and rerun their trials, or another --out):";
-  for (const std::string& d : defects) s += "\n  " + d;
-  return s + "\n";
-}
-
-std::string verifyRefusal(const fs::path& out, const std::vector<std::string>& defects) {
-  std::string s = "tie: error: " + out.string() + " is not a consistent study:";
-  for (const std::string& d : defects) s += "\n  " + d;
-  return s + "\n";
-}
-
 fs::path trialFile(const fs::path& out, const std::string& label, int k) {
   return out / "trials" / "toy2d" / label / ("trial-" + std::to_string(k) + ".json");
 }

@@ -31,20 +31,6 @@ const std::string kLink =
     "a symbolic link (a study keeps its own files only: what it points to is neither read nor "
     "written)";
 
-std::string refusal(const fs::path& out, const std::vector<std::string>& defects) {
-  std::string s = "tie: error: " + out.string() +
-                  " holds records that are not finished trials of this study (use --rebuild to "
-                  "move them aside and rerun their trials, or another --out):";
-  for (const std::string& d : defects) s += "\n  " + d;
-  return s + "\n";
-}
-
-std::string verifyRefusal(const fs::path& out, const std::vector<std::string>& defects) {
-  std::string s = "tie: error: " + out.string() + " is not a consistent study:";
-  for (const std::string& d : defects) s += "\n  " + d;
-  return s + "\n";
-}
-
 // Every entry under dir (links not followed) with its kind and, for regular files, its bytes.
 std::map<std::string, std::string> snapshot(const fs::path& dir) {
   std::map<std::string, std::string> entries;

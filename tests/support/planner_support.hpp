@@ -146,6 +146,19 @@ inline PlanResult planWith(const Problem& p, const PlanConfig& config,
   return setup.solve();
 }
 
+// Two runs that must have planned the same (e.g. 1 and 2 threads, same seed and budget): the same
+// path, bit for bit, the same tree size and the same counters.
+inline void expectSamePlan(const PlanResult& a, const PlanResult& b) {
+  EXPECT_EQ(a.solved, b.solved);
+  EXPECT_EQ(a.cost, b.cost);
+  ASSERT_EQ(a.states.size(), b.states.size());
+  for (std::size_t i = 0; i < a.states.size(); ++i) EXPECT_EQ(a.states[i], b.states[i]);
+  EXPECT_EQ(a.stats.vertices, b.stats.vertices);
+  EXPECT_EQ(a.stats.candidates, b.stats.candidates);
+  EXPECT_EQ(a.stats.rejected_by_inclusion, b.stats.rejected_by_inclusion);
+  EXPECT_EQ(a.stats.counters, b.stats.counters);
+}
+
 inline void expectValidPlan(const Problem& p, const PlannerParams& planner, const PlanResult& r) {
   ASSERT_TRUE(r.solved) << p.name;
   const ZeroOrderHold zoh(p.system, r.step);
