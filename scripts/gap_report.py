@@ -9,10 +9,16 @@ minimum time to the goal with obstacles ignored, an LP over zero-order-hold cont
 planner's step (docs/steering.md). No valid plan is faster, so cost / bound >= 1 and 1 is the
 optimum where the obstacles do not bind (quadrotor_free, Kino-PAX's empty set). The table gives,
 per planner, the median best cost and its ratio to the bound at each time, the solved count at the
-last time, the median time to the first solution, and the two-sided Mann-Whitney p-value of the
-last column against the first planner of the problem (unsolved trials count as +infinity).
+last time, the median time to the first solution, the median iterations run by the last time,
+and the two-sided Mann-Whitney p-value of the last column against the first planner of the
+problem (unsolved trials count as +infinity).
+
+STUDY_DIR may also be a copy of a study's results.csv alone (docs/results/data/gap/): a problem
+whose file study.json does not name (or that no longer exists there) is looked up by name under
+the repository's problems/.
 """
 import argparse
+import glob
 import json
 import math
 import os
@@ -34,6 +40,18 @@ def bound(tie, problem_file):
         sys.exit(f"gap_report: tie bound {problem_file}: {out.stderr.strip()}")
     doc = json.loads(out.stdout)
     return doc["lower"], doc["upper"]
+
+
+def problem_file(study, name):
+    """The problem's file: the one study.json names if it exists, else problems/**/NAME.yaml."""
+    header = os.path.join(study, "study.json")
+    if os.path.exists(header):
+        path = json.load(open(header))["problems"].get(name, {}).get("file")
+        if path and os.path.exists(path):
+            return path
+    for found in glob.glob(os.path.join(ROOT, "problems", "**", name + ".yaml"), recursive=True):
+        return found
+    sys.exit(f"gap_report: no problem file for {name} (neither in study.json nor under problems/)")
 
 
 def median_inf(values):
@@ -59,16 +77,15 @@ def main():
     ap.add_argument("--plot")
     args = ap.parse_args()
     times = [float(t) for t in args.times.split(",")]
-    header = json.load(open(os.path.join(args.study, "study.json")))
     runs = study_data.load(args.study)
     figures = []
     for problem, planners in runs.items():
-        lower, upper = bound(args.tie, header["problems"][problem]["file"])
+        lower, upper = bound(args.tie, problem_file(args.study, problem))
         print(f"### {problem}: minimum time {fmt(lower)} s"
               + ("" if lower == upper else f" (≤ {fmt(upper)} s)") + ", obstacles ignored\n")
         print("| planner | " + " | ".join(f"{t:g} s: cost (/ bound)" for t in times)
-              + " | solved | first solution, s | p vs first |")
-        print("|---|" + "---|" * (len(times) + 3))
+              + " | solved | first solution, s | iterations | p vs first |")
+        print("|---|" + "---|" * (len(times) + 4))
         names = study_data.strategy_order(list(planners))
         last = {}
         for name in names:
@@ -79,9 +96,11 @@ def main():
             last[name] = [r.best_at(times[-1]) for r in planners[name]]
             solved = sum(not math.isnan(x) for x in last[name])
             first = median_inf([first_solution(r) for r in planners[name]])
+            its = float(np.median([r.iterations[np.searchsorted(r.times, times[-1] + 1e-9) - 1]
+                                   for r in planners[name]]))
             p = "" if name == names[0] else f"{rank_sum_p(last[names[0]], last[name]):.3f}"
             print(f"| {name} | " + " | ".join(cells)
-                  + f" | {solved}/{len(planners[name])} | {fmt(first)} | {p} |")
+                  + f" | {solved}/{len(planners[name])} | {fmt(first)} | {its / 1e3:.0f}k | {p} |")
         print()
         figures.append((problem, lower, planners, names))
     if args.plot:
