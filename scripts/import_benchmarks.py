@@ -119,7 +119,7 @@ def matrix(name, rows):
 
 
 def problem_text(header, name, description, dims, order, u_max, lower, upper, start, goal,
-                 radius, boxes, planner):
+                 radius, boxes, planner, goal_indices=None):
     a, b = integrator_model(dims, order)
     out = io.StringIO()
     out.write(header + "\n")
@@ -129,7 +129,8 @@ def problem_text(header, name, description, dims, order, u_max, lower, upper, st
     out.write(f"controls:\n  box: {{lower: {vec([-u_max] * dims)}, upper: {vec([u_max] * dims)}}}\n")
     out.write(f"state_bounds:\n  lower: {vec(lower)}\n  upper: {vec(upper)}\n")
     out.write(f"start: {vec(start)}\n")
-    out.write(f"goal: {{center: {vec(goal)}, radius: {num(radius)}}}\n")
+    indices = f", indices: {vec(goal_indices)}" if goal_indices else ""
+    out.write(f"goal: {{center: {vec(goal)}, radius: {num(radius)}{indices}}}\n")
     if boxes:
         out.write("obstacles:\n  state_boxes:\n")
         for lo, hi in boxes:
@@ -188,16 +189,24 @@ def fix_kinopax_box(values, row, fixes):
 KINOPAX_TRANSLATION = """\
 Translation (docs/benchmarks.md): the 6-D double integrator of Kino-PAX, x = [x, y, z, vx, vy,
 vz], u = [ax, ay, az] in [-0.2, 0.2]^3, positions in the workspace [0, 1]^3, velocities in
-[-0.3, 0.3]^3; start (0.1, 0.08, 0.05) at rest. Kino-PAX's goal is the position within 0.05 of
-(0.8, 0.95, 0.9), velocity free; tie's goals are full-state balls, so this is the "arrive at
-rest" variant: the ball of radius 0.05 about (0.8, 0.95, 0.9, 0, 0, 0). The robot is a point:
+[-0.3, 0.3]^3; start (0.1, 0.08, 0.05) at rest. {goal} The robot is a point:
 each CSV row (min x y z, max x y z) is a state box over that position box and the whole velocity
 range. Kino-PAX checks the bounding box of each motion segment (open boxes); tie checks the state
 after every step of 0.1 s (closed boxes). Planner: step 0.1 s and a control held 1 to 10 steps as
 in Kino-PAX; SST radii and the tie section of the fixture of `tie bound`."""
 
+# The two goals of each obstacle set: Kino-PAX's own, and the full-state ball.
+KINOPAX_GOALS = {
+    "": ("Kino-PAX's goal, as its benchmark has it: the position\nwithin 0.05 of (0.8, 0.95, 0.9), "
+         "velocity free (goal indices [0, 1, 2]).", "with Kino-PAX's position goal"),
+    "_rest": ("Kino-PAX's goal is the position within 0.05 of\n(0.8, 0.95, 0.9), velocity free; this "
+              "is the \"arrive at rest\" variant: the full-state ball of\nradius 0.05 about "
+              "(0.8, 0.95, 0.9, 0, 0, 0).", "arriving at rest"),
+}
 
-def kinopax_problem(source, name_set):
+
+def kinopax_problems(source, name_set):
+    """[(name, text)] for both goals of one obstacle set, or ([], why) when it cannot be posed."""
     csv_path = source / "kinopax" / name_set / "obstacles.csv"
     rows = read_kinopax_boxes(csv_path)
     fixes, boxes = [], []
@@ -212,28 +221,33 @@ def kinopax_problem(source, name_set):
             why.append(f"the start lies in the box of row {', '.join(map(str, start_in))}")
         if goal_in:
             why.append(f"the goal position lies in the box of row {', '.join(map(str, goal_in))}")
-        return None, "; ".join(why)
-    name = f"kinopax_{name_set}_rest"
-    notes = KINOPAX_TRANSLATION
-    if fixes:
-        notes += ("\n\nBoxes that are not proper boxes in the CSV (a reversed interval is read as its "
-                  "swap,\nan interval without thickness is thickened to 0.03 = 0.3 m/s x 0.1 s, "
-                  "centred):\n" + "\n".join("  " + f for f in fixes))
-    header = file_header(
-        f"{name}: the Kino-PAX benchmark '{name_set}', arriving at rest (docs/benchmarks.md).",
-        f"Source: Kino-PAX, {KINOPAX_REPO}\n"
-        f"  include/config/obstacles/{name_set}/obstacles.csv ({len(rows)} boxes)\n"
-        "  the model, start and goal: include/config/config.h, examples/gpu/benchMain.cu",
-        notes, source / "kinopax" / "LICENSE")
+        return [], "; ".join(why)
     lower = [0, 0, 0] + [-KINOPAX_VEL] * 3
     upper = [1, 1, 1] + [KINOPAX_VEL] * 3
     state_boxes = [(lo + [-KINOPAX_VEL] * 3, hi + [KINOPAX_VEL] * 3) for lo, hi in boxes]
-    text = problem_text(
-        header, name, f"Kino-PAX {name_set}: 6-D double integrator among {len(boxes)} boxes, "
-        "arriving at rest", 3, 2, KINOPAX_ACC, lower, upper, list(KINOPAX_START) + [0, 0, 0],
-        list(KINOPAX_GOAL) + [0, 0, 0], KINOPAX_GOAL_RADIUS, state_boxes,
-        planner_section(KINOPAX_STEP, KINOPAX_HOLD))
-    return (name, text), None
+    made = []
+    for suffix, (goal_text, goal_words) in KINOPAX_GOALS.items():
+        name = f"kinopax_{name_set}{suffix}"
+        notes = KINOPAX_TRANSLATION.format(goal=goal_text)
+        if fixes:
+            notes += ("\n\nBoxes that are not proper boxes in the CSV (a reversed interval is read "
+                      "as its swap,\nan interval without thickness is thickened to 0.03 = 0.3 m/s "
+                      "x 0.1 s, centred):\n" + "\n".join("  " + f for f in fixes))
+        header = file_header(
+            f"{name}: the Kino-PAX benchmark '{name_set}', {goal_words} (docs/benchmarks.md).",
+            f"Source: Kino-PAX, {KINOPAX_REPO}\n"
+            f"  include/config/obstacles/{name_set}/obstacles.csv ({len(rows)} boxes)\n"
+            "  the model, start and goal: include/config/config.h, examples/gpu/benchMain.cu",
+            notes, source / "kinopax" / "LICENSE")
+        position_goal = suffix == ""
+        goal = list(KINOPAX_GOAL) + ([] if position_goal else [0, 0, 0])
+        text = problem_text(
+            header, name, f"Kino-PAX {name_set}: 6-D double integrator among {len(boxes)} boxes, "
+            f"{goal_words}", 3, 2, KINOPAX_ACC, lower, upper, list(KINOPAX_START) + [0, 0, 0],
+            goal, KINOPAX_GOAL_RADIUS, state_boxes, planner_section(KINOPAX_STEP, KINOPAX_HOLD),
+            goal_indices=[0, 1, 2] if position_goal else None)
+        made.append((name, text))
+    return made, None
 
 
 # ---------------------------------------------------------------------------------------------
@@ -336,10 +350,10 @@ def generate(source):
     for set_dir in sorted((source / "kinopax").iterdir()):
         if not (set_dir / "obstacles.csv").is_file():
             continue
-        made, why = kinopax_problem(source, set_dir.name)
-        if made:
-            files[made[0] + ".yaml"] = made[1]
-        else:
+        made, why = kinopax_problems(source, set_dir.name)
+        for name, text in made:
+            files[name + ".yaml"] = text
+        if not made:
             skipped.append((f"kinopax/{set_dir.name}/obstacles.csv", why))
     for env_path in sorted((source / "dynobench" / "envs").rglob("*.yaml")):
         made, why = dynobench_problem(source, env_path)

@@ -28,8 +28,11 @@ def draw(ax, doc):
         ax.add_patch(Rectangle((b_lo[0], b_lo[1]), b_hi[0] - b_lo[0], b_hi[1] - b_lo[1],
                                facecolor="0.35", edgecolor="black", zorder=3))
     goal = geo["goal"]
-    ax.add_patch(Circle(goal["center"][:2], goal["radius"], facecolor="none",
-                        edgecolor="tab:blue", linewidth=1.5, zorder=4))
+    # The goal ball in the plotted plane (coordinates 0 and 1); a goal on other coordinates
+    # (its "indices") has no circle there.
+    if goal.get("indices", [0, 1])[:2] == [0, 1]:
+        ax.add_patch(Circle(goal["center"][:2], goal["radius"], facecolor="none",
+                            edgecolor="tab:blue", linewidth=1.5, zorder=4))
     ax.plot(*geo["start"][:2], "o", color="black", zorder=5)
     if doc["solved"]:
         xs = [s[0] for s in doc["states"]]

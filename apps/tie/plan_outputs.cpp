@@ -143,6 +143,7 @@ nlohmann::ordered_json plotDocument(const Problem& p, double step,
       {"state_boxes", boxes},
       {"start", toJson(p.start)},
       {"goal", {{"center", toJson(p.goal.center)}, {"radius", p.goal.radius}}}};
+  if (p.goal.partial()) doc["problem_geometry"]["goal"]["indices"] = p.goal.indices;
   return doc;
 }
 

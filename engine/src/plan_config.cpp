@@ -141,7 +141,8 @@ void PlanConfig::validate(const Problem& p, const Reporter& r) const {
   if (const std::string why = reachOptionsViolation(ReachOptions::fromParams(tie), p.dimension());
       !why.empty())
     r.fail("tie", "the reachability library is too large: " + why);
-  const double radius = reachRadiusBound(p.system, p.start, p.goal, tie.horizon);
+  const double radius =
+      reachRadiusBound(p.system, p.start, outerGoalEllipsoid(p.goal, p.state_bounds), tie.horizon);
   if (!(radius <= kMaxReachRadius))
     r.fail("tie.horizon",
            "the reachable sets over " + numberText(tie.horizon) + " s may reach a radius of " +

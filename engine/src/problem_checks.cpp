@@ -116,7 +116,26 @@ void checkStartGoal(const Eigen::VectorXd& start, const GoalRegion& goal, Eigen:
                     const Reporter& r) {
   checkLength(r, start, "start", n, kStateDim);
   checkFinite(r, start, "start");
-  checkLength(r, goal.center, "goal.center", n, kStateDim);
+  const int nn = static_cast<int>(n);
+  for (std::size_t i = 0; i < goal.indices.size(); ++i) {
+    const std::string path = elementPath("goal.indices", Eigen::Index(i));
+    checkStateIndex(r, goal.indices[i], path, nn);
+    if (i > 0 && goal.indices[i] <= goal.indices[i - 1]) {
+      r.fail(path, std::to_string(goal.indices[i]) + " does not follow " +
+                       std::to_string(goal.indices[i - 1]) +
+                       " (list the goal's coordinates once each, in increasing order)");
+    }
+  }
+  if (goal.partial()) {
+    const auto k = static_cast<Eigen::Index>(goal.indices.size());
+    if (goal.center.size() != k) {
+      r.fail("goal.center", "has " + input::countOf(goal.center.size(), "entry", "entries") +
+                                ", expected " + std::to_string(k) +
+                                " (one per coordinate of goal.indices)");
+    }
+  } else {
+    checkLength(r, goal.center, "goal.center", n, kStateDim);
+  }
   checkFinite(r, goal.center, "goal.center");
   checkPositive(r, goal.radius, "goal.radius");
 }
@@ -131,9 +150,12 @@ void checkBoundsStartGoal(const Problem& p, Eigen::Index n, const Reporter& r) {
                                           numberText(lo) + ", " + numberText(hi) + "]");
     }
   }
-  const Eigen::VectorXd nearest =
-      p.goal.center.cwiseMax(p.state_bounds.lower).cwiseMin(p.state_bounds.upper);
-  if ((nearest - p.goal.center).norm() > p.goal.radius) {
+  // The state bounds' point nearest the goal's centre (in the goal's coordinates; the others
+  // are free, any value in the bounds will do).
+  const Eigen::VectorXd nearest = p.goal.embed(p.state_bounds.lower)
+                                      .cwiseMax(p.state_bounds.lower)
+                                      .cwiseMin(p.state_bounds.upper);
+  if (!p.goal.contains(nearest)) {
     r.fail("goal", "the goal ball (radius " + numberText(p.goal.radius) +
                        ") lies entirely outside the state bounds");
   }

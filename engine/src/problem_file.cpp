@@ -77,10 +77,18 @@ ControlSet readControls(Reporter& r, const Field& f) {
 }
 
 GoalRegion readGoal(Reporter& r, const Field& f) {
-  const MapView goal(r, f, {"center", "radius"});
+  const MapView goal(r, f, {"center", "radius", "indices"});
   GoalRegion g;
   g.center = readVector(r, goal.require("center"));
   g.radius = readNumber(r, goal.require("radius"));
+  if (const auto indices = goal.get("indices")) {
+    const auto entries = elements(r, *indices, "a list of state indices");
+    if (entries.empty()) {
+      r.failAt(indices->line(), indices->path(),
+               "is empty (list the goal's coordinates, or leave indices out for all of them)");
+    }
+    for (const Field& i : entries) g.indices.push_back(readInt(r, i));
+  }
   return g;
 }
 

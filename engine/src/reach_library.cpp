@@ -150,10 +150,11 @@ std::string timeLabel(double t) {
 // The inputs of a library, refused with InputError before any work (limits.hpp): the model with
 // the problem checks' own messages, then the options.
 void checkLibraryInputs(const LinearSystem& sys, const Eigen::VectorXd& start,
-                        const GoalRegion& goal, const ReachOptions& opt) {
+                        const GoalRegion& goal, const AxisEllipsoid& goal_set,
+                        const ReachOptions& opt) {
   validateModel(sys, start, goal, "reach");
   opt.validate(int(sys.A.rows()), input::Reporter("reach"));
-  const double radius = reachRadiusBound(sys, start, goal, opt.horizon);
+  const double radius = reachRadiusBound(sys, start, goal_set, opt.horizon);
   if (!(radius <= kMaxReachRadius))
     throw InputError("reach: horizon: the reachable sets over " + timeLabel(opt.horizon) +
                      " s may reach a radius of " + timeLabel(radius) +
@@ -163,11 +164,11 @@ void checkLibraryInputs(const LinearSystem& sys, const Eigen::VectorXd& start,
 
 }  // namespace
 
-double goalInflation(const LinearSystem& sys, const GoalRegion& goal, double delta) {
+double goalInflation(const LinearSystem& sys, const AxisEllipsoid& goal, double delta) {
   const double normA = spectralNorm(sys.A);
   const Eigen::VectorXd p = sys.controls.middle();
-  const double beta =
-      (sys.A * goal.center + sys.B * p + sys.c).norm() + normA * goal.radius + sys.maxInputSpeed();
+  const double beta = (sys.A * goal.center + sys.B * p + sys.c).norm() +
+                      normA * goal.axes.maxCoeff() + sys.maxInputSpeed();
   return beta * growth(normA, delta);
 }
 
@@ -190,26 +191,49 @@ double ReachLibrary::lowerBound(const Eigen::Ref<const Eigen::VectorXd>& start) 
 }
 
 ReachLibrary ReachLibrary::build(const Problem& problem, const ReachOptions& options) {
-  return build(problem.system, problem.start, problem.goal, options);
+  validateModel(problem.system, problem.start, problem.goal, "reach");
+  const Box& bounds = problem.state_bounds;
+  if (problem.goal.partial() &&
+      (bounds.lower.size() != problem.start.size() || bounds.upper.size() != problem.start.size() ||
+       !(bounds.lower.array() <= bounds.upper.array()).all())) {
+    throw InputError(
+        "reach: state_bounds: not a box of the state's dimension, which a goal on "
+        "some coordinates needs (its free coordinates range over it)");
+  }
+  return build(problem.system, problem.start, problem.goal,
+               outerGoalEllipsoid(problem.goal, problem.state_bounds), options);
 }
 
 ReachLibrary ReachLibrary::build(const LinearSystem& sys, const Eigen::VectorXd& start,
-                                 const GoalRegion& goal, const ReachOptions& opt) {
-  checkLibraryInputs(sys, start, goal, opt);
+                                 const GoalRegion& goal, const ReachOptions& options) {
+  if (goal.partial()) {
+    throw InputError(
+        "reach: goal.indices: a goal on some coordinates needs the state bounds (its free "
+        "coordinates range over them): build the library from the Problem");
+  }
+  return build(sys, start, goal, outerGoalEllipsoid(goal, Box{}), options);
+}
+
+ReachLibrary ReachLibrary::build(const LinearSystem& sys, const Eigen::VectorXd& start,
+                                 const GoalRegion& goal, const AxisEllipsoid& goal_set,
+                                 const ReachOptions& opt) {
+  checkLibraryInputs(sys, start, goal, goal_set, opt);
 
   ReachLibrary lib;
   const int n = sys.stateDimension();
   lib.dimension_ = n;
   lib.options_ = opt;
   const int last = static_cast<int>(std::ceil(opt.horizon / opt.delta - 1e-9));
-  lib.goal_inflation_ = opt.inflate_goal ? tie::goalInflation(sys, goal, opt.delta) : 0.0;
-  lib.inflated_goal_ = {goal.center, goal.radius + lib.goal_inflation_};
+  lib.goal_inflation_ = opt.inflate_goal ? tie::goalInflation(sys, goal_set, opt.delta) : 0.0;
+  lib.inflated_goal_ = {goal_set.center, goal_set.axes.array() + lib.goal_inflation_};
 
   const SignedSystem fwd = signedSystem(sys, +1.0), bwd = signedSystem(sys, -1.0);
   const auto fwd_centers = exactCenters(fwd, start, opt.delta, last);
-  const auto bwd_centers = exactCenters(bwd, goal.center, opt.delta, last);
+  const auto bwd_centers = exactCenters(bwd, goal_set.center, opt.delta, last);
   const Eigen::MatrixXd I = Eigen::MatrixXd::Identity(n, n);
-  const double r0 = lib.inflated_goal_.radius;
+  // The sphere bound carries a ball: the inflated goal's largest axis.
+  const double r0 = lib.inflated_goal_.axes.maxCoeff();
+  const Eigen::MatrixXd goal_shape = lib.inflated_goal_.axes.array().square().matrix().asDiagonal();
 
   // Member shapes per grid point: families[f][k], forward families first.
   std::vector<std::vector<detail::FactoredShape>> fwd_shapes, bwd_shapes;
@@ -230,7 +254,7 @@ ReachLibrary ReachLibrary::build(const LinearSystem& sys, const Eigen::VectorXd&
   } else {
     const auto rec_f =
         recursionSystem(sys, fwd, opt.start_radius * opt.start_radius * I, opt, last);
-    const auto rec_b = recursionSystem(sys, bwd, r0 * r0 * I, opt, last);
+    const auto rec_b = recursionSystem(sys, bwd, goal_shape, opt, last);
     const auto dirs = initialDirections(n, opt.directions);
     const int families = 1 + opt.directions;
     fwd_shapes.resize(families);

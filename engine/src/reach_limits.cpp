@@ -21,12 +21,13 @@ std::int64_t gridPoints(double delta, double horizon) {
 }
 
 double reachRadiusBound(const LinearSystem& sys, const Eigen::VectorXd& start,
-                        const GoalRegion& goal, double horizon) {
+                        const AxisEllipsoid& goal, double horizon) {
   const double a = spectralNorm(sys.A);
   const double carry = std::exp(a * horizon);
   const double growth = a > 0.0 ? std::expm1(a * horizon) / a : horizon;
   const double speed = spectralNorm(sys.B) * sys.controls.radius() + sys.c.norm();
-  const double bound = carry * (start.norm() + goal.center.norm() + goal.radius) + growth * speed;
+  const double bound =
+      carry * (start.norm() + goal.center.norm() + goal.axes.maxCoeff()) + growth * speed;
   return std::isnan(bound) ? std::numeric_limits<double>::infinity() : bound;
 }
 

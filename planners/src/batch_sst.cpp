@@ -170,7 +170,11 @@ void BatchSST::Impl::extend(int i, std::uint64_t index, Scratch& sc) {
   RandomStream rng(extend_seed, index);
   const auto& pp = settings.planner;
   if (rng.uniform() < pp.goal_bias) {
-    samples.col(i) = problem.goal.center + problem.goal.radius * sampleUnitBall(rng, n);
+    // A point of the goal ball; for a goal on some coordinates the sample keeps the others.
+    const GoalRegion& goal = problem.goal;
+    const Eigen::VectorXd in_ball =
+        goal.center + goal.radius * sampleUnitBall(rng, int(goal.center.size()));
+    samples.col(i) = goal.embed(samples.col(i), in_ball);
   }
   const VertexId parent = select(i);
   parents[i] = parent;

@@ -25,6 +25,10 @@ bool sameLibraryInputs(const Problem& p, const ReachOptions& po, const Problem& 
   return controls && same(p.system.A, q.system.A) && same(p.system.B, q.system.B) &&
          same(p.system.c, q.system.c) && same(p.start, q.start) &&
          same(p.goal.center, q.goal.center) && p.goal.radius == q.goal.radius &&
+         p.goal.indices == q.goal.indices &&
+         // A goal on some coordinates starts the backward sets from the bounds too.
+         (!p.goal.partial() || (same(p.state_bounds.lower, q.state_bounds.lower) &&
+                                same(p.state_bounds.upper, q.state_bounds.upper))) &&
          po.method == qo.method && po.delta == qo.delta && po.horizon == qo.horizon &&
          po.directions == qo.directions && po.substeps == qo.substeps &&
          po.inflate_goal == qo.inflate_goal && po.start_radius == qo.start_radius &&

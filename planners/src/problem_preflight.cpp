@@ -68,12 +68,12 @@ void checkStart(const Problem& p, const StateValidityChecker& validity) {
 }
 
 void checkGoal(const Problem& p, const StateValidityChecker& validity) {
-  const std::vector<Eigen::VectorXd> points = goalTestPoints(p.goal);
+  const std::vector<Eigen::VectorXd> points = goalTestPoints(p.goal, p.state_bounds);
   for (const Eigen::VectorXd& x : points)
     if (validity.isValid(x)) return;
   throw InputError(p.name + ": goal ball (centre " + vectorText(p.goal.center) + ", radius " +
                    numberText(p.goal.radius) + ") lies in obstacles: its centre " +
-                   refusalOf(p, p.goal.center) + ", and none of the " +
+                   refusalOf(p, points.front()) + ", and none of the " +
                    std::to_string(points.size()) +
                    " points of the ball tested (its centre, points on its axes, " +
                    std::to_string(kGoalSamplePoints) +
@@ -82,7 +82,9 @@ void checkGoal(const Problem& p, const StateValidityChecker& validity) {
 
 std::optional<std::string> inflationWarning(const Problem& p, const ReachOptions& o) {
   if (!o.inflate_goal) return std::nullopt;
-  const double inflation = goalInflation(p.system, p.goal, o.delta);
+  if (p.goal.partial()) return std::nullopt;  // its free coordinates already span the bounds
+  const double inflation =
+      goalInflation(p.system, outerGoalEllipsoid(p.goal, p.state_bounds), o.delta);
   const double radius = p.goal.radius + inflation;
   // The point of the bounds farthest from the goal's centre is one of their corners.
   const Eigen::VectorXd far = (p.state_bounds.lower - p.goal.center)
@@ -98,27 +100,37 @@ std::optional<std::string> inflationWarning(const Problem& p, const ReachOptions
 
 }  // namespace
 
-std::vector<Eigen::VectorXd> goalTestPoints(const GoalRegion& goal) {
-  const Eigen::Index n = goal.center.size();
-  std::vector<Eigen::VectorXd> points{goal.center};
+std::vector<Eigen::VectorXd> goalTestPoints(const GoalRegion& goal, const Box& state_bounds) {
+  const Eigen::Index k = goal.center.size();
+  const Eigen::VectorXd middle =
+      goal.partial() ? Eigen::VectorXd(0.5 * (state_bounds.lower + state_bounds.upper))
+                     : goal.center;
+  std::vector<Eigen::VectorXd> points{goal.embed(middle)};
   // On the axes at half and nearly full radius (the boundary itself is a rounding away from
   // outside the ball).
   for (const double f : {0.5, 1.0 - 1e-9})
-    for (Eigen::Index i = 0; i < n; ++i)
+    for (Eigen::Index i = 0; i < k; ++i)
       for (const double sign : {-1.0, 1.0}) {
         Eigen::VectorXd x = goal.center;
         x[i] += sign * f * goal.radius;
-        points.push_back(x);
+        points.push_back(goal.embed(middle, x));
       }
-  // Spread uniformly over the ball: a normal direction, radius r u^(1/n).
+  // Spread uniformly over the ball: a normal direction, radius r u^(1/k); free coordinates
+  // uniform in the bounds.
   FixedSequence seq;
-  for (int k = 0; k < kGoalSamplePoints; ++k) {
-    Eigen::VectorXd d(n);
-    for (Eigen::Index i = 0; i < n; ++i) d[i] = seq.normal();
+  for (int j = 0; j < kGoalSamplePoints; ++j) {
+    Eigen::VectorXd d(k);
+    for (Eigen::Index i = 0; i < k; ++i) d[i] = seq.normal();
     const double norm = d.norm();
     if (!(norm > 0.0)) continue;
-    const double r = goal.radius * std::pow(seq.uniform(), 1.0 / double(n));
-    points.push_back(goal.center + d * (r / norm));
+    const double r = goal.radius * std::pow(seq.uniform(), 1.0 / double(k));
+    Eigen::VectorXd rest = middle;
+    if (goal.partial()) {
+      for (Eigen::Index i = 0; i < rest.size(); ++i)
+        rest[i] =
+            state_bounds.lower[i] + seq.uniform() * (state_bounds.upper[i] - state_bounds.lower[i]);
+    }
+    points.push_back(goal.embed(rest, goal.center + d * (r / norm)));
   }
   return points;
 }

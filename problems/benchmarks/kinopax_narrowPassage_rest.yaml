@@ -10,13 +10,12 @@
 # Translation (docs/benchmarks.md): the 6-D double integrator of Kino-PAX, x = [x, y, z, vx, vy,
 # vz], u = [ax, ay, az] in [-0.2, 0.2]^3, positions in the workspace [0, 1]^3, velocities in
 # [-0.3, 0.3]^3; start (0.1, 0.08, 0.05) at rest. Kino-PAX's goal is the position within 0.05 of
-# (0.8, 0.95, 0.9), velocity free; tie's goals are full-state balls, so this is the "arrive at
-# rest" variant: the ball of radius 0.05 about (0.8, 0.95, 0.9, 0, 0, 0). The robot is a point:
-# each CSV row (min x y z, max x y z) is a state box over that position box and the whole
-# velocity range. Kino-PAX checks the bounding box of each motion segment (open boxes); tie
-# checks the state after every step of 0.1 s (closed boxes). Planner: step 0.1 s and a control
-# held 1 to 10 steps as in Kino-PAX; SST radii and the tie section of the fixture of `tie
-# bound`.
+# (0.8, 0.95, 0.9), velocity free; this is the "arrive at rest" variant: the full-state ball of
+# radius 0.05 about (0.8, 0.95, 0.9, 0, 0, 0). The robot is a point: each CSV row (min x y z,
+# max x y z) is a state box over that position box and the whole velocity range. Kino-PAX checks
+# the bounding box of each motion segment (open boxes); tie checks the state after every step of
+# 0.1 s (closed boxes). Planner: step 0.1 s and a control held 1 to 10 steps as in Kino-PAX; SST
+# radii and the tie section of the fixture of `tie bound`.
 #
 # The source is MIT-licensed; its licence, which this derived file carries:
 #

@@ -121,6 +121,7 @@ py::dict toDict(const ProblemFile& file) {
   py::dict goal;
   goal["center"] = toArray(p.goal.center);
   goal["radius"] = p.goal.radius;
+  if (p.goal.partial()) goal["indices"] = py::cast(p.goal.indices);
   d["goal"] = goal;
   py::dict obstacles;
   if (!p.obstacles.state_boxes.empty()) {

@@ -23,6 +23,7 @@
 #include "planner_support.hpp"
 #include "tie/ompl/ompl_problem.hpp"
 #include "tie/ompl/time_informed_sst.hpp"
+#include "tie/planners/problem_validity_checker.hpp"
 
 namespace tie {
 namespace {
@@ -527,6 +528,29 @@ TEST(TimeInformedSST, WorksOnASpaceWithATimeCoordinate) {
   EXPECT_NEAR(t, planner->bestCost(), 1e-9);
   EXPECT_TRUE(path.check());
   EXPECT_EQ(ss->getProblemDefinition()->getSolutionDifference(), 0.0);
+}
+
+// A goal on some coordinates (Kino-PAX's position goal) through OMPL: tie's setup gives the goal
+// region that measures the distance in those coordinates, makeTimeInformedSST passes the indices
+// on, and the plan is the native planner's, ending in the exact set.
+TEST(TimeInformedSST, PlansAGoalOnSomeCoordinatesAsTheNativePlannerDoes) {
+  const ProblemFile f = test::shippedFile("benchmarks/kinopax_empty");
+  ASSERT_TRUE(f.problem.goal.partial());
+  auto ss = tie::ompl_adapter::makeSimpleSetup(f.problem, f.config.planner);
+  auto planner =
+      tie::ompl_adapter::makeTimeInformedSST(ss->getSpaceInformation(), f.problem, f.config, "tie");
+  planner->setSeed(5);
+  planner->setIterationLimit(8000);
+  ss->setPlanner(planner);
+  ASSERT_EQ(ss->solve(60.0), ob::PlannerStatus::EXACT_SOLUTION);
+  const oc::PathControl& path = ss->getSolutionPath();
+  const Eigen::VectorXd end = modelOf(path.getState(path.getStateCount() - 1), 6);
+  EXPECT_TRUE(f.problem.goal.contains(end)) << end.transpose();
+  const ProblemValidityChecker validity(f.problem);
+  const PlanResult native =
+      test::planWith(f.problem, f.config, validity, "tie", 8000, 5, planner->getBatch(), 1);
+  EXPECT_EQ(planner->lastResult().cost, native.cost);
+  EXPECT_EQ(planner->lastResult().states.back(), native.states.back());
 }
 
 TEST(TimeInformedSST, ReportsConfigurationAndQueryErrors) {

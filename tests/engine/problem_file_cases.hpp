@@ -400,6 +400,25 @@ inline const std::vector<ErrorCase> kValueErrors = {
      "bad.yaml:9: goal.radius: must be positive, got -1"},
     {"GoalOutsideBounds", edit("center: [3, 0]", "center: [30, 0]"),
      "bad.yaml:9: goal: the goal ball (radius 0.5) lies entirely outside the state bounds"},
+    {"GoalIndicesOutOfRange", edit("radius: 0.5}", "radius: 0.5, indices: [2]}"),
+     "bad.yaml:9: goal.indices[0]: state index 2 is out of range (the state dimension is 2, so "
+     "indices are 0 to 1)"},
+    {"GoalIndicesNotIncreasing",
+     edit("center: [3, 0], radius: 0.5}", "center: [3, 0], radius: 0.5, indices: [1, 0]}"),
+     "bad.yaml:9: goal.indices[1]: 0 does not follow 1 (list the goal's coordinates once each, in "
+     "increasing order)"},
+    {"GoalIndicesRepeated",
+     edit("center: [3, 0], radius: 0.5}", "center: [3, 0], radius: 0.5, indices: [0, 0]}"),
+     "bad.yaml:9: goal.indices[1]: 0 does not follow 0 (list the goal's coordinates once each, in "
+     "increasing order)"},
+    {"GoalIndicesEmpty", edit("radius: 0.5}", "radius: 0.5, indices: []}"),
+     "bad.yaml:9: goal.indices: is empty (list the goal's coordinates, or leave indices out for "
+     "all of them)"},
+    {"GoalIndicesCenterLength", edit("radius: 0.5}", "radius: 0.5, indices: [0]}"),
+     "bad.yaml:9: goal.center: has 2 entries, expected 1 (one per coordinate of goal.indices)"},
+    {"GoalOnSomeCoordinatesOutsideBounds",
+     edit("center: [3, 0], radius: 0.5}", "center: [30], radius: 0.5, indices: [0]}"),
+     "bad.yaml:9: goal: the goal ball (radius 0.5) lies entirely outside the state bounds"},
     {"StartAboveBounds", edit("start: [-3, 0]", "start: [6, 0]"),
      "bad.yaml:8: start[0]: 6 is outside the state bounds [-5, 5]"},
     {"StartBelowBounds", edit("start: [-3, 0]", "start: [-3, -3.5]"),

@@ -38,9 +38,7 @@ Escapes checkBackward(const Problem& p, const ReachLibrary& lib, int trajectorie
   Escapes e;
   for (int i = 0; i < trajectories; ++i) {
     RandomStream rng(seed, 100000 + i);
-    Eigen::VectorXd z = sampleUnitBall(rng, p.dimension());
-    if (i % 3 == 0) z.normalize();  // on the goal's boundary
-    const Eigen::VectorXd y = p.goal.center + p.goal.radius * z;
+    const Eigen::VectorXd y = test::goalPoint(p, rng, i % 3 == 0);  // a third on its boundary
     const auto zs = test::simulateOnGrid(p.system, -1.0, y, lib.delta(), lib.lastIndex(),
                                          i % 2 == 0, rng, i % 4 < 2 ? 0.5 : 3.0);
     for (int k = 0; k <= lib.lastIndex(); ++k) {
@@ -92,6 +90,59 @@ TEST_P(ShippedSoundness, TraceOnlyAndSphereLibrariesAreSoundToo) {
 
 INSTANTIATE_TEST_SUITE_P(Problems, ShippedSoundness, ::testing::ValuesIn(test::kShippedProblems));
 
+// A goal on some coordinates: the backward sets start from an ellipsoid around goal ∩ bounds
+// (outerGoalEllipsoid), and every trajectory into that set, from the ball's boundary and the
+// bounds' corners too, stays inside them. Kino-PAX's position goal, and random problems with a
+// random subset of goal coordinates.
+TEST(PartialGoalSoundness, KinoPaxPositionGoal) {
+  const ProblemFile f = test::shippedFile("benchmarks/kinopax_empty");
+  ASSERT_EQ(f.problem.goal.indices, (std::vector<int>{0, 1, 2}));
+  expectSound(f.problem, ReachOptions::fromParams(f.config.tie), 60);
+}
+
+class PartialGoalSoundness : public ::testing::TestWithParam<int> {};
+
+TEST_P(PartialGoalSoundness, RandomSystemsHaveNoEscapes) {
+  const Problem p = test::randomPartialGoalProblem(static_cast<std::uint64_t>(GetParam()));
+  ReachOptions opt = test::randomReachOptions();
+  opt.directions = 1 + GetParam() % 6;
+  expectSound(p, opt, 200);
+  opt.method = ReachMethod::sphere;
+  expectSound(p, opt, 200);
+}
+
+INSTANTIATE_TEST_SUITE_P(Seeds, PartialGoalSoundness, ::testing::Range(1, 9));
+
+TEST(OuterGoalEllipsoid, ContainsGoalInsideTheBoundsAndIsTheBallForAFullGoal) {
+  for (std::uint64_t seed = 1; seed <= 20; ++seed) {
+    const Problem p = test::randomPartialGoalProblem(seed);
+    const AxisEllipsoid e = outerGoalEllipsoid(p.goal, p.state_bounds);
+    for (int i = 0; i < 2000; ++i) {
+      RandomStream rng(seed, i);
+      const Eigen::VectorXd x = test::goalPoint(p, rng, i % 2 == 0);
+      ASSERT_TRUE(p.goal.contains(x) || i % 2 == 0);
+      EXPECT_TRUE(e.contains(x)) << p.name << " point " << x.transpose();
+    }
+  }
+  const Problem full = test::randomProblem(3);
+  const AxisEllipsoid ball = outerGoalEllipsoid(full.goal, full.state_bounds);
+  EXPECT_EQ(ball.center, full.goal.center);
+  EXPECT_EQ(ball.axes, Eigen::VectorXd::Constant(full.dimension(), full.goal.radius));
+}
+
+TEST(ReachLibrary, AGoalOnSomeCoordinatesNeedsTheProblemsBounds) {
+  const Problem p = test::randomPartialGoalProblem(2);
+  try {
+    ReachLibrary::build(p.system, p.start, p.goal, test::randomReachOptions());
+    ADD_FAILURE() << "no exception";
+  } catch (const InputError& e) {
+    EXPECT_STREQ(e.what(),
+                 "reach: goal.indices: a goal on some coordinates needs the state bounds (its free "
+                 "coordinates range over them): build the library from the Problem");
+  }
+  EXPECT_NO_THROW(ReachLibrary::build(p, test::randomReachOptions()));
+}
+
 class UnseenSoundness : public ::testing::TestWithParam<int> {};
 
 TEST_P(UnseenSoundness, RandomSystemsHaveNoEscapes) {
@@ -107,14 +158,15 @@ INSTANTIATE_TEST_SUITE_P(Seeds, UnseenSoundness, ::testing::Range(1, 13));
 TEST(ReachLibrary, GoalInflationMatchesTheDocumentedMoonLanderValue) {
   // docs/reachability.md section 5: rho ~ 0.37 for the moon-lander with A x_g (not ||A|| ||x_g||).
   const Problem p = test::shippedProblem("moonlander");
-  EXPECT_NEAR(goalInflation(p.system, p.goal, 0.1), 0.37, 0.02);
+  EXPECT_NEAR(goalInflation(p.system, outerGoalEllipsoid(p.goal, p.state_bounds), 0.1), 0.37, 0.02);
 }
 
 TEST(ReachLibrary, InflatedGoalContainsEveryShortMotionFromTheGoal) {
   for (const auto& name : test::kShippedProblems) {
     const Problem p = test::shippedProblem(name);
     const PlanConfig config = test::shippedConfig(name);
-    const double rho = goalInflation(p.system, p.goal, config.tie.delta);
+    const double rho =
+        goalInflation(p.system, outerGoalEllipsoid(p.goal, p.state_bounds), config.tie.delta);
     for (int i = 0; i < 300; ++i) {
       RandomStream rng(5, i);
       Eigen::VectorXd z = sampleUnitBall(rng, p.dimension());
@@ -144,7 +196,7 @@ TEST(ReachLibrary, AnOverflowingSystemIsRefusedBeforeTheBuild) {
   p.system.controls =
       ControlSet::makeBox(Eigen::VectorXd::Constant(1, -1), Eigen::VectorXd::Constant(1, 1));
   p.start = Eigen::VectorXd::Zero(1);
-  p.goal = {Eigen::VectorXd::Constant(1, 1.0), 0.1};
+  p.goal = {Eigen::VectorXd::Constant(1, 1.0), 0.1, {}};
   ReachOptions opt;
   opt.horizon = 30.0;
   opt.directions = 0;

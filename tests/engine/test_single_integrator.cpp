@@ -64,7 +64,7 @@ TEST_P(SingleIntegrator, TimeInformedSetIsTheProlateSpheroid) {
   const VertexInclusion inclusion(lib);
   // The grid TIS lies between the spheroid and the spheroid grown by 2 delta + r + rho_delta
   // (one grid step each way and the inflated goal), so classify only points away from that band.
-  const double margin = 2 * lib.delta() + lib.inflatedGoal().radius + 1e-6;
+  const double margin = 2 * lib.delta() + lib.inflatedGoal().axes.maxCoeff() + 1e-6;
   RandomStream rng(3, n);
   int inside = 0, outside = 0;
   for (int i = 0; i < 4000; ++i) {

@@ -74,7 +74,7 @@ tie::Problem toy2d() {
   p.system.controls = ControlSet::makeBox(vec({-0.5}), vec({0.5}));
   p.state_bounds = {vec({-5, -3}), vec({5, 3})};
   p.start = vec({-3, 0});
-  p.goal = {vec({3, 0}), 0.5};
+  p.goal = {vec({3, 0}), 0.5, {}};
   return p;
 }
 
@@ -314,10 +314,11 @@ TEST(Soundness, StoredBackwardSetsContainTheExactSet) {
   const tie::Problem problem = toy2d();
   const tie::ReachLibrary lib = tie::ReachLibrary::build(problem, toy2dOptions());
   const LinearSystem reversed = ExactReachSupport::reversed(problem.system);
-  const tie::GoalRegion& goal = lib.inflatedGoal();
+  const tie::AxisEllipsoid& goal =
+      lib.inflatedGoal();  // a ball: toy2d's goal is on every coordinate
   for (int k : {0, 1, 4, 10, 25, 50, 80, 120, 200, 300}) {
     if (k > lib.lastIndex()) continue;
-    const ExactReachSupport exact(reversed, goal.center, k * lib.delta(), goal.radius);
+    const ExactReachSupport exact(reversed, goal.center, k * lib.delta(), goal.axes[0]);
     expectContainsExact(lib.backward(k), exact, "backward k = " + std::to_string(k));
   }
 }

@@ -25,9 +25,7 @@ std::vector<HeldOut> statesThatReachTheGoal(const Problem& p, double max_h, int 
   std::vector<HeldOut> out;
   for (int i = 0; i < count; ++i) {
     RandomStream rng(seed, i);
-    Eigen::VectorXd z = sampleUnitBall(rng, p.dimension());
-    if (i % 2 == 0) z.normalize();
-    const Eigen::VectorXd y = p.goal.center + p.goal.radius * z;
+    const Eigen::VectorXd y = test::goalPoint(p, rng, i % 2 == 0);
     const double h = rng.uniform(0.0, max_h);
     const auto zs =
         test::simulateOnGrid(p.system, -1.0, y, h, 1, i % 4 < 2, rng, i % 3 == 0 ? 0.3 : 2.0);
@@ -79,7 +77,7 @@ TEST_P(ShippedInclusion, RejectsStatesThatProvablyCannot) {
     const double beta =
         (p.system.A * x + p.system.B * mid + p.system.c).norm() + p.system.maxInputSpeed();
     const double reach = normA > 0 ? beta * std::expm1(normA * s) / normA : beta * s;
-    if ((x - p.goal.center).norm() - lib.inflatedGoal().radius <= reach) continue;
+    if ((x - p.goal.center).norm() - lib.inflatedGoal().axes.maxCoeff() <= reach) continue;
     ++cannot;
     if (inclusion.include(x, t, T)) ++accepted;
   }
@@ -93,6 +91,16 @@ TEST(VertexInclusion, UnseenProblemsKeepEveryImprovingState) {
   for (std::uint64_t seed = 1; seed <= 10; ++seed) {
     expectKeepsEveryImprovingState(test::randomProblem(seed), test::randomReachOptions(), 1000);
   }
+}
+
+TEST(VertexInclusion, GoalsOnSomeCoordinatesKeepEveryImprovingState) {
+  for (std::uint64_t seed = 1; seed <= 10; ++seed) {
+    expectKeepsEveryImprovingState(test::randomPartialGoalProblem(seed), test::randomReachOptions(),
+                                   1000);
+  }
+  const ProblemFile kinopax = test::shippedFile("benchmarks/kinopax_empty");
+  expectKeepsEveryImprovingState(kinopax.problem, ReachOptions::fromParams(kinopax.config.tie),
+                                 2000);
 }
 
 TEST(VertexInclusion, ThePapersLiteralGridDropsImprovingStatesAndOursDoesNot) {

@@ -139,8 +139,8 @@ TEST(PlanSetup, TheLibraryIsRebuiltExactlyWhenItsInputsChange) {
   setup.setProblem(p);
   const auto other = setup.library();
   EXPECT_NE(other, library);
-  EXPECT_EQ(other->inflatedGoal().radius,
-            ReachLibrary::build(p, ReachOptions::fromParams(config.tie)).inflatedGoal().radius);
+  EXPECT_EQ(other->inflatedGoal().axes,
+            ReachLibrary::build(p, ReachOptions::fromParams(config.tie)).inflatedGoal().axes);
   setup.setParameter("directions", 3);  // the configuration's tie part is
   EXPECT_NE(setup.library(), other);
   EXPECT_EQ(setup.library()->options().directions, 3);

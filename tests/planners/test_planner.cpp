@@ -6,6 +6,7 @@
 #include <set>
 
 #include "planner_support.hpp"
+#include "sanitizer_build.hpp"
 #include "tie/engine/vertex_inclusion.hpp"
 #include "tie/planners/composed_strategy.hpp"
 #include "tie/planners/problem_validity_checker.hpp"
@@ -23,7 +24,7 @@ PlanResult plan(const Problem& p, const PlanConfig& config, const std::string& s
 
 struct Case {
   std::string problem, strategy;
-  std::uint64_t iterations = 40000;
+  std::uint64_t iterations = tie_test::planBudget(40000, 20000);
   int batch = 16;
 };
 
@@ -53,10 +54,11 @@ INSTANTIATE_TEST_SUITE_P(All, ShippedPlans, ::testing::ValuesIn(allCases()), cas
 // workspace (FCL boxes, a body turned by roll, pitch and yaw; every re-simulated state checked by
 // the separating-axis oracle). The quadrotor's window is a narrow passage in 12-D: classic SST
 // (batch 1) is through it after about 40 000 samples with seed 1, batches of 16 need 300 000.
-INSTANTIATE_TEST_SUITE_P(TwelveD, ShippedPlans,
-                         ::testing::Values(Case{"chain12", "tie", 40000, 16},
-                                           Case{test::kSpatialProblem, "tie", 60000, 1}),
-                         caseName);
+INSTANTIATE_TEST_SUITE_P(
+    TwelveD, ShippedPlans,
+    ::testing::Values(Case{"chain12", "tie", tie_test::planBudget(40000, 20000), 16},
+                      Case{test::kSpatialProblem, "tie", tie_test::planBudget(60000, 30000), 1}),
+    caseName);
 
 // A problem the project has never seen whose goal is reachable: the goal is where a random
 // admissible control takes the start, and two state-space boxes block parts of the space. Planned
@@ -92,7 +94,8 @@ TEST(BatchSST, UnseenProblemsGiveValidPathsForEveryStrategy) {
     const Problem p = unseenProblem(seed);
     for (const std::string& s : strategyNames()) {
       SCOPED_TRACE(p.name + " " + s);
-      test::expectValidPlan(p, unseenConfig().planner, plan(p, unseenConfig(), s, 30000, 2, 8));
+      test::expectValidPlan(p, unseenConfig().planner,
+                            plan(p, unseenConfig(), s, tie_test::planBudget(30000, 12000), 2, 8));
     }
   }
 }
@@ -277,8 +280,9 @@ TEST(BatchSST, IdenticalPlansForOneAndTwoThreads) {
     const auto [p, config] = test::shippedFile(name);
     for (const std::string& strategy : strategyNames()) {
       for (int batch : {1, 16, 64}) {
-        const PlanResult a = plan(p, config, strategy, 20000, 1, batch, 7);
-        const PlanResult b = plan(p, config, strategy, 20000, 2, batch, 7);
+        const std::uint64_t budget = tie_test::planBudget(20000, 6000);
+        const PlanResult a = plan(p, config, strategy, budget, 1, batch, 7);
+        const PlanResult b = plan(p, config, strategy, budget, 2, batch, 7);
         SCOPED_TRACE(name + " " + strategy + " batch " + std::to_string(batch));
         test::expectSamePlan(a, b);
       }

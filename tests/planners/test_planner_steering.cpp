@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "planner_support.hpp"
+#include "sanitizer_build.hpp"
 #include "tie/engine/zoh_steering.hpp"
 #include "tie/planners/problem_validity_checker.hpp"
 #include "tie/planners/strategy_registry.hpp"
@@ -38,15 +39,18 @@ class SteeredPlans : public ::testing::TestWithParam<std::string> {};
 
 TEST_P(SteeredPlans, ValidResimulatedPathsNeverBelowTheLowerBound) {
   const ProblemFile f = test::shippedFile(GetParam());
+  const MinimumTime bound = minimumTime(f);
+  ASSERT_GE(bound.steps_lower, 0);
   for (const StrategyOptions& options :
        {kSteered, StrategyOptions{{"goal_connection", "on"}, {"refinement", "off"}},
         StrategyOptions{
             {"goal_connection", "off"}, {"refinement", "on"}, {"directed_controls", "4"}}}) {
-    const PlanResult r = plan(f, options, 40000, 2);
+    // With goal connection the plans solve early, and a sanitizer build runs a shorter budget;
+    // without it (directed controls only) quadrotor needs the whole one.
+    const bool connects = options.values().at("goal_connection") == "on";
+    const PlanResult r = plan(f, options, connects ? tie_test::planBudget(40000, 15000) : 40000, 2);
     SCOPED_TRACE(GetParam() + " " + options.values().begin()->first);
     test::expectValidPlan(f.problem, f.config.planner, r);
-    const MinimumTime bound = minimumTime(f);
-    ASSERT_GE(bound.steps_lower, 0);
     EXPECT_GE(r.cost, bound.lower - 1e-9) << "a plan faster than the minimum time";
     RecordProperty("cost_over_bound", std::to_string(r.cost / bound.lower));
   }
@@ -80,6 +84,29 @@ TEST(PlannerSteering, ReachesTheKnownOptimumWithoutObstacles) {
   const PlanResult r = plan(f, kSteered, 20000);
   test::expectValidPlan(f.problem, f.config.planner, r);
   EXPECT_LE(r.cost, 1.05 * bound.lower) << "bound " << bound.lower;
+}
+
+// A goal on some coordinates (Kino-PAX's: the position within 0.05, any velocity): the steering
+// targets the exact set, every strategy's path ends in it and re-simulates valid, the steered plan
+// reaches the LP's minimum (3.6 s obstacle-free; 4.2 s arriving at rest), and no plan beats it.
+TEST(PlannerSteering, PositionGoalPlansEndInTheExactSetAndReachItsMinimum) {
+  const ProblemFile f = test::shippedFile("benchmarks/kinopax_empty");
+  ASSERT_TRUE(f.problem.goal.partial());
+  const MinimumTime bound = minimumTime(f);
+  ASSERT_EQ(bound.steps_lower, bound.steps_upper);
+  EXPECT_NEAR(bound.lower, 3.6, 1e-9);
+  const PlanResult steered = plan(f, kSteered, 20000);
+  test::expectValidPlan(f.problem, f.config.planner, steered);
+  EXPECT_LE(steered.cost, bound.lower + 1e-9) << "the steered plan misses the minimum";
+  EXPECT_GE(steered.cost, bound.lower - 1e-9);
+  const ProblemValidityChecker validity(f.problem);
+  for (const std::string strategy : {"uniform", "tie"}) {
+    const PlanResult r = test::planWith(f.problem, f.config, validity, strategy, 20000, 1, 16, 2,
+                                        strategy == "tie" ? kPaper : StrategyOptions{});
+    SCOPED_TRACE(strategy);
+    test::expectValidPlan(f.problem, f.config.planner, r);
+    EXPECT_GE(r.cost, bound.lower - 1e-9);
+  }
 }
 
 TEST(PlannerSteering, IdenticalPlansForOneAndTwoThreads) {

@@ -10,7 +10,7 @@ import tie
 from conftest import cli_error, problem_path
 
 SHIPPED = ["toy2d", "eightd", "moonlander", "quadrotor", "quadrotor_free", "chain4", "chain6", "chain8",
-           "chain10", "chain12", "quadrotor3d"]
+           "chain10", "chain12", "quadrotor3d", "benchmarks/kinopax_empty"]
 
 
 def assert_same_fields(a, b, path=""):
@@ -33,13 +33,23 @@ def assert_same_fields(a, b, path=""):
 @pytest.mark.parametrize("name", SHIPPED)
 def test_shipped_problem_round_trips_through_keywords(name):
     loaded = tie.load_problem(problem_path(name))
-    assert loaded.name == name and loaded.source == problem_path(name)
+    assert loaded.name == name.split("/")[-1] and loaded.source == problem_path(name)
     fields = loaded.to_dict()
     assert fields["dynamics"]["A"].shape == (loaded.dimension, loaded.dimension)
     assert fields["dynamics"]["B"].shape == (loaded.dimension, loaded.control_dimension)
     rebuilt = tie.Problem(**fields)
     assert rebuilt.source == ""
     assert_same_fields(fields, rebuilt.to_dict())
+
+
+def test_a_goal_on_some_coordinates_keeps_its_indices_and_plans_into_them():
+    fields = tie.load_problem(problem_path("benchmarks/kinopax_empty")).to_dict()
+    assert fields["goal"]["indices"] == [0, 1, 2] and fields["goal"]["center"].shape == (3,)
+    r = tie.plan(tie.Problem(**fields), strategy="uniform", iterations=20000, seed=2)
+    assert r["solved"]
+    end = np.array(r["states"][-1])
+    assert np.linalg.norm(end[:3] - fields["goal"]["center"]) <= fields["goal"]["radius"]
+    assert "indices" not in tie.load_problem(problem_path("toy2d")).to_dict()["goal"]
 
 
 def test_load_problem_accepts_path_objects():

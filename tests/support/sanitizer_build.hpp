@@ -19,6 +19,7 @@
 
 #include <algorithm>
 #include <cstddef>
+#include <cstdint>
 
 namespace tie_test {
 #if defined(TIE_TEST_ASAN)
@@ -41,5 +42,14 @@ inline constexpr bool kSanitized = false;
 // (At ASan's -O1 these loops are 20x slower than in Release: CI's time budget.)
 inline std::size_t oracleCount(std::size_t full) {
   return kSanitized ? std::max<std::size_t>(full / 4, 1) : full;
+}
+
+// A planner test's iteration budget: `full` in a plain build, `sanitized` (each chosen where the
+// test's plans still solve, seen in a Release build with this constant forced) under a
+// sanitizer. What an instrumented build checks, every access and every shared write, is done by
+// the first rounds of each kind (goal connection, refinement, pruning, both thread counts); the
+// longer budgets reach deeper trees and rarer improvements, which is the Release job's part.
+inline std::uint64_t planBudget(std::uint64_t full, std::uint64_t sanitized) {
+  return kSanitized ? sanitized : full;
 }
 }  // namespace tie_test

@@ -94,6 +94,24 @@ inline std::vector<Eigen::VectorXd> simulateOnGrid(const LinearSystem& sys, doub
   return out;
 }
 
+// A random point of goal ∩ state bounds: the goal ball's coordinates from the ball (on its
+// boundary when `boundary`), and for a goal on some coordinates the free ones uniform in the
+// bounds (at a corner of their box when `boundary`: the points farthest from the centre). For a
+// goal on every coordinate, center + radius z with z from sampleUnitBall, nothing else drawn.
+inline Eigen::VectorXd goalPoint(const Problem& p, RandomStream& rng, bool boundary) {
+  const GoalRegion& g = p.goal;
+  Eigen::VectorXd z = sampleUnitBall(rng, int(g.center.size()));
+  if (boundary) z.normalize();
+  const Eigen::VectorXd in_ball = g.center + g.radius * z;
+  if (!g.partial()) return in_ball;
+  Eigen::VectorXd rest(p.dimension());
+  for (Eigen::Index i = 0; i < rest.size(); ++i) {
+    const double lo = p.state_bounds.lower[i], hi = p.state_bounds.upper[i];
+    rest[i] = boundary ? (rng.uniform() < 0.5 ? lo : hi) : rng.uniform(lo, hi);
+  }
+  return g.embed(rest, in_ball);
+}
+
 // The library options of the random problems below: a short horizon (their sets grow fast).
 inline ReachOptions randomReachOptions() {
   ReachOptions o;
@@ -146,6 +164,26 @@ inline Problem randomProblem(std::uint64_t seed) {
     p.goal.center[i] = rng.uniform(-3.0, 3.0);
   }
   p.goal.radius = rng.uniform(0.2, 1.0);
+  return p;
+}
+
+// randomProblem(seed) with its goal on a random proper subset of the coordinates (at least one
+// coordinate in, one out), the centre kept there; the bounds +-10 free the others.
+inline Problem randomPartialGoalProblem(std::uint64_t seed) {
+  Problem p = randomProblem(seed);
+  RandomStream rng(seed, 998);
+  const int n = p.dimension();
+  std::vector<int> in;
+  while (in.empty() || int(in.size()) == n) {
+    in.clear();
+    for (int i = 0; i < n; ++i)
+      if (rng.uniform() < 0.5) in.push_back(i);
+  }
+  Eigen::VectorXd center(Eigen::Index(in.size()));
+  for (std::size_t j = 0; j < in.size(); ++j) center[Eigen::Index(j)] = p.goal.center[in[j]];
+  p.name += "_partial";
+  p.goal.center = center;
+  p.goal.indices = in;
   return p;
 }
 

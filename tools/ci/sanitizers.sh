@@ -18,7 +18,19 @@ job="${1:-}"
 # Not run under ASan, with the reason: install_consumer installs the package and builds a consumer
 # against it (a packaging test, compiler-independent: the Release job runs it); layers and
 # docs_api_snippets read sources only.
-asan_excluded='^(install_consumer|layers|docs_api_snippets)$'
+# StudySlurm: the Slurm executor's trials run the study code the local executor's tests (Study.*)
+# run under ASan; what they add, the interplay with sbatch and squeue, is timing, which the
+# Release job checks.
+asan_excluded='^(install_consumer|layers|docs_api_snippets|StudySlurm\..*)$'
+# The kernels' AVX2 and AVX-512 copies are one source compiled at two lane widths (4 and 8
+# doubles); on a CPU with both, ASan checks the widest (tails of up to 7 lanes) and the baseline
+# (2 lanes), and leaves the AVX2 instances of the oracle tests (named .../avx2, ..._avx2) to the
+# Release job, which runs every ISA.
+flags=$(grep -m1 '^flags' /proc/cpuinfo)
+if [[ $flags =~ \ avx512f\  && $flags =~ \ avx512dq\  && $flags =~ \ avx512bw\  &&
+  $flags =~ \ avx512vl\  ]]; then
+  asan_excluded="$asan_excluded|[/_]avx2\$"
+fi
 
 jobs="$(nproc)"
 
@@ -37,7 +49,11 @@ case "$job" in
   tsan)
     # GCC 12 (the compiler of the Release build), -O1 with line tables (-g1), asserts on; a unity
     # build like CI's others (docs/building.md, "Options": CMAKE_UNITY_BUILD).
-    cmake -S . -B build-tsan -DCMAKE_BUILD_TYPE=RelWithDebInfo \
+    # Ninja where there is one (CI installs it): the binaries below are separate targets, which
+    # the Makefile generator builds one after another, ninja side by side.
+    generator=()
+    command -v ninja >/dev/null && generator=(-G Ninja)
+    cmake -S . -B build-tsan "${generator[@]}" -DCMAKE_BUILD_TYPE=RelWithDebInfo \
       -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -g1" -DTIE_WERROR=ON -DTIE_SANITIZE=thread \
       -DTIE_BUILD_BENCH=OFF -DTIE_BUILD_PYTHON=OFF -DTIE_BUILD_EXAMPLES=OFF -DCMAKE_UNITY_BUILD=ON
     binaries=(test_planner test_kernels_sampler_options test_ompl_adapters test_plan_setup
@@ -55,9 +71,11 @@ case "$job" in
       $flags =~ \ avx512bw\  && $flags =~ \ avx512vl\  ]] && TIE_ISA=avx512
     export TIE_ISA
     # Every test of these binaries (listed longest first; the two longest in gtest shards; two
-    # processes at a time), except the planner's correctness runs on eightd and the 12-D
-    # problems: they run the same parallel code as the other problems' (the threading does not
-    # depend on the problem) and would double the job's time under TSan's 5-15x slowdown.
+    # processes at a time), except the planner's correctness runs on eightd, quadrotor_free (the
+    # quadrotor's model without obstacles) and the 12-D problems: they run the same parallel code
+    # as the other problems' (the threading does not depend on the problem) and would double the
+    # job's time under TSan's 5-15x slowdown. The planner tests' budgets are shorter in a
+    # sanitizer build (tests/support/sanitizer_build.hpp, planBudget).
     runs=()
     for b in "${binaries[@]}"; do
       case "$b" in
@@ -71,7 +89,8 @@ case "$job" in
     printf '%s\n' "${runs[@]}" | xargs -P "$jobs" -L 1 bash -c '
       log="build-tsan/logs/$0.$1.log"
       if GTEST_SHARD_INDEX=$1 GTEST_TOTAL_SHARDS=$2 "build-tsan/tests/$0" --gtest_brief=1 \
-        --gtest_filter="-*ShippedPlans*eightd*:TwelveD/*" > "$log" 2>&1; then
+        --gtest_filter="-*ShippedPlans*eightd*:*ShippedPlans*quadrotor_free*:TwelveD/*" \
+        > "$log" 2>&1; then
         echo "tsan: $0 (shard $1 of $2) clean"
       else
         tail -n 80 "$log"

@@ -80,16 +80,24 @@ class ModelValidityChecker : public ob::StateValidityChecker {
 
 class GoalBall : public ob::GoalSampleableRegion {
  public:
-  GoalBall(const ob::SpaceInformationPtr& si, const tie::GoalRegion& goal, int n)
-      : ob::GoalSampleableRegion(si), goal_(goal), n_(n), rng_(0x90a1, 0) {
+  GoalBall(const ob::SpaceInformationPtr& si, const tie::GoalRegion& goal, const Box& bounds, int n)
+      : ob::GoalSampleableRegion(si), goal_(goal), bounds_(bounds), n_(n), rng_(0x90a1, 0) {
     setThreshold(goal.radius);
   }
   double distanceGoal(const ob::State* state) const override {
     const double* x = state->as<ob::RealVectorStateSpace::StateType>()->values;
-    return (Eigen::Map<const Eigen::VectorXd>(x, n_) - goal_.center).norm();
+    return goal_.centerDistance(Eigen::Map<const Eigen::VectorXd>(x, n_));
   }
   void sampleGoal(ob::State* state) const override {
-    const Eigen::VectorXd x = goal_.center + goal_.radius * sampleUnitBall(rng_, n_);
+    const Eigen::VectorXd in_ball =
+        goal_.center + goal_.radius * sampleUnitBall(rng_, int(goal_.center.size()));
+    // A goal on some coordinates: the others uniform in the state bounds.
+    Eigen::VectorXd rest(n_);
+    if (goal_.partial()) {
+      for (int i = 0; i < n_; ++i)
+        rest[i] = bounds_.lower[i] + rng_.uniform() * (bounds_.upper[i] - bounds_.lower[i]);
+    }
+    const Eigen::VectorXd x = goal_.embed(rest, in_ball);
     double* y = state->as<ob::RealVectorStateSpace::StateType>()->values;
     for (int i = 0; i < n_; ++i) y[i] = x[i];
     y[n_] = 0.0;
@@ -98,6 +106,7 @@ class GoalBall : public ob::GoalSampleableRegion {
 
  private:
   tie::GoalRegion goal_;
+  Box bounds_;
   int n_;
   mutable RandomStream rng_;
 };
@@ -157,7 +166,7 @@ std::shared_ptr<oc::SimpleSetup> makeSimpleSetup(const Problem& p, const Planner
   for (int i = 0; i < n; ++i) start[i] = p.start[i];
   start[n] = 0.0;
   setup->setStartState(start);
-  setup->setGoal(std::make_shared<GoalBall>(si, p.goal, n));
+  setup->setGoal(std::make_shared<GoalBall>(si, p.goal, p.state_bounds, n));
   setup->getProblemDefinition()->setOptimizationObjective(std::make_shared<TimeObjective>(si, n));
   return setup;
 }

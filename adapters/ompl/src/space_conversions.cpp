@@ -143,10 +143,17 @@ ob::PlannerStatus addQuery(const ob::ProblemDefinitionPtr& pdef, const oc::Space
     if (log) OMPL_ERROR("%s: the goal must be an ompl::base::GoalRegion", name);
     return ob::PlannerStatus::UNRECOGNIZED_GOAL_TYPE;
   }
+  p.goal.indices = config.goal_indices;
   if (config.goal_center) {
-    if (config.goal_center->size() != p.dimension())
+    if (!p.goal.partial() && config.goal_center->size() != p.dimension())
       throwPlannerError(planner_name, "the goal centre must have n coordinates");
+    if (p.goal.partial() && config.goal_center->size() != Eigen::Index(p.goal.indices.size()))
+      throwPlannerError(planner_name,
+                        "the goal centre must have one coordinate per goal index (setGoalIndices)");
     p.goal.center = *config.goal_center;
+  } else if (p.goal.partial()) {
+    if (log) OMPL_ERROR("%s: a goal on some coordinates needs its centre: setGoalCenter()", name);
+    return ob::PlannerStatus::INVALID_GOAL;
   } else if (const auto* gs = dynamic_cast<const ob::GoalState*>(region); gs && gs->getState()) {
     p.goal.center = spaces.readState(gs->getState());
   } else {

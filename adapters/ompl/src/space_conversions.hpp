@@ -16,6 +16,7 @@
 #include <mutex>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "tie/engine/plan_config.hpp"
 #include "tie/engine/problem.hpp"
@@ -66,7 +67,8 @@ struct LinearModel {
 struct ProblemConfig {
   std::optional<LinearModel> model;
   std::optional<Eigen::VectorXd> goal_center;
-  PlanConfig plan;  // the planner's step and durations come from the SpaceInformation
+  std::vector<int> goal_indices;  // a goal on these model coordinates only (setGoalIndices)
+  PlanConfig plan;                // the planner's step and durations come from the SpaceInformation
 };
 
 // The parts of the tie problem that come from the spaces and the configuration; throws

@@ -239,6 +239,9 @@ void TimeInformedSST::setLinearModel(Eigen::MatrixXd A, Eigen::MatrixXd B, Eigen
 void TimeInformedSST::setGoalCenter(Eigen::VectorXd center) {
   impl_->config.goal_center = std::move(center);
 }
+void TimeInformedSST::setGoalIndices(std::vector<int> indices) {
+  impl_->config.goal_indices = std::move(indices);
+}
 void TimeInformedSST::setSeed(std::uint64_t seed) {
   impl_->fixed_seed = seed;
 }
@@ -455,6 +458,7 @@ std::shared_ptr<TimeInformedSST> makeTimeInformedSST(const oc::SpaceInformationP
   auto planner =
       std::make_shared<TimeInformedSST>(si, problem.system.A, problem.system.B, problem.system.c);
   planner->setGoalCenter(problem.goal.center);
+  planner->setGoalIndices(problem.goal.indices);
   planner->setPlanConfig(config);
   if (!strategy.empty()) planner->setStrategy(strategy);
   return planner;

@@ -23,13 +23,40 @@ struct Box {
   }
 };
 
+// The goal set: the closed ball |P x - center| <= radius, P picking the state coordinates
+// `indices` (all of them when empty); the other coordinates are free within the state bounds (a
+// position within 0.05, any velocity: Kino-PAX's goals, and many OMPL users'). center has one
+// entry per picked coordinate.
 struct GoalRegion {
   Eigen::VectorXd center;
-  double radius = 0.0;  // goal set E(center, radius^2 I)
+  double radius = 0.0;
+  std::vector<int> indices;  // strictly increasing state coordinates; empty = all
+
+  bool partial() const { return !indices.empty(); }
+  // |P x - center|: the distance of x from the goal's centre in the goal's coordinates.
+  double centerDistance(const Eigen::VectorXd& x) const;
+  bool contains(const Eigen::VectorXd& x) const { return centerDistance(x) <= radius; }
+  // The full state with `point` (one entry per goal coordinate) in the goal's coordinates and
+  // `rest` in the others; embed(rest) puts the centre there.
+  Eigen::VectorXd embed(const Eigen::VectorXd& rest, const Eigen::VectorXd& point) const;
+  Eigen::VectorXd embed(const Eigen::VectorXd& rest) const { return embed(rest, center); }
+};
+
+// An axis-aligned ellipsoid sum_i ((x_i - center_i) / axes_i)^2 <= 1 (every axis > 0).
+struct AxisEllipsoid {
+  Eigen::VectorXd center, axes;
   bool contains(const Eigen::VectorXd& x) const {
-    return (x - center).squaredNorm() <= radius * radius;
+    return ((x - center).array() / axes.array()).matrix().squaredNorm() <= 1.0;
   }
 };
+
+// A sound outer ellipsoid of goal ∩ state bounds, where the library's backward sets start: the
+// ball itself for a goal on every coordinate. For a goal on k of n coordinates, goal ∩ bounds
+// lies in the product of the k-ball (radius r) and the box of the n - k free coordinates (half
+// widths h_j), which lies in the ellipsoid with axes a = r sqrt(n / k) and b_j = h_j sqrt(n):
+// |y|^2 / a^2 <= k / n and sum_j z_j^2 / b_j^2 <= (n - k) / n add up to at most 1 (the split
+// k / n : (n - k) / n is the one of least volume), with equality at the box's corners.
+AxisEllipsoid outerGoalEllipsoid(const GoalRegion& goal, const Box& state_bounds);
 
 struct WorkspaceBox {
   Eigen::Vector2d center = Eigen::Vector2d::Zero();

@@ -42,14 +42,18 @@ struct ReachOptions {
 };
 
 // Gronwall radius of section 5: any admissible motion of duration <= delta from a point of the
-// goal ball stays within this distance of that point.
-double goalInflation(const LinearSystem& system, const GoalRegion& goal, double delta);
+// goal set (here its outer ellipsoid, outerGoalEllipsoid) stays within this distance of that
+// point.
+double goalInflation(const LinearSystem& system, const AxisEllipsoid& goal, double delta);
 
 class ReachLibrary {
  public:
+  // The backward sets start from the goal set ∩ the state bounds (outerGoalEllipsoid), inflated.
+  static ReachLibrary build(const Problem& problem, const ReachOptions& options);
+  // For a goal ball on every coordinate, which needs no state bounds; InputError for a goal on
+  // some coordinates (goal.indices: build from the Problem).
   static ReachLibrary build(const LinearSystem& system, const Eigen::VectorXd& start,
                             const GoalRegion& goal, const ReachOptions& options);
-  static ReachLibrary build(const Problem& problem, const ReachOptions& options);
 
   int dimension() const { return dimension_; }
   double delta() const { return options_.delta; }
@@ -58,7 +62,11 @@ class ReachLibrary {
   int lastIndex() const { return static_cast<int>(forward_.size()) - 1; }
   double horizon() const { return lastIndex() * options_.delta; }
   double goalInflation() const { return goal_inflation_; }
-  const GoalRegion& inflatedGoal() const { return inflated_goal_; }
+  // Where backward(0) starts: the goal set's outer ellipsoid, every axis grown by the inflation
+  // (an axis-aligned ellipsoid with axes a_i plus a ball of radius rho lies inside the one with
+  // axes a_i + rho: the support functions add, and sqrt(sum (a_i + rho)^2 d_i^2) is at least
+  // sqrt(sum a_i^2 d_i^2) + rho |d| by the triangle inequality).
+  const AxisEllipsoid& inflatedGoal() const { return inflated_goal_; }
   const ReachSet& forward(int k) const { return forward_[k]; }
   const ReachSet& backward(int k) const { return backward_[k]; }
   // Nearest grid index to time t, clamped to [0, K].
@@ -72,8 +80,12 @@ class ReachLibrary {
  private:
   int dimension_ = 0;
   ReachOptions options_;
+  static ReachLibrary build(const LinearSystem& system, const Eigen::VectorXd& start,
+                            const GoalRegion& goal, const AxisEllipsoid& goal_set,
+                            const ReachOptions& options);
+
   double goal_inflation_ = 0.0;
-  GoalRegion inflated_goal_;
+  AxisEllipsoid inflated_goal_;
   std::vector<ReachSet> forward_;
   std::vector<ReachSet> backward_;
 };

@@ -18,9 +18,10 @@ struct ReachOptions;
 std::int64_t gridPoints(double delta, double horizon);
 
 // The Gronwall bound on the radius of the reachable sets over `horizon` (limits.hpp,
-// kMaxReachRadius); +inf when it overflows.
+// kMaxReachRadius) from the start and from the goal set (outerGoalEllipsoid); +inf when it
+// overflows.
 double reachRadiusBound(const LinearSystem& system, const Eigen::VectorXd& start,
-                        const GoalRegion& goal, double horizon);
+                        const AxisEllipsoid& goal, double horizon);
 
 // Which limit a library with `options` for an n-dimensional system exceeds (grid points,
 // directions, substeps, stored entries, recursion steps), in words naming the values; empty if

@@ -60,7 +60,9 @@ struct SteerTarget {
   static SteerTarget ball(Eigen::VectorXd center, double radius) {
     return {std::move(center), radius, {}};
   }
-  static SteerTarget goal(const GoalRegion& goal) { return ball(goal.center, goal.radius); }
+  static SteerTarget goal(const GoalRegion& goal) {
+    return {goal.center, goal.radius, goal.indices};
+  }
   // Exact membership (the test a steer result passes).
   bool contains(const Eigen::VectorXd& x) const;
 };

@@ -51,8 +51,10 @@ PreflightReport preflightProblem(const Problem& problem, const StateValidityChec
 void checkProblemUpFront(const Problem& problem, const StateValidityChecker& validity,
                          const std::optional<ReachOptions>& library);
 
-// The points of the goal ball the goal check tests, the same for the same ball.
-std::vector<Eigen::VectorXd> goalTestPoints(const GoalRegion& goal);
+// The states of the goal set the goal check tests, the same for the same goal and bounds: the
+// ball's points as above; for a goal on some coordinates, its free coordinates at the middle of
+// the state bounds for the centre and axis points and spread uniformly over them for the others.
+std::vector<Eigen::VectorXd> goalTestPoints(const GoalRegion& goal, const Box& state_bounds);
 
 // What makes x invalid as the problem itself sees it: "outside state_bounds",
 // "obstacles.state_boxes[k]", "obstacles.workspace.boxes[k]", "obstacles.workspace3d.boxes[k]";

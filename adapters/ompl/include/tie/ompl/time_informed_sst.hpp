@@ -26,8 +26,9 @@
 //     extensions in parallel: calls are serialised through a mutex unless
 //     setValidityCheckerThreadSafe(true) says the checker may be called concurrently;
 //   * goal: an ompl::base::GoalRegion. The planner's goal set is the ball ||x - x_g|| <= threshold
-//     on the n model coordinates (the reachability library's backward sets start from it); x_g is
-//     the state of an ompl::base::GoalState, or what setGoalCenter() gave (for other regions). A
+//     on the n model coordinates, or on those setGoalIndices() names (the reachability library's
+//     backward sets start from it); x_g is the state of an ompl::base::GoalState, or what
+//     setGoalCenter() gave (for other regions). A
 //     solution is reported exact when the user's goal->isSatisfied() accepts its end, approximate
 //     (with the goal's distance) otherwise;
 //   * cost: time (the path's total control duration). If the problem definition has an
@@ -56,6 +57,7 @@
 #include <cstdint>
 #include <memory>
 #include <string>
+#include <vector>
 
 #include "tie/engine/plan_config.hpp"
 #include "tie/engine/problem.hpp"
@@ -74,9 +76,14 @@ class TimeInformedSST : public ompl::base::Planner {
 
   // x' = A x + B u + c, A n x n, B n x m, c n (checked against the spaces in setup()).
   void setLinearModel(Eigen::MatrixXd A, Eigen::MatrixXd B, Eigen::VectorXd c);
-  // The goal ball's centre (n model coordinates) for a GoalRegion that is not a GoalState; takes
-  // precedence over a GoalState's state.
+  // The goal ball's centre (n model coordinates, or one per goal index) for a GoalRegion that is
+  // not a GoalState; takes precedence over a GoalState's state.
   void setGoalCenter(Eigen::VectorXd center);
+  // A goal on some model coordinates (strictly increasing; empty, the default: all of them): the
+  // ball is in those, the others are free within the state bounds (docs/problem-files.md, goal
+  // indices). The centre (setGoalCenter) then has one entry per index. The problem definition's
+  // GoalRegion should measure the same distance, as its isSatisfied() decides "exact".
+  void setGoalIndices(std::vector<int> indices);
   // A fixed seed for every run (see above); clearSeed() returns to drawing one per run.
   void setSeed(std::uint64_t seed);
   void clearSeed();
