@@ -185,7 +185,7 @@ def plans_at_once(k):
     for t in threads:
         t.join()
     seconds = time.monotonic() - start
-    if any(r["stats"] != results[0]["stats"] for r in results):
+    if any(r.stats.to_dict() != results[0].stats.to_dict() for r in results):
         raise RuntimeError("concurrent plans differ")
     return seconds
 )";

@@ -20,7 +20,7 @@ set_target_properties(tie_python PROPERTIES
   LIBRARY_OUTPUT_DIRECTORY "${TIE_PYTHON_PACKAGE_DIR}")
 
 # The package's Python files next to the module, refreshed at every build.
-set(_tie_python_files __init__.py)
+set(_tie_python_files __init__.py _plan.py)
 foreach(_tie_file ${_tie_python_files})
   add_custom_command(
     OUTPUT "${TIE_PYTHON_PACKAGE_DIR}/${_tie_file}"

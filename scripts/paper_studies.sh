@@ -8,7 +8,8 @@
 #   STUDY_ARGS="--executor slurm --wait" bash scripts/paper_studies.sh /shared/paper   on Slurm
 #                                                        (docs/cluster.md)
 #   STUDIES="dimension samplers" bash scripts/paper_studies.sh   only the studies named (default all:
-#       convergence candidates fallback directions taugrid parallel recheck dimension samplers gap)
+#       convergence candidates fallback directions taugrid parallel recheck dimension samplers gap
+#       gap_position)
 #
 # Budgets are CPU seconds of each single-threaded trial (--clock cpu), so a busy machine
 # stretches the wall time but not the work per trial; the thread-scaling study uses wall time.
@@ -27,7 +28,7 @@ read -r -a STUDY_ARGS <<< "${STUDY_ARGS:-}"  # added to every `tie study` (words
 # The paper's TIE, for the studies that reproduce it (a)-(g) and Fig. 1: tie's steering (goal
 # connection, refinement; on by default) off. Study (h) varies them.
 PAPER=(--goal-connection off --refinement off)
-STUDIES=" ${STUDIES:-convergence candidates fallback directions taugrid parallel recheck dimension samplers gap} "
+STUDIES=" ${STUDIES:-convergence candidates fallback directions taugrid parallel recheck dimension samplers gap gap_position} "
 mkdir -p "$OUT"
 
 selected() { [[ "$STUDIES" == *" $1 "* ]]; }
@@ -76,6 +77,12 @@ study samplers "${PAPER[@]}" --problems quadrotor,eightd,moonlander,chain8,quadr
 #     for uniform, OMPL's SST and tie with goal connection and refinement on and off, on the
 #     obstacle-free quadrotor and two Kino-PAX sets (arrive at rest; docs/benchmarks.md).
 study gap --problems quadrotor_free,problems/benchmarks/kinopax_empty_rest.yaml,problems/benchmarks/kinopax_trees_rest.yaml \
+  --strategies uniform,tie,ompl-sst --goal-connection off,on --refinement off,on \
+  --trials "$SWEEP_TRIALS" --time "$SWEEP_TIME"
+
+# (h') The same on Kino-PAX's own goal (the position within 0.05, any velocity: goal.indices) in
+#      three of its sets: the minimum time with obstacles ignored is 3.6 s.
+study gap_position --problems problems/benchmarks/kinopax_empty.yaml,problems/benchmarks/kinopax_trees.yaml,problems/benchmarks/kinopax_house.yaml \
   --strategies uniform,tie,ompl-sst --goal-connection off,on --refinement off,on \
   --trials "$SWEEP_TRIALS" --time "$SWEEP_TIME"
 

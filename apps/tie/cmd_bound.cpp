@@ -76,12 +76,14 @@ void runBound(const BoundArgs& args, bool from_given, bool step_given, bool max_
   doc["from"] = toJson(from);
   doc["step"] = step;
   doc["max_steps"] = max_steps;
-  doc["lower"] = bound.lower;
-  doc["upper"] = orNull(std::isfinite(bound.upper), bound.upper);
+  // Whole numbers of steps (of the library's delta for library_lower), with their decimals as
+  // `tie plan`'s costs: 5.3, not 5.300000000000001.
+  doc["lower"] = planCost(bound.lower, step);
+  doc["upper"] = orNull(std::isfinite(bound.upper), planCost(bound.upper, step));
   doc["steps"] = bound.steps_lower >= 0 ? nlohmann::ordered_json(bound.steps_lower) : nullptr;
   doc["steps_upper"] = bound.steps_upper >= 0 ? nlohmann::ordered_json(bound.steps_upper) : nullptr;
   doc["exact"] = bound.exact;
-  doc["library_lower"] = orNull(library_lower >= 0.0, library_lower);
+  doc["library_lower"] = orNull(library_lower >= 0.0, planCost(library_lower, library.delta()));
   printJson(doc);
 }
 

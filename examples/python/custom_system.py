@@ -58,14 +58,14 @@ results = {}
 for strategy in ("uniform", "tie"):
     plan = tie.plan(problem, strategy, iterations=args.iterations, seed=1, batch=8)
     results[strategy] = plan
-    states = plan["states"]
-    if plan["solved"]:
+    states = plan.states
+    if plan.solved:
         # The path starts at the start and ends in the goal ball, inside the state bounds.
         assert np.array_equal(states[0], problem.start)
         assert np.linalg.norm(states[-1] - [4, 0, 0, 0]) <= 0.5
         assert np.all(np.abs(states[:, :2]) <= 5)
-        steps = plan["controls"]["steps"].sum()
-        assert len(states) == steps + 1 and np.isclose(plan["cost"], steps * plan["step"])
-    print(f"{strategy:8s} cost {plan['cost']}, {plan['stats']['vertices']} vertices, "
-          f"{plan['stats']['rejected_by_inclusion']} candidates rejected by Alg. 2")
-assert results["tie"]["solved"]
+        steps = plan.steps.sum()
+        assert len(states) == steps + 1 and np.isclose(plan.cost, steps * plan.step)
+    print(f"{strategy:8s} cost {plan.cost}, {plan.stats.vertices} vertices, "
+          f"{plan.stats.rejected_by_inclusion} candidates rejected by Alg. 2")
+assert results["tie"].solved

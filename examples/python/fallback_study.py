@@ -29,14 +29,14 @@ fig, ax = plt.subplots(figsize=(5, 3.5))
 for name in ("toy2d", "quadrotor_free"):
     problem = tie.load_problem(os.path.join(PROBLEMS, name + ".yaml"))
     plan = tie.plan(problem, "tie", iterations=args.iterations, seed=1)
-    assert plan["solved"], name
+    assert plan.solved, name
     library = tie.ReachLibrary.build(problem)
-    ratios = [library.sample(plan["cost"], args.count, n_s=k, threads=2)["fallback"].mean()
+    ratios = [library.sample(plan.cost, args.count, n_s=k, threads=2)["fallback"].mean()
               for k in N_S]
     # More attempts can only turn fallbacks into hits: sample i's first attempts are the same.
     assert all(a >= b for a, b in zip(ratios, ratios[1:])), ratios
-    print(f"{name}: T = {plan['cost']:.2f}, fallback ratio", " ".join(f"{r:.4f}" for r in ratios))
-    ax.plot(N_S, ratios, "o-", label=f"{name} (T = {plan['cost']:.2f})")
+    print(f"{name}: T = {plan.cost:.2f}, fallback ratio", " ".join(f"{r:.4f}" for r in ratios))
+    ax.plot(N_S, ratios, "o-", label=f"{name} (T = {plan.cost:.2f})")
 ax.set_xscale("log")
 ax.set_xlabel("n_s (attempts before the uniform fallback)")
 ax.set_ylabel("fallback ratio")

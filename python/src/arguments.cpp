@@ -87,6 +87,38 @@ double costArgument(double value, const char* name) {
   return value;
 }
 
+std::string typeName(py::handle value) {
+  return py::str(py::type::handle_of(value).attr("__name__"));
+}
+
+double numberArgument(py::handle value, const char* name) {
+  PyObject* v = value.ptr();
+  if (PyUnicode_Check(v) || PyBytes_Check(v) || !PyNumber_Check(v) || PyComplex_Check(v))
+    throw py::type_error(std::string(name) + ": expected a number, got " + typeName(value));
+  const double x = PyFloat_AsDouble(v);
+  if (x == -1.0 && PyErr_Occurred()) {
+    PyErr_Clear();
+    throw py::type_error(std::string(name) + ": expected a number, got " + typeName(value));
+  }
+  return x;
+}
+
+DoubleArray arrayArgument(py::handle value, const char* name) {
+  const std::string what = std::string(name) + ": expected an array of numbers, got ";
+  if (value.is_none() || PyUnicode_Check(value.ptr()) || PyBytes_Check(value.ptr()))
+    throw py::type_error(what + typeName(value));
+  py::array a;
+  try {
+    a = py::module_::import("numpy").attr("asarray")(value);
+  } catch (const py::error_already_set&) {  // ragged nesting, objects numpy cannot hold
+    throw py::type_error(what + "a " + typeName(value) + " numpy cannot read as one");
+  }
+  const char kind = a.dtype().kind();
+  if (kind != 'b' && kind != 'i' && kind != 'u' && kind != 'f')
+    throw py::type_error(what + "an array of dtype " + std::string(py::str(a.dtype())));
+  return DoubleArray::ensure(a);
+}
+
 std::string optionArgument(const StrategyOption& option, py::handle value) {
   if (!PyUnicode_Check(value.ptr())) {
     throw py::type_error(std::string(option.key) + ": expected a string (" + option.valueList() +

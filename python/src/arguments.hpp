@@ -39,6 +39,15 @@ inline constexpr std::int64_t kNoMaximum = std::numeric_limits<std::int64_t>::ma
 std::uint64_t seedArgument(py::handle value);  // "seed": a non-negative 64-bit integer
 // A best cost T: finite and > 0 ("<name>: must be > 0 and finite, got <v>").
 double costArgument(double value, const char* name);
+// The name of a value's type ("str", "ndarray"), for TypeError messages.
+std::string typeName(py::handle value);
+// A number (a Python int or float, a numpy scalar: anything with __float__ or __index__ but a
+// string); TypeError "<name>: expected a number, got <type>".
+double numberArgument(py::handle value, const char* name);
+// An array of numbers as float64, C-contiguous (a list, a tuple, an array of any integer, float
+// or bool dtype; one already float64 and C-contiguous is used in place); TypeError "<name>:
+// expected an array of numbers, got <what>" for anything else (strings, objects, ragged lists).
+DoubleArray arrayArgument(py::handle value, const char* name);
 
 // A registry option's value given as a Python string (StrategyOption::parse: ValueError "<key>:
 // unknown value ..."), TypeError for a non-string.

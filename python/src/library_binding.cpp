@@ -304,11 +304,11 @@ on memory alignment; here they are summed in a fixed order, exactly symmetric).
           py::arg("k"), "B_k as its member ellipsoids, like forward(k).")
       .def(
           "sample",
-          [](const Library& l, double cost, py::handle count, py::handle seed,
+          [](const Library& l, py::handle cost, py::handle count, py::handle seed,
              const std::optional<py::object>& n_s, py::handle threads, py::handle sampler,
              py::handle proposal) {
             SampleRequest r;
-            r.cost = costArgument(cost, "cost");
+            r.cost = costArgument(numberArgument(cost, "cost"), "cost");
             r.count = std::size_t(intArgument(count, "count", limits::kSamples));
             r.seed = seedArgument(seed);
             r.options = samplerChoice(
@@ -336,8 +336,9 @@ The kernels write into these arrays directly, without the GIL.
 )doc")
       .def(
           "lower_bound",
-          [](const Library& l, const std::optional<DoubleArray>& start) {
-            if (!start) return l.library().lowerBound(l.problem().start);
+          [](const Library& l, const py::object& start_argument) {
+            if (start_argument.is_none()) return l.library().lowerBound(l.problem().start);
+            const std::optional<DoubleArray> start = arrayArgument(start_argument, "start");
             if (start->ndim() != 1 || start->shape(0) != l.library().dimension()) {
               fail("start: expected a state of shape (" + std::to_string(l.library().dimension()) +
                    ",), got shape " + shapeText(*start));
@@ -358,9 +359,9 @@ start itself; -1 if no backward set contains it. ReachLibrary::lowerBound.
 )doc")
       .def(
           "inside",
-          [](const Library& l, double cost, const DoubleArray& t, const DoubleArray& x,
-             py::handle threads) {
-            return inside(l, costArgument(cost, "cost"), t, x,
+          [](const Library& l, py::handle cost, py::handle t, py::handle x, py::handle threads) {
+            return inside(l, costArgument(numberArgument(cost, "cost"), "cost"),
+                          arrayArgument(t, "t"), arrayArgument(x, "x"),
                           int(intArgument(threads, "threads", limits::kThreads)));
           },
           py::arg("cost"), py::arg("t"), py::arg("x"), py::kw_only(), py::arg("threads") = 1,

@@ -24,10 +24,6 @@ namespace {
 // How messages about a problem given as values name it (validateProblem's name too).
 constexpr const char* kSource = "problem";
 
-std::string typeName(py::handle value) {
-  return py::str(py::type::handle_of(value).attr("__name__"));
-}
-
 // Writes one Python value as YAML; `path` names it in a TypeError for a value no problem file can
 // hold (the reader checks everything else).
 void emit(YAML::Emitter& out, py::handle value, const std::string& path) {

@@ -5,7 +5,8 @@ The same C++ engine as the ``tie`` command-line tool (docs/python.md):
 * ``load_problem(path)`` / ``Problem(**fields)``: a problem, checked like a problem file;
 * ``ReachLibrary.build(problem, ...)``: its reachability library, with ``sample`` (Algorithm 1)
   and ``inside`` (Algorithm 2) on numpy arrays, bit-identical to ``tie sample`` / ``tie inside``;
-* ``plan(problem, strategy, ...)``: the batch-aware SST, the document of ``tie plan``;
+* ``plan(problem, strategy, ...)``: the batch-aware SST; a ``Plan`` (cost, states, controls,
+  steps, progress, stats as attributes; ``to_dict()`` is the document of ``tie plan``);
 * ``strategies()``: the exploration strategies and their options;
 * ``__version__`` and ``version()`` (the line of ``tie --version``, with the kernels' vector ISA).
 
@@ -13,7 +14,8 @@ Bad input raises ValueError (FileNotFoundError for a missing problem file) with 
 message. The GIL is released while libraries are built, kernels run and plans are made.
 """
 
-from ._tie import Problem, ReachLibrary, __version__, load_problem, plan, strategies, version
+from ._plan import Plan, PlanStats, plan
+from ._tie import Problem, ReachLibrary, __version__, load_problem, strategies, version
 
-__all__ = ["Problem", "ReachLibrary", "__version__", "load_problem", "plan", "strategies",
-           "version"]
+__all__ = ["Plan", "PlanStats", "Problem", "ReachLibrary", "__version__", "load_problem", "plan",
+           "strategies", "version"]

@@ -131,7 +131,7 @@ s = library.sample(18, 500, seed=2)
 assert np.array_equal(s["x"], [r["x"] for r in samples]), "samples differ from tie sample"
 plan = tie.plan(problem, "tie", iterations=3000)
 print(f"tie from {os.path.dirname(tie.__file__)}: 500 samples equal tie sample's; "
-      f"plan solved={plan['solved']}")
+      f"plan solved={plan.solved}")
 EOF
     fail "the installed Python package"
 fi

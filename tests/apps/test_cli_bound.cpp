@@ -37,6 +37,22 @@ TEST(CliBound, QuadrotorFreeDocument) {
   EXPECT_LE(doc["library_lower"].get<double>(), doc["lower"].get<double>() + 0.1);
 }
 
+// Kino-PAX's own goal (the position within 0.05, any velocity: goal.indices): 3.6 s against
+// 4.2 s arriving at rest; the times with the step's decimals, as the text says them.
+TEST(CliBound, APositionGoalAndTimesWithTheStepsDecimals) {
+  const Result r = runTie({"bound", problemPath("benchmarks/kinopax_empty")});
+  ASSERT_EQ(r.status, 0) << r.err;
+  const json doc = json::parse(r.out);
+  EXPECT_EQ(doc["lower"], 3.6);
+  EXPECT_EQ(doc["upper"], 3.6);
+  EXPECT_NE(r.out.find("\"lower\":3.6,"), std::string::npos) << r.out;
+  const Result toy =
+      runTie({"bound", std::string(TIE_SOURCE_DIR) +
+                           "/fuzz/corpus/problem_file_fuzzer/toy2d_partial_goal.yaml"});
+  ASSERT_EQ(toy.status, 0) << toy.err;
+  EXPECT_NE(toy.out.find("\"lower\":5.3,"), std::string::npos) << toy.out;  // 106 steps of 0.05
+}
+
 TEST(CliBound, KinoPaxFixtureAndOptions) {
   const std::string fixture =
       std::string(TIE_SOURCE_DIR) + "/tests/data/steering/kinopax_double_integrator.yaml";

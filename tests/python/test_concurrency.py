@@ -39,7 +39,7 @@ def test_python_runs_while_a_plan_plans():
     start = time.monotonic()
     pause, plan = longest_pause_of_python_while(lambda: tie.plan(problem, "tie", time=1.5))
     assert time.monotonic() - start >= 1.5
-    assert plan["stats"]["iterations"] > 0
+    assert plan.stats.iterations > 0
     assert pause < 0.3, f"Python stood still for {pause:.3f} s of a 1.5 s plan"
 
 
@@ -92,8 +92,8 @@ def test_two_plans_in_two_threads_are_the_same_plan():
         t.join()
     assert len(plans) == 2
     for plan in plans:
-        assert plan["stats"] == alone["stats"]
-        assert np.array_equal(plan["states"], alone["states"])
+        assert plan.stats.to_dict() == alone.stats.to_dict()
+        assert np.array_equal(plan.states, alone.states)
 
 
 CHILD = textwrap.dedent("""
@@ -108,7 +108,7 @@ CHILD = textwrap.dedent("""
     except KeyboardInterrupt:
         print("interrupted", time.monotonic(), flush=True)
     plan = tie.plan(problem, "uniform", iterations=200)  # the interpreter is still usable
-    print("usable", plan["stats"]["iterations"], flush=True)
+    print("usable", plan.stats.iterations, flush=True)
 """)
 
 

@@ -207,3 +207,28 @@ def test_bad_arguments_raise_value_error_with_a_message(toy2d):
         "substeps: must be an integer from 1 to 10000, got 0")
     with pytest.raises(TypeError):
         toy2d.sample(5, 1.5)
+
+
+def type_error(call):
+    with pytest.raises(TypeError) as raised:
+        call()
+    return str(raised.value)
+
+
+def test_wrong_types_raise_type_error_naming_the_argument(toy2d):
+    # No pybind11 signature dump: each message names the argument and what it got.
+    assert type_error(lambda: toy2d.sample("5", 10)) == "cost: expected a number, got str"
+    assert type_error(lambda: toy2d.sample(5, "10")) == "count: expected an integer, got str"
+    assert type_error(lambda: toy2d.inside(1 + 2j, [0.0], [[0.0, 0.0]])) == (
+        "cost: expected a number, got complex")
+    assert type_error(lambda: toy2d.inside(5, ["a"], [[0.0, 0.0]])) == (
+        "t: expected an array of numbers, got an array of dtype <U1")
+    assert type_error(lambda: toy2d.inside(5, None, [[0.0, 0.0]])) == (
+        "t: expected an array of numbers, got NoneType")
+    assert type_error(lambda: toy2d.inside(5, [0.0, 1.0], [[0.0, 0.0], [1.0]])) == (
+        "x: expected an array of numbers, got a list numpy cannot read as one")
+    assert type_error(lambda: toy2d.lower_bound("x")) == (
+        "start: expected an array of numbers, got str")
+    # Numbers of any numpy kind are numbers.
+    assert toy2d.sample(np.float32(20), 3)["x"].shape == (3, 2)
+    assert toy2d.inside(np.int64(20), np.zeros(1, dtype=np.float32), [[0, 0]]).shape == (1,)

@@ -11,17 +11,40 @@ from conftest import CLI, cli_error, problem_path, run_cli
 
 def assert_plan_equals_cli(plan, doc):
     """Everything but the progress times (wall clock) is equal, bit for bit."""
-    assert list(plan) == list(doc)
-    for key in ("problem", "strategy", "seed", "solved", "cost", "step", "stats"):
-        assert plan[key] == doc[key], key
-    assert plan["states"].dtype == np.float64 and plan["states"].flags.c_contiguous
-    assert np.array_equal(plan["states"], np.array(doc["states"]).reshape(plan["states"].shape))
-    assert np.array_equal(plan["controls"]["u"],
-                          np.array([c["u"] for c in doc["controls"]]).reshape(
-                              plan["controls"]["u"].shape))
-    assert plan["controls"]["steps"].tolist() == [c["steps"] for c in doc["controls"]]
-    assert plan["progress"].shape == (len(doc["progress"]), 2)
-    assert plan["progress"][:, 1].tolist() == [row[1] for row in doc["progress"]]
+    assert isinstance(plan, tie.Plan)
+    assert list(plan.to_dict()) == list(doc)
+    for key in ("problem", "strategy", "seed", "solved", "cost", "step"):
+        assert getattr(plan, key) == doc[key], key
+    assert plan.stats.to_dict() == doc["stats"]
+    assert plan.stats.iterations == doc["stats"]["iterations"]
+    assert plan.states.dtype == np.float64 and plan.states.flags.c_contiguous
+    assert np.array_equal(plan.states, np.array(doc["states"]).reshape(plan.states.shape))
+    assert np.array_equal(plan.controls,
+                          np.array([c["u"] for c in doc["controls"]]).reshape(plan.controls.shape))
+    assert plan.steps.tolist() == [c["steps"] for c in doc["controls"]]
+    assert plan.progress.shape == (len(doc["progress"]), 2)
+    assert plan.progress[:, 1].tolist() == [row[1] for row in doc["progress"]]
+    # The document: the same values under the CLI's keys (controls as {"u", "steps"} arrays).
+    d = plan.to_dict()
+    assert d["cost"] == doc["cost"] and np.array_equal(d["controls"]["u"], plan.controls)
+
+
+def test_a_plan_is_a_read_only_value_with_a_repr():
+    plan = tie.plan(tie.load_problem(problem_path("toy2d")), "uniform", iterations=6000, seed=2)
+    assert plan.solved and plan.cost == round(float(plan.steps.sum()) * plan.step, 10)
+    assert plan.states.shape == (int(plan.steps.sum()) + 1, 2)
+    assert plan.controls.shape == (len(plan.steps), 1)
+    with pytest.raises(ValueError, match="read-only"):
+        plan.states[0, 0] = 1.0
+    assert repr(plan) == (f"<tie.Plan toy2d by uniform (seed 2): cost {plan.cost} s in "
+                          f"{int(plan.steps.sum())} steps of 0.05 s; 6000 iterations, "
+                          f"{plan.stats.vertices} vertices>")
+    with pytest.raises(AttributeError, match="PlanStats has no counter 'iteration' "):
+        plan.stats.iteration
+    d = plan.to_dict()
+    d["cost"] = -1
+    assert plan.cost != -1  # to_dict gives a copy
+    assert plan.stopped is None and plan.interrupted is False
 
 
 # (problem, strategy, iterations, seed, keyword arguments, CLI flags, solved within the budget)
@@ -50,21 +73,23 @@ def test_plan_equals_tie_plan(name, strategy, iterations, seed, keywords, flags,
                     seed=seed, **keywords)
     assert_plan_equals_cli(plan, doc)
     if solved is not None:
-        assert plan["solved"] == solved
+        assert plan.solved == solved
 
 
 def test_unsolved_plan_has_no_cost():
     plan = tie.plan(tie.load_problem(problem_path("quadrotor")), "uniform", iterations=5)
-    assert not plan["solved"] and plan["cost"] is None
-    assert plan["states"].shape == (0, 6) and plan["controls"]["u"].shape == (0, 2)
-    assert plan["progress"].shape == (0, 2)
+    assert not plan.solved and plan.cost is None
+    assert plan.states.shape == (0, 6) and plan.controls.shape == (0, 2)
+    assert plan.progress.shape == (0, 2)
+    assert repr(plan) == "<tie.Plan quadrotor by uniform (seed 1): unsolved; 5 iterations, " + (
+        f"{plan.stats.vertices} vertices>")
 
 
 def test_progress_is_called_at_every_improvement():
     calls = []
     plan = tie.plan(tie.load_problem(problem_path("toy2d")), "tie", iterations=20000,
                     progress=lambda seconds, cost: calls.append((seconds, cost)))
-    assert len(calls) >= 2 and calls == [tuple(row) for row in plan["progress"].tolist()]
+    assert len(calls) >= 2 and calls == [tuple(row) for row in plan.progress.tolist()]
 
 
 def test_an_exception_in_progress_ends_the_plan():
@@ -137,3 +162,34 @@ def test_a_start_in_an_obstacle_is_refused_before_planning(tmp_path, cli):
     for strategy in ("uniform", "tie"):
         assert value_error(lambda: tie.plan(problem, strategy, iterations=10)) == message
     assert cli_error("plan", path, "--strategy", "uniform", "--iterations", "10") == message
+
+
+def test_wrong_types_raise_type_error_naming_the_argument():
+    toy = tie.load_problem(problem_path("toy2d"))
+
+    def type_error(call):
+        with pytest.raises(TypeError) as raised:
+            call()
+        return str(raised.value)
+
+    assert type_error(lambda: tie.plan(toy, "tie", 100)) == (
+        "plan() takes the problem and the strategy as positional arguments, got 3: give the "
+        "budget and the rest by keyword (iterations=, time=, seed=, threads=, batch=, ...)")
+    assert type_error(lambda: tie.plan(toy, "tie", iterations=10, progress=3)) == (
+        "progress: expected a callable progress(seconds, cost), got int")
+    assert type_error(lambda: tie.plan(3, "tie")) == (
+        "problem: expected a tie.Problem or a problem file's path, got int")
+    assert type_error(lambda: tie.plan(toy, 3)) == (
+        "strategy: expected a strategy's name (uniform, ip, tie), got int")
+    assert type_error(lambda: tie.plan(toy, "tie", time="1")) == (
+        "time: expected a number of seconds, got str")
+    assert type_error(lambda: tie.plan(toy, "tie", iterations="10")) == (
+        "iterations: expected an integer, got str")
+
+
+def test_plan_takes_a_path_or_a_shipped_name():
+    by_path = tie.plan(problem_path("toy2d"), "uniform", iterations=500, seed=3)
+    by_name = tie.plan("toy2d", "uniform", iterations=500, seed=3)
+    loaded = tie.plan(tie.load_problem(problem_path("toy2d")), "uniform", iterations=500, seed=3)
+    assert by_path.stats.to_dict() == by_name.stats.to_dict() == loaded.stats.to_dict()
+    assert np.array_equal(by_path.states, loaded.states)

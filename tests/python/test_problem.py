@@ -46,8 +46,8 @@ def test_a_goal_on_some_coordinates_keeps_its_indices_and_plans_into_them():
     fields = tie.load_problem(problem_path("benchmarks/kinopax_empty")).to_dict()
     assert fields["goal"]["indices"] == [0, 1, 2] and fields["goal"]["center"].shape == (3,)
     r = tie.plan(tie.Problem(**fields), strategy="uniform", iterations=20000, seed=2)
-    assert r["solved"]
-    end = np.array(r["states"][-1])
+    assert r.solved
+    end = np.array(r.states[-1])
     assert np.linalg.norm(end[:3] - fields["goal"]["center"]) <= fields["goal"]["radius"]
     assert "indices" not in tie.load_problem(problem_path("toy2d")).to_dict()["goal"]
 

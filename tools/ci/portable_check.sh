@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
-# tools/ci/portable_check.sh [--with-tests] [PORTABLE_BUILD_DIR [NATIVE_BUILD_DIR]]: one binary,
-# the same bits on every CPU and with every vector ISA of its kernels.
+# tools/ci/portable_check.sh [--with-tests] [--native-only] [PORTABLE_BUILD_DIR [NATIVE_BUILD_DIR]]:
+# one binary, the same bits on every CPU and with every vector ISA of its kernels.
 #
 # Builds `tie` portably (-DTIE_NATIVE=OFF) in PORTABLE_BUILD_DIR (default build-portable) and
 # natively (TIE_NATIVE=ON: tuned for the host) in NATIVE_BUILD_DIR (default build). Both carry the
@@ -21,18 +21,28 @@
 #      by the CPU (FMA or not), and those differ in the last bit on about one sample in a
 #      thousand, before any code of ours sees them. GLIBC_TUNABLES=glibc.cpu.hwcaps=-FMA makes the
 #      host pick what a Nehalem picks; how many samples the libm choice changes is printed.
+# --native-only (CI): no second build; the native build's binary is the one checked on the host
+# and under qemu (TIE_NATIVE=ON only tunes the scheduling: its binary runs on every x86-64).
 # --with-tests also builds the kernels' oracle tests portably and runs a subset small enough for
 # emulation under each qemu CPU (CI leaves them out for time). Exit status 0 iff every check
 # passed.
 set -euo pipefail
 
 with_tests=0
-if [[ "${1:-}" == --with-tests ]]; then
-  with_tests=1
+native_only=0
+while [[ "${1:-}" == --* ]]; do
+  case "$1" in
+    --with-tests) with_tests=1 ;;
+    --native-only) native_only=1 ;;
+    *)
+      echo "usage: $0 [--with-tests] [--native-only] [PORTABLE_BUILD_DIR [NATIVE_BUILD_DIR]]" >&2
+      exit 2
+      ;;
+  esac
   shift
-fi
+done
 if [[ $# -gt 2 ]]; then
-  echo "usage: $0 [--with-tests] [PORTABLE_BUILD_DIR [NATIVE_BUILD_DIR]]" >&2
+  echo "usage: $0 [--with-tests] [--native-only] [PORTABLE_BUILD_DIR [NATIVE_BUILD_DIR]]" >&2
   exit 2
 fi
 src=$(cd "$(dirname "${BASH_SOURCE[0]}")/../.." && pwd)
@@ -45,14 +55,24 @@ start=$SECONDS
 mkdir -p "$build"
 log=$build/portable_check
 
-cmake -S "$src" -B "$build" -DCMAKE_BUILD_TYPE=Release -DTIE_NATIVE=OFF -DTIE_WERROR=ON \
-  -DTIE_BUILD_BENCH=OFF -DTIE_BUILD_EXAMPLES=OFF -DTIE_BUILD_PYTHON=OFF -DCMAKE_UNITY_BUILD=ON \
-  >"$log.cmake.log" 2>&1 ||
-  { cat "$log.cmake.log" >&2; exit 1; }
 tests=()
 ((with_tests)) && tests=(test_kernels_sampler test_kernels_membership test_kernels_inclusion)
-cmake --build "$build" -j2 --target tie "${tests[@]}" >"$log.build.log" 2>&1 ||
-  { tail -40 "$log.build.log" >&2; exit 1; }
+if ((native_only)); then
+  # --native-only (CI's job): the native build's own binary is the one checked on every CPU.
+  # TIE_NATIVE=ON adds -mtune=native alone (CMakeLists.txt: instruction scheduling, no ISA), so
+  # that binary runs on any x86-64 and is the one most users build; the -DTIE_NATIVE=OFF build
+  # differs from it in scheduling only, and the full check (no option) builds it and compares
+  # the two as well.
+  build=$native
+  ((with_tests)) && cmake --build "$native" -j2 --target "${tests[@]}" >"$log.build.log" 2>&1
+else
+  cmake -S "$src" -B "$build" -DCMAKE_BUILD_TYPE=Release -DTIE_NATIVE=OFF -DTIE_WERROR=ON \
+    -DTIE_BUILD_BENCH=OFF -DTIE_BUILD_EXAMPLES=OFF -DTIE_BUILD_PYTHON=OFF -DCMAKE_UNITY_BUILD=ON \
+    >"$log.cmake.log" 2>&1 ||
+    { cat "$log.cmake.log" >&2; exit 1; }
+  cmake --build "$build" -j2 --target tie "${tests[@]}" >"$log.build.log" 2>&1 ||
+    { tail -40 "$log.build.log" >&2; exit 1; }
+fi
 if ! grep -q '^TIE_NATIVE:BOOL=ON' "$native/CMakeCache.txt" 2>/dev/null; then
   echo "portable_check: $native is not a native build (configure it with -DTIE_NATIVE=ON)" >&2
   exit 1
@@ -176,6 +196,8 @@ echo "portable_check: Nehalem done in $((SECONDS - t0)) s (glibc's FMA and non-F
 
 echo "portable_check: $((SECONDS - start)) s in all"
 if ((failed)); then exit 1; fi
-echo "portable_check: passed (the native build's bytes from the portable binary with TIE_ISA =" \
+checked="the portable binary"
+((native_only)) && checked="the native binary itself"
+echo "portable_check: passed (the native build's bytes from $checked with TIE_ISA =" \
   "$host_isas on the host and under qemu as a Haswell; a Nehalem's bytes as the host's with" \
   "the same libm)"

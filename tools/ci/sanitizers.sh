@@ -24,12 +24,13 @@ job="${1:-}"
 asan_excluded='^(install_consumer|layers|docs_api_snippets|StudySlurm\..*)$'
 # The kernels' AVX2 and AVX-512 copies are one source compiled at two lane widths (4 and 8
 # doubles); on a CPU with both, ASan checks the widest (tails of up to 7 lanes) and the baseline
-# (2 lanes), and leaves the AVX2 instances of the oracle tests (named .../avx2, ..._avx2) to the
-# Release job, which runs every ISA.
+# (2 lanes), and leaves the AVX2 instances of the oracle tests (named .../avx2, ..._avx2; CTest
+# appends "  # GetParam() = ..." to a parameterised test's name) to the Release job, which runs
+# every ISA.
 flags=$(grep -m1 '^flags' /proc/cpuinfo)
 if [[ $flags =~ \ avx512f\  && $flags =~ \ avx512dq\  && $flags =~ \ avx512bw\  &&
   $flags =~ \ avx512vl\  ]]; then
-  asan_excluded="$asan_excluded|[/_]avx2\$"
+  asan_excluded="$asan_excluded|[/_]avx2( |\$)"
 fi
 
 jobs="$(nproc)"
