@@ -244,8 +244,15 @@ the fields back, every default filled in, so tie.Problem(**p.to_dict()) is the s
           [](const ProblemFile& f) { return f.problem.system.controlDimension(); },
           "The control dimension m.")
       .def_property_readonly(
-          "start", [](const ProblemFile& f) { return toArray(f.problem.start); },
-          "The start state, (n,).")
+          "start",
+          [](const ProblemFile& f) {
+            // Read-only: a write would change a copy, not the problem (a Problem is a value;
+            // tie.Problem(**p.to_dict()) with another start makes another one).
+            py::array_t<double> start = toArray(f.problem.start);
+            start.attr("setflags")(py::arg("write") = false);
+            return start;
+          },
+          "The start state, (n,), read-only.")
       .def_property_readonly("config", &configDict,
                              "The planner and TIE parameters the problem suggests, by name.")
       .def("to_dict", &toDict,

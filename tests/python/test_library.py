@@ -232,3 +232,12 @@ def test_wrong_types_raise_type_error_naming_the_argument(toy2d):
     # Numbers of any numpy kind are numbers.
     assert toy2d.sample(np.float32(20), 3)["x"].shape == (3, 2)
     assert toy2d.inside(np.int64(20), np.zeros(1, dtype=np.float32), [[0, 0]]).shape == (1,)
+
+
+def test_values_say_what_they_are_and_a_problems_start_is_read_only(toy2d):
+    assert repr(toy2d) == (
+        "<tie.ReachLibrary of 'toy2d': ellipsoid, 301 grid points of 0.1 s to 30 s, n=2>")
+    problem = tie.load_problem(problem_path("toy2d"))
+    assert repr(problem) == "<tie.Problem 'toy2d': n=2, m=1>"
+    with pytest.raises(ValueError, match="read-only"):
+        problem.start[0] = 5.0  # a write would change a copy, not the problem
