@@ -265,11 +265,11 @@ it is built. ValueError for a bad value, with the engine's message.
       .def("__repr__",
            [](const Library& l) {
              const ReachLibrary& lib = l.library();
-             return "<tie.ReachLibrary of '" + l.problem().name + "': " +
-                    toString(lib.options().method) + ", " + std::to_string(lib.lastIndex() + 1) +
-                    " grid points of " + input::numberText(lib.delta()) + " s to " +
-                    input::numberText(lib.horizon()) + " s, n=" + std::to_string(lib.dimension()) +
-                    ">";
+             return "<tie.ReachLibrary of '" + l.problem().name +
+                    "': " + toString(lib.options().method) + ", " +
+                    std::to_string(lib.lastIndex() + 1) + " grid points of " +
+                    input::numberText(lib.delta()) + " s to " + input::numberText(lib.horizon()) +
+                    " s, n=" + std::to_string(lib.dimension()) + ">";
            })
       .def_property_readonly(
           "delta", [](const Library& l) { return l.library().delta(); }, "The grid spacing.")
