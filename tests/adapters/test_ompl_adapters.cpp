@@ -509,27 +509,15 @@ TEST(TimeInformedSST, PlannerDataHoldsTheTreeWithControlEdges) {
   EXPECT_EQ(data.properties.count("iterations INTEGER"), 1u);
 }
 
-// tie's own OMPL setup of a problem (makeSimpleSetup) with TIE's planner (makeTimeInformedSST)
-// for a fixed seed and iteration budget.
-struct TieSetup {
-  std::shared_ptr<oc::SimpleSetup> ss;
-  std::shared_ptr<tie::ompl_adapter::TimeInformedSST> planner;
-};
-TieSetup tieSetup(const ProblemFile& f, std::uint64_t seed, std::uint64_t iterations) {
-  TieSetup t;
-  t.ss = tie::ompl_adapter::makeSimpleSetup(f.problem, f.config.planner);
-  t.planner = tie::ompl_adapter::makeTimeInformedSST(t.ss->getSpaceInformation(), f.problem,
-                                                     f.config, "tie");
-  t.planner->setSeed(seed);
-  t.planner->setIterationLimit(iterations);
-  t.ss->setPlanner(t.planner);
-  return t;
-}
-
 // tie's own makeSimpleSetup space has a time coordinate (n + 1): the path carries elapsed time.
 TEST(TimeInformedSST, WorksOnASpaceWithATimeCoordinate) {
   const ProblemFile f = test::shippedFile("toy2d");
-  const auto [ss, planner] = tieSetup(f, 1, 30000);
+  auto ss = tie::ompl_adapter::makeSimpleSetup(f.problem, f.config.planner);
+  auto planner =
+      tie::ompl_adapter::makeTimeInformedSST(ss->getSpaceInformation(), f.problem, f.config, "tie");
+  planner->setSeed(1);
+  planner->setIterationLimit(30000);
+  ss->setPlanner(planner);
   ASSERT_EQ(ss->solve(60.0), ob::PlannerStatus::EXACT_SOLUTION);
   oc::PathControl& path = ss->getSolutionPath();
   double t = 0.0;
@@ -548,7 +536,12 @@ TEST(TimeInformedSST, WorksOnASpaceWithATimeCoordinate) {
 TEST(TimeInformedSST, PlansAGoalOnSomeCoordinatesAsTheNativePlannerDoes) {
   const ProblemFile f = test::shippedFile("benchmarks/kinopax_empty");
   ASSERT_TRUE(f.problem.goal.partial());
-  const auto [ss, planner] = tieSetup(f, 5, 8000);
+  auto ss = tie::ompl_adapter::makeSimpleSetup(f.problem, f.config.planner);
+  auto planner =
+      tie::ompl_adapter::makeTimeInformedSST(ss->getSpaceInformation(), f.problem, f.config, "tie");
+  planner->setSeed(5);
+  planner->setIterationLimit(8000);
+  ss->setPlanner(planner);
   ASSERT_EQ(ss->solve(60.0), ob::PlannerStatus::EXACT_SOLUTION);
   const oc::PathControl& path = ss->getSolutionPath();
   const Eigen::VectorXd end = modelOf(path.getState(path.getStateCount() - 1), 6);
