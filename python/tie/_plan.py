@@ -112,11 +112,9 @@ def plan(problem, strategy, *budget, progress=None, **keywords):
     if progress is not None and not callable(progress):
         raise TypeError(f"progress: expected a callable progress(seconds, cost), got "
                         f"{type(progress).__name__}")
-    for key in ("time",):
-        value = keywords.get(key)
-        if value is not None and (isinstance(value, (bool, str, bytes)) or
-                                  not isinstance(value, numbers.Real)):
-            raise TypeError(f"{key}: expected a number of seconds, got {type(value).__name__}")
+    time = keywords.get("time")
+    if time is not None and (isinstance(time, bool) or not isinstance(time, numbers.Real)):
+        raise TypeError(f"time: expected a number of seconds, got {type(time).__name__}")
     if progress is not None:
         keywords["progress"] = progress
     return Plan(_tie.plan(problem, strategy, **keywords))
