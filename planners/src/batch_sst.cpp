@@ -355,6 +355,27 @@ PlanResult BatchSST::Impl::solve() {
   return result;
 }
 
+// Extends slots 0 .. planned - 1 in chunks, checking the time budget and the caller's stop
+// between them: the slots extended, `planned` unless the run was halted inside the round. A round
+// can be costly (65536 slots on chain12 once its tree holds 50000 vertices: 30 s, the
+// nearest-vertex queries of uniform samples in 12-D visiting most of the k-d tree), and without
+// the cut `--time` and Ctrl-C would wait for all of it. The rest of the round (inclusion, commits)
+// then works on the extended prefix, and the next round starts at its first unextended slot (the
+// samples and controls are keyed by the slot's iteration). Only a time limit or a stop cuts a
+// round, so a run with a fixed iteration budget is the same for any thread count and chunking.
+int BatchSST::Impl::extendRound(int planned) {
+  constexpr int kChunk = 1024;
+  for (int first = 0; first < planned; first += kChunk) {
+    if (first > 0 && halted()) return first;
+    const int chunk = std::min(kChunk, planned - first);
+    parallelJobs(std::size_t(chunk), 4, [&](std::size_t j) {
+      const int i = first + int(j);
+      extend(i, iteration + std::uint64_t(i), scratch.local());
+    });
+  }
+  return planned;
+}
+
 void BatchSST::Impl::run() {
   PlanClock clock(settings.clock);
   auto seconds = [&] { return elapsed_before + clock.seconds(); };
@@ -370,19 +391,18 @@ void BatchSST::Impl::run() {
   // A path of cost 0 (the start in the goal) cannot be improved: nothing to plan.
   while (iteration < budget_end && best > 0.0) {
     if (halted()) break;
-    const int count = static_cast<int>(std::min<std::uint64_t>(B, budget_end - iteration));
+    const int planned = static_cast<int>(std::min<std::uint64_t>(B, budget_end - iteration));
     // Every slot may add a vertex, steering two chains more: stop before the cap is passed.
     const std::size_t steered = steering ? 2 * std::size_t(limits::kSteerSteps.max) : 0;
-    if (std::size_t(tree.capacity()) + std::size_t(count) + steered > vertex_cap) {
+    if (std::size_t(tree.capacity()) + std::size_t(planned) + steered > vertex_cap) {
       result.stopped = "the tree reached its cap of " + std::to_string(vertex_cap) +
                        " vertices (about " + std::to_string(BatchSST::vertexBytes(n, m)) +
                        " bytes each)";
       break;
     }
-    const StateBatch batch(samples.data(), n, count);
+    const StateBatch batch(samples.data(), n, planned);
     strategy.sampleBatch(best, sample_seed, iteration, batch);
-    parallelJobs(std::size_t(count), 4,
-                 [&](std::size_t i) { extend(int(i), iteration + i, scratch.local()); });
+    const int count = extendRound(planned);
     // Inclusion for the valid candidates, in one batch.
     int c = 0;
     for (int i = 0; i < count; ++i) {

@@ -126,6 +126,7 @@ struct BatchSST::Impl {
   bool selectable(VertexId v) const { return tree.alive(v) && tree.active(v); }
   VertexId select(int i) const;
   void extend(int i, std::uint64_t index, Scratch& s);
+  int extendRound(int planned);
   // SST's witness logic for a candidate whose nearest witness of the previous rounds is
   // (pre_w, pre_d): the new vertex, or kNoVertex when an existing representative dominates it.
   VertexId insert(VertexId parent, const Eigen::Ref<const Eigen::VectorXd>& x,

@@ -13,6 +13,10 @@ add_dependencies(test_cli_limits tie)
 tie_add_test(test_cli_outputs)
 add_dependencies(test_cli_outputs tie)
 target_link_libraries(test_cli_outputs PRIVATE tie::frontend nlohmann_json::nlohmann_json)
+# The same on a file system that fills up while tie writes (a tmpfs of its own; needs root).
+tie_add_test(test_cli_full_disk)
+add_dependencies(test_cli_full_disk tie)
+target_link_libraries(test_cli_full_disk PRIVATE nlohmann_json::nlohmann_json)
 # Mutated problem and points files through reach/plan/sample/inside: exit 0 or 2 only, no crash,
 # hang or memory blow-up (mutation_check.py; `--count 1500` is the full run).
 # (Under AddressSanitizer, whose shadow memory needs terabytes of address space, the memory limit

@@ -31,6 +31,8 @@ namespace fs = std::filesystem;
 using nlohmann::json;
 using tie_test::Result;
 using tie_test::runTie;
+using tie_test::startTie;
+using tie_test::waitFor;
 
 std::string problemPath(const std::string& name) {
   return std::string(TIE_SOURCE_DIR) + "/problems/" + name + ".yaml";
@@ -57,30 +59,6 @@ std::string withoutProgress(const std::string& err) {
   for (std::string line; std::getline(lines, line);)
     if (line.rfind("plan: ", 0) != 0 && line.rfind("study: ", 0) != 0) kept += line + "\n";
   return kept;
-}
-
-// A child `tie` with stdout on `out` (a file, /dev/full), stderr in a file and `env` set; the
-// child's pid, to wait for or signal.
-pid_t startTie(const std::vector<std::string>& args, const std::string& out, const fs::path& err,
-               const std::vector<std::pair<std::string, std::string>>& env = {}) {
-  const pid_t pid = ::fork();
-  if (pid == 0) {
-    for (const auto& kv : env) ::setenv(kv.first.c_str(), kv.second.c_str(), 1);
-    const int o = ::open(out.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0600);
-    const int e = ::open(err.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0600);
-    if (o < 0 || e < 0) _exit(126);
-    ::dup2(o, STDOUT_FILENO);
-    ::dup2(e, STDERR_FILENO);
-    tie_test::execTie(args);
-  }
-  return pid;
-}
-
-int waitFor(pid_t pid) {
-  int status = 0;
-  while (::waitpid(pid, &status, 0) < 0 && errno == EINTR) {
-  }
-  return WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
 }
 
 Result runTo(const std::vector<std::string>& args, const std::string& out,

@@ -5,6 +5,10 @@ target_link_libraries(test_planner PRIVATE tie::planners)
 tie_add_test(test_point_index)
 target_include_directories(test_point_index PRIVATE ${PROJECT_SOURCE_DIR}/planners/src)
 target_link_libraries(test_point_index PRIVATE nanoflann::nanoflann)
+# A round's own witnesses (planners/src/round_witnesses.hpp): exact offers, work linear in B.
+tie_add_test(test_round_witnesses)
+target_include_directories(test_round_witnesses PRIVATE ${PROJECT_SOURCE_DIR}/planners/src)
+target_link_libraries(test_round_witnesses PRIVATE tie::planners nanoflann::nanoflann)
 tie_add_test(test_plan_setup)
 target_link_libraries(test_plan_setup PRIVATE tie::planners)
 # Spatial workspaces: the planner's FCL check against hand-computed cases, FCL itself and the

@@ -9,8 +9,10 @@
 
 #include <cerrno>
 #include <csignal>
+#include <cstdlib>
 #include <cstring>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace tie_test {
@@ -119,6 +121,31 @@ inline pid_t spawnTie(const std::vector<std::string>& args) {
     execTie(args);
   }
   return pid;
+}
+
+// A child `tie` with stdout on `out` (a file, /dev/full), stderr in a file and `env` set; the
+// child's pid, to wait for or signal.
+inline pid_t startTie(const std::vector<std::string>& args, const std::string& out,
+                      const std::string& err,
+                      const std::vector<std::pair<std::string, std::string>>& env = {}) {
+  const pid_t pid = ::fork();
+  if (pid == 0) {
+    for (const auto& kv : env) ::setenv(kv.first.c_str(), kv.second.c_str(), 1);
+    const int o = ::open(out.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0600);
+    const int e = ::open(err.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0600);
+    if (o < 0 || e < 0) _exit(126);
+    ::dup2(o, STDOUT_FILENO);
+    ::dup2(e, STDERR_FILENO);
+    tie_test::execTie(args);
+  }
+  return pid;
+}
+
+inline int waitFor(pid_t pid) {
+  int status = 0;
+  while (::waitpid(pid, &status, 0) < 0 && errno == EINTR) {
+  }
+  return WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
 }
 
 }  // namespace tie_test
