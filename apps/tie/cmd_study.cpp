@@ -18,6 +18,7 @@
 #include "tie/engine/input_error.hpp"
 #include "tie/engine/limits.hpp"
 #include "tie/frontend/option_values.hpp"
+#include "tie/kernels/isa.hpp"
 #include "tie/planners/batch_sst.hpp"
 #include "tie/study/local_executor.hpp"
 #include "tie/study/slurm_executor.hpp"
@@ -261,6 +262,7 @@ void run(const StudyArgs& a, const CLI::App& cmd) {
   wanted.started = utcNow();
   wanted.host = hostName();
   wanted.cpu = cpuModel();
+  wanted.isa = std::string(kernels::activeIsa());
   for (const StudyProblemFile& p : problems) wanted.problems[p.name] = {p.file, p.sha256};
   for (const PlannerConfig& c : planners) wanted.planners[c.label()] = toJson(c);
 

@@ -14,6 +14,7 @@
 #include "tie/engine/input_error.hpp"
 #include "tie/engine/problem_file.hpp"
 #include "tie/engine/reach_library.hpp"
+#include "tie/kernels/isa.hpp"
 #include "tie/ompl/ompl_problem.hpp"
 #include "tie/ompl/time_informed_state_sampler.hpp"
 #include "tie/planners/plan_setup.hpp"
@@ -143,6 +144,7 @@ void runOurs(const Problem& p, const PlanConfig& config, const TrialSpec& spec,
   r.solved = result.solved;
   r.best_cost = result.solved ? result.cost : kNoSolution;
   r.first_solution = result.progress.empty() ? kNoSolution : result.progress.front().first;
+  r.counters = result.stats.counters;
 }
 
 // OMPL's control::SST with read access to what a study records. OMPL 1.5.2's SST does not call
@@ -220,6 +222,9 @@ void runOmpl(const Problem& p, const PlanConfig& config,
   r.best_cost = best;
   r.first_solution = r.improvements.empty() ? kNoSolution : r.improvements.front().first;
   r.settings.emplace_back("strategy", spec.planner.base == "ompl-sst" ? "uniform" : "tie-sampler");
+  if (counters)
+    r.counters = {{"sampler_calls", counters->calls.load()},
+                  {"fallbacks", counters->fallbacks.load()}};
 }
 
 }  // namespace
@@ -236,6 +241,7 @@ TrialRecord runTrial(const TrialSpec& spec, const TrialSettings& settings) {
   r.time_limit = settings.budget.seconds;
   r.iteration_limit = settings.budget.iterations;
   r.clock = clockName(settings.clock);
+  r.isa = std::string(kernels::activeIsa());
 
   // The record names the bytes the trial ran on: hashed and parsed from one read of the file.
   const std::string text = readProblemText(spec.problem_file);

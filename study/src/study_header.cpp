@@ -25,6 +25,7 @@ nlohmann::ordered_json toJson(const StudyHeader& h) {
           {"started", h.started},
           {"host", h.host},
           {"cpu", h.cpu},
+          {"isa", h.isa},
           {"problems", problems},
           {"planners", planners}};
 }
@@ -51,6 +52,7 @@ StudyHeader headerFromJson(const nlohmann::json& j) {
   h.started = textValue(field(j, "started"), fieldName("started"));
   h.host = textValue(field(j, "host"), fieldName("host"));
   h.cpu = textValue(field(j, "cpu"), fieldName("cpu"));
+  if (j.contains("isa")) h.isa = textValue(j["isa"], fieldName("isa"));
   const json& problems = field(j, "problems");
   if (!problems.is_object()) throw std::runtime_error("field 'problems': not an object");
   for (const auto& [name, p] : problems.items()) {

@@ -62,6 +62,8 @@ nlohmann::ordered_json toJson(const TrialRecord& r) {
   for (const auto& [k, v] : r.settings) settings.push_back({k, v});
   for (const auto& [t, c] : r.improvements) improvements.push_back({t, c});
   for (const Snapshot& s : r.snapshots) snapshots.push_back(toJson(s));
+  ordered_json counters = ordered_json::object();
+  for (const auto& [name, value] : r.counters) counters[name] = value;
   return {{"problem", r.problem},
           {"problem_file", r.problem_file},
           {"problem_sha256", r.problem_sha256},
@@ -82,6 +84,8 @@ nlohmann::ordered_json toJson(const TrialRecord& r) {
           {"library_seconds",
            r.library_seconds ? ordered_json(*r.library_seconds) : ordered_json(nullptr)},
           {"settings", settings},
+          {"counters", counters},
+          {"isa", r.isa},
           {"improvements", improvements},
           {"snapshots", snapshots},
           {"final", toJson(r.final)}};
@@ -117,6 +121,12 @@ TrialRecord recordFromJson(const nlohmann::json& j) {
       throw std::runtime_error("field 'settings': not a list of [key, value]");
     r.settings.emplace_back(textValue(kv[0], "settings key"), textValue(kv[1], "settings value"));
   }
+  if (j.contains("counters")) {
+    if (!j["counters"].is_object()) throw std::runtime_error("field 'counters': not an object");
+    for (const auto& [name, value] : j["counters"].items())
+      r.counters.emplace_back(name, unsignedValue(value, "counters." + name));
+  }
+  if (j.contains("isa")) r.isa = textValue(j["isa"], fieldName("isa"));
   for (const json& tc : arrayValue(field(j, "improvements"), fieldName("improvements"))) {
     if (!tc.is_array() || tc.size() != 2)
       throw std::runtime_error("field 'improvements': not a list of [time, cost]");

@@ -107,8 +107,8 @@ class SmallFileSystem {
   std::string reason_;
 };
 
-#define TIE_NEED_MOUNT(fsys)                                                                   \
-  if (!(fsys).mounted())                                                                       \
+#define TIE_NEED_MOUNT(fsys)                                                                  \
+  if (!(fsys).mounted())                                                                      \
   GTEST_SKIP() << "cannot mount a tmpfs (" << (fsys).reason() << "): these tests need root, " \
                << "as CI runs them"
 
@@ -150,7 +150,8 @@ TEST(CliFullDisk, StdoutCutInTheMiddleOfADocumentIsExitTwo) {
     const fs::path cut = small.root() / "stdout";
     const Exit r = runWithStdout(args, cut);
     EXPECT_EQ(r.status, 2) << command << "\n" << r.err;
-    EXPECT_EQ(withoutProgress(r.err), "tie: error: stdout: cannot write (No space left on device)\n")
+    EXPECT_EQ(withoutProgress(r.err),
+              "tie: error: stdout: cannot write (No space left on device)\n")
         << command;
     EXPECT_GT(fs::file_size(cut), 0u) << command << ": the first writes succeed";
     EXPECT_LT(fs::file_size(cut), size) << command;
@@ -162,8 +163,9 @@ TEST(CliFullDisk, ASavedTreeThatDoesNotFitLeavesNoFile) {
   SmallFileSystem small(1 << 20);
   TIE_NEED_MOUNT(small);
   const fs::path scratch = tempFolder("tree");
-  const std::vector<std::string> plan = {"plan", problemPath("toy2d"), "--strategy", "uniform",
-                                         "--iterations", "20000", "--seed", "2"};
+  const std::vector<std::string> plan = {
+      "plan", problemPath("toy2d"), "--strategy", "uniform", "--iterations", "20000", "--seed",
+      "2"};
   std::vector<std::string> args = plan;
   args.insert(args.end(), {"--save-tree", (scratch / "t.json").string()});
   ASSERT_EQ(runWithStdout(args, scratch / "stdout").status, 0);
@@ -206,10 +208,9 @@ TEST(CliFullDisk, AStudyThatRunsOutOfRoomLosesNothingAndResumes) {
   SmallFileSystem small(1 << 20);
   TIE_NEED_MOUNT(small);
   const fs::path study = small.root() / "study";
-  const std::vector<std::string> args = {"study",        "--problems", "toy2d",
-                                         "--strategies", "uniform,tie", "--trials",
-                                         "6",            "--iterations", "3000",
-                                         "--out",        study.string()};
+  const std::vector<std::string> args = {"study",       "--problems", "toy2d",       "--strategies",
+                                         "uniform,tie", "--trials",   "6",           "--iterations",
+                                         "3000",        "--out",      study.string()};
   const fs::path scratch = tempFolder("study");
   // Room for the folder's set-up and a few trials, not for twelve.
   small.leaveRoom(12 * kPage);
@@ -222,7 +223,8 @@ TEST(CliFullDisk, AStudyThatRunsOutOfRoomLosesNothingAndResumes) {
   EXPECT_TRUE(partial["consistent"].get<bool>());
   EXPECT_LT(partial["records"].get<int>(), 12);
   small.makeRoom();
-  EXPECT_EQ(sortedRows(readFile(study / "results.csv")), collected(study)) << "results.csv = its records";
+  EXPECT_EQ(sortedRows(readFile(study / "results.csv")), collected(study))
+      << "results.csv = its records";
 
   const Exit resumed = runWithStdout(args, scratch / "stdout");
   ASSERT_EQ(resumed.status, 0) << resumed.err;

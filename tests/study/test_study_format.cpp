@@ -6,6 +6,7 @@
 #include <sys/stat.h>
 #include <unistd.h>
 
+#include <cstdlib>
 #include <filesystem>
 #include <nlohmann/json.hpp>
 #include <set>
@@ -317,6 +318,33 @@ TEST(StudyFormat, TheSummaryCountsSolvedTrialsAndRecordsKeepTheLibraryTimeApart)
   ASSERT_TRUE(tie["library_seconds"].is_number());
   EXPECT_GT(tie["library_seconds"].get<double>(), 0.0);
   EXPECT_LE(tie["library_seconds"].get<double>(), tie["setup_seconds"].get<double>());
+}
+
+// A record names the kernels' ISA of the process that ran it (the header, that of the first run)
+// and keeps the planner's named counters: the steering's of `tie` are those `tie plan` reports
+// for the same seed and iteration budget.
+TEST(StudyFormat, RecordsNameTheirIsaAndKeepThePlannersCounters) {
+  const fs::path out = freshDir("counters");
+  ::setenv("TIE_ISA", "baseline", 1);
+  const Result r =
+      runTie({"study", "--problems", "toy2d", "--strategies", "tie,ompl-sst+tie-sampler",
+              "--trials", "1", "--iterations", "6000", "--out", out.string()});
+  const Result plan = runTie({"plan", kProblems + "toy2d.yaml", "--strategy", "tie", "--iterations",
+                              "6000", "--seed", "1"});
+  ::unsetenv("TIE_ISA");
+  ASSERT_EQ(r.status, 0) << r.err;
+  ASSERT_EQ(plan.status, 0) << plan.err;
+  EXPECT_EQ(json::parse(readFile(out / "study.json"))["isa"], "baseline");
+  const json tie = json::parse(readFile(out / "trials/toy2d/tie/trial-1.json"));
+  EXPECT_EQ(tie["isa"], "baseline");
+  const json stats = json::parse(plan.out)["stats"];
+  ASSERT_TRUE(tie["counters"].contains("steer_attempts")) << tie["counters"].dump();
+  for (const auto& [name, value] : tie["counters"].items()) EXPECT_EQ(value, stats[name]) << name;
+  const json sampler =
+      json::parse(readFile(out / "trials/toy2d/ompl-sst+tie-sampler/trial-1.json"));
+  EXPECT_EQ(sampler["isa"], "baseline");
+  EXPECT_EQ(sampler["counters"]["sampler_calls"], sampler["final"][6]);
+  EXPECT_EQ(sampler["counters"]["fallbacks"], sampler["final"][7]);
 }
 
 }  // namespace

@@ -29,7 +29,11 @@ struct StudyHeader {
   Budget budget;
   std::string clock;  // "cpu" or "wall"
   std::uint64_t seed = 0;
-  std::string started, host, cpu;                          // of the first run
+  std::string started, host, cpu;  // of the first run
+  // The kernels' ISA of the first run ("avx512", ...; empty in headers of an earlier tie). Not
+  // compared: every ISA computes the same bits, so trials may run on mixed nodes (each record
+  // names its own).
+  std::string isa;
   std::map<std::string, StudyProblem> problems;            // name -> its file
   std::map<std::string, nlohmann::ordered_json> planners;  // label -> configuration
 
