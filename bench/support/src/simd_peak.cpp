@@ -11,7 +11,16 @@ namespace tie::bench::TIE_ISA_NS {
 
 namespace {
 using namespace kernels::detail::TIE_ISA_NS::simd;
+// Independent FMA chains: at least latency x pipes (4 x 2 on Zen 3-5 and recent Intel) to keep
+// every FMA pipe busy, and all of them in registers with the two constants. AVX2 and SSE2 have 16
+// vector registers: 16 chains spilled three to the stack (a store and a load in each of their
+// iterations), which held BM_PeakFma to about 70% of the FMA rate and put BM_Membership "above
+// 100% of peak" under those ISAs. AVX-512 has 32.
+#if TIE_HAVE_AVX512
 constexpr int kChains = 16;
+#else
+constexpr int kChains = 12;
+#endif
 }  // namespace
 
 double peakFma(std::int64_t iterations, double* sink) {
