@@ -75,6 +75,7 @@ void nameOptionValues(CLI::App& app) {
       {"--goal-connection", "ON|OFF"},
       {"--refinement", "ON|OFF"},
       {"--directed-controls", "K"},
+      {"--steer-every", "N"},
       {"--time", "SECONDS"},
       {"--iterations", "N"},
       {"--threads", "N"},

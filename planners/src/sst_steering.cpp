@@ -11,9 +11,9 @@
 namespace tie {
 namespace {
 
-// The steering may solve kBaseLps LPs plus one per kIterationsPerLp iterations.
+// The steering may solve kBaseLps LPs plus one per PlannerFeatures::iterations_per_lp
+// iterations.
 constexpr std::uint64_t kBaseLps = 64;
-constexpr std::uint64_t kIterationsPerLp = 32;
 // Refinement: passes per improvement, and the tail connections tried per pass.
 constexpr int kRefinePasses = 4;
 constexpr std::size_t kTailTries = 8;
@@ -29,8 +29,8 @@ std::vector<PlanControl> held(const SteeredSegment& segment) {
 bool BatchSST::Impl::steeringBudgetLeft() const {
   // The LP budget, then the run's own end (time or stop: these end the run, so they cost no
   // determinism; with an iteration budget alone they never hold).
-  return steering && steering->lpSolves() < kBaseLps + iteration / kIterationsPerLp &&
-         !(halted && halted());
+  const auto per_lp = std::uint64_t(std::max(1, features.iterations_per_lp));
+  return steering && steering->lpSolves() < kBaseLps + iteration / per_lp && !(halted && halted());
 }
 
 std::vector<VertexId> BatchSST::Impl::insertChain(VertexId from,

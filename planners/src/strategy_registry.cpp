@@ -62,10 +62,17 @@ const StrategyOption kDirectedControls{
     .description = "Controls drawn per extension; the valid end nearest the sample is kept",
     .values = {"1", "4", "16"}};
 
+const StrategyOption kSteerEvery{
+    .key = "steer_every",
+    .label = "steer_every",
+    .description = "The steering's LP budget: 64 LP solves plus one per this many iterations",
+    .values = {"32", "128", "512"}};
+
 PlannerFeatures tieFeatures(const StrategyOptions& o) {
   return {.goal_connection = o.value(kGoalConnection) == "on",
           .refinement = o.value(kRefinement) == "on",
-          .directed_controls = std::stoi(o.value(kDirectedControls))};
+          .directed_controls = std::stoi(o.value(kDirectedControls)),
+          .iterations_per_lp = std::stoi(o.value(kSteerEvery))};
 }
 
 // TIE's parts from its options: Alg. 1 and Alg. 2 share one packing of the library.
@@ -116,7 +123,7 @@ const std::vector<StrategyInfo> kStrategies = {
      .propagation = "the time left, T - t (IP)",
      .uses_library = true,
      .options = {kTauGrid, kTreeRecheck, kSampler, kProposal, kGoalConnection, kRefinement,
-                 kDirectedControls},
+                 kDirectedControls, kSteerEvery},
      .make = makeTie},
 };
 

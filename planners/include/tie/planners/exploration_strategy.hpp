@@ -44,6 +44,9 @@ struct PlannerFeatures {
   // Controls drawn per extension (each with its own duration); the valid end nearest the sample
   // is kept. 1: SST as published.
   int directed_controls = 1;
+  // The steering's LP budget: 64 LP solves plus one per this many iterations (a deterministic
+  // unit; a 6-D LP solve costs about as much as 15-30 iterations of SST, docs/performance.md).
+  int iterations_per_lp = 32;
 };
 
 class ExplorationStrategy {
