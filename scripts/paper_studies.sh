@@ -3,13 +3,14 @@
 # report's tables. Every study resumes: rerun the script after an interruption and only the
 # missing trials run.
 #
-#   bash scripts/paper_studies.sh [OUT]        default sizes (about an hour on 2 cores)
+#   bash scripts/paper_studies.sh [OUT]        default sizes (about an hour on 2 cores, and gap_sets
+#                                              two hours more: GAP_TRIALS=2 takes about 30 minutes)
 #   TRIALS=100 TIME=40 bash scripts/paper_studies.sh out/paper100   the paper's 100 trials x 40 s
 #   STUDY_ARGS="--executor slurm --wait" bash scripts/paper_studies.sh /shared/paper   on Slurm
 #                                                        (docs/cluster.md)
 #   STUDIES="dimension samplers" bash scripts/paper_studies.sh   only the studies named (default all:
 #       convergence candidates fallback directions taugrid parallel recheck dimension samplers gap
-#       gap_position)
+#       gap_position gap_sets)
 #
 # Budgets are CPU seconds of each single-threaded trial (--clock cpu), so a busy machine
 # stretches the wall time but not the work per trial; the thread-scaling study uses wall time.
@@ -28,7 +29,7 @@ read -r -a STUDY_ARGS <<< "${STUDY_ARGS:-}"  # added to every `tie study` (words
 # The paper's TIE, for the studies that reproduce it (a)-(g) and Fig. 1: tie's steering (goal
 # connection, refinement; on by default) off. Study (h) varies them.
 PAPER=(--goal-connection off --refinement off)
-STUDIES=" ${STUDIES:-convergence candidates fallback directions taugrid parallel recheck dimension samplers gap gap_position} "
+STUDIES=" ${STUDIES:-convergence candidates fallback directions taugrid parallel recheck dimension samplers gap gap_position gap_sets} "
 mkdir -p "$OUT"
 
 selected() { [[ "$STUDIES" == *" $1 "* ]]; }
@@ -85,6 +86,20 @@ study gap --problems quadrotor_free,problems/benchmarks/kinopax_empty_rest.yaml,
 study gap_position --problems problems/benchmarks/kinopax_empty.yaml,problems/benchmarks/kinopax_trees.yaml,problems/benchmarks/kinopax_house.yaml \
   --strategies uniform,tie,ompl-sst --goal-connection off,on --refinement off,on \
   --trials "$SWEEP_TRIALS" --time "$SWEEP_TIME"
+
+# (h'') Every Kino-PAX set on its own goal, trials of GAP_TIME (60) s: the best cost at 10 s (a
+#       record point of the same trials) against the best any planner finds in 60 s. Three runs
+#       into one folder (a study grows by planners): uniform and OMPL's SST; tie's defaults (goal
+#       connection and refinement); refinement alone (the best on trees and house in (h')).
+GAP_TIME="${GAP_TIME:-60}"
+GAP_TRIALS="${GAP_TRIALS:-$TRIALS}"
+KINOPAX_SETS=$(printf 'problems/benchmarks/kinopax_%s.yaml,' empty trees narrowPassage house clutter slot office)
+KINOPAX_SETS=${KINOPAX_SETS%,}
+study gap_sets --problems "$KINOPAX_SETS" --strategies uniform,ompl-sst --trials "$GAP_TRIALS" --time "$GAP_TIME"
+study gap_sets --problems "$KINOPAX_SETS" --strategies tie --goal-connection on --refinement on \
+  --trials "$GAP_TRIALS" --time "$GAP_TIME"
+study gap_sets --problems "$KINOPAX_SETS" --strategies tie --goal-connection off --refinement on \
+  --trials "$GAP_TRIALS" --time "$GAP_TIME"
 
 # Figures and the report's tables.
 mkdir -p "$OUT/figures"
