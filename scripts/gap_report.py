@@ -2,7 +2,7 @@
 """The gap to the optimum of a `tie study`: best cost / minimum time, per planner and time.
 
     /usr/bin/python3 scripts/gap_report.py STUDY_DIR [--tie build/apps/tie/tie] [--times 1,2,5,10]
-                                           [--plot gap.png] > gap.md
+                                           [--plot gap.png] [--against 10] > gap.md
 
 For every problem of the study (its file as study.json names it) the bound is `tie bound`'s: the
 minimum time to the goal with obstacles ignored, an LP over zero-order-hold controls at the
@@ -69,12 +69,37 @@ def fmt(x, digits=2):
     return "∞" if math.isinf(x) else f"{x:.{digits}f}"
 
 
+def against(figures, t, last):
+    """Per problem: the best median any planner reaches by `last`, and each planner's median at
+    `t` divided by it (the reference is the study's own planners, not a proven optimum)."""
+    names = []
+    for _, _, _, order in figures:
+        names += [n for n in order if n not in names]
+    print(f"### Median best cost at {t:g} s / the best median any planner reaches by {last:g} s\n")
+    print(f"| problem | best by {last:g} s (planner) | " + " | ".join(names) + " |")
+    print("|---|---|" + "---|" * len(names))
+    for problem, _, planners, order in figures:
+        final = {n: median_inf([r.best_at(last) for r in planners[n]]) for n in order}
+        best = min(order, key=lambda n: final[n])
+        cells = []
+        for n in names:
+            if n not in planners:
+                cells.append("")
+                continue
+            cells.append(fmt(median_inf([r.best_at(t) for r in planners[n]]) / final[best]))
+        print(f"| {problem} | {fmt(final[best])} ({best}) | " + " | ".join(cells) + " |")
+    print()
+
+
 def main():
     ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
     ap.add_argument("study")
     ap.add_argument("--tie", default=os.path.join(ROOT, "build", "apps", "tie", "tie"))
     ap.add_argument("--times", default="1,2,5,10")
     ap.add_argument("--plot")
+    ap.add_argument("--against", type=float,
+                    help="also a table: each planner's median best cost at this time divided by "
+                         "the best median any planner of the study reaches by the last time")
     args = ap.parse_args()
     times = [float(t) for t in args.times.split(",")]
     runs = study_data.load(args.study)
@@ -103,6 +128,8 @@ def main():
                   + f" | {solved}/{len(planners[name])} | {fmt(first)} | {its / 1e3:.0f}k | {p} |")
         print()
         figures.append((problem, lower, planners, names))
+    if args.against is not None:
+        against(figures, args.against, times[-1])
     if args.plot:
         import matplotlib
         matplotlib.use("Agg")

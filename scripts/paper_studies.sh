@@ -4,7 +4,7 @@
 # missing trials run.
 #
 #   bash scripts/paper_studies.sh [OUT]        default sizes (about an hour on 2 cores, and gap_sets
-#                                              two hours more: GAP_TRIALS=2 takes about 30 minutes)
+#                                              four hours more: GAP_TRIALS=2 takes about 50 minutes)
 #   TRIALS=100 TIME=40 bash scripts/paper_studies.sh out/paper100   the paper's 100 trials x 40 s
 #   STUDY_ARGS="--executor slurm --wait" bash scripts/paper_studies.sh /shared/paper   on Slurm
 #                                                        (docs/cluster.md)
@@ -90,7 +90,8 @@ study gap_position --problems problems/benchmarks/kinopax_empty.yaml,problems/be
 # (h'') Every Kino-PAX set on its own goal, trials of GAP_TIME (60) s: the best cost at 10 s (a
 #       record point of the same trials) against the best any planner finds in 60 s. Three runs
 #       into one folder (a study grows by planners): uniform and OMPL's SST; tie's defaults (goal
-#       connection and refinement); refinement alone (the best on trees and house in (h')).
+#       connection and refinement); the paper's TIE and refinement alone (the best on trees and
+#       house in (h')).
 GAP_TIME="${GAP_TIME:-60}"
 GAP_TRIALS="${GAP_TRIALS:-$TRIALS}"
 KINOPAX_SETS=$(printf 'problems/benchmarks/kinopax_%s.yaml,' empty trees narrowPassage house clutter slot office)
@@ -98,7 +99,7 @@ KINOPAX_SETS=${KINOPAX_SETS%,}
 study gap_sets --problems "$KINOPAX_SETS" --strategies uniform,ompl-sst --trials "$GAP_TRIALS" --time "$GAP_TIME"
 study gap_sets --problems "$KINOPAX_SETS" --strategies tie --goal-connection on --refinement on \
   --trials "$GAP_TRIALS" --time "$GAP_TIME"
-study gap_sets --problems "$KINOPAX_SETS" --strategies tie --goal-connection off --refinement on \
+study gap_sets --problems "$KINOPAX_SETS" --strategies tie --goal-connection off --refinement off,on \
   --trials "$GAP_TRIALS" --time "$GAP_TIME"
 
 # Figures and the report's tables.
