@@ -1,7 +1,8 @@
 // Planner throughput: SST iterations per second for batch sizes 1 and 64 with 1 and 2 threads,
 // each run planning from an empty tree for a fixed iteration budget (so the work is the same for
 // every thread count: the plans are identical). BM_PlanLong plans for a fixed time instead and
-// reports the rate at the start and at the end of the run, as the tree grows.
+// reports the rate at the start and at the end of the run, as the tree grows. BM_PlanSteering:
+// tie with goal connection and refinement on and off on two Kino-PAX sets.
 #include <benchmark/benchmark.h>
 
 #include <algorithm>
@@ -39,6 +40,27 @@ void BM_Plan(benchmark::State& state, std::string problem_name, std::string stra
   }
   state.SetItemsProcessed(state.iterations() * kIterations);
   state.counters["best_cost"] = cost;
+}
+
+// tie with its steering options (docs/planner.md, "Steering") on and off, on a 6-D public
+// benchmark: iterations per second for the same iteration budget, the LP solves spent and the
+// best cost reached. `paper` is the paper's TIE (connection and refinement off).
+void BM_PlanSteering(benchmark::State& state, std::string problem_name, tie::StrategyOptions o) {
+  tie::PlanSetup setup(
+      tie::loadProblem(std::string(TIE_SOURCE_DIR) + "/problems/" + problem_name + ".yaml"));
+  setup.setStrategy("tie", o);
+  setup.settings().iterations = kIterations;
+  setup.setup();
+  tie::PlanResult r;
+  for (auto _ : state) {
+    setup.clear();
+    r = setup.solve();
+  }
+  state.SetItemsProcessed(state.iterations() * kIterations);
+  state.counters["best_cost"] = r.cost;
+  state.counters["steer_lps"] = double(r.stats.steer_lps);
+  state.counters["goal_connections"] = double(r.stats.goal_connections);
+  state.counters["refinements"] = double(r.stats.refinements);
 }
 
 // The cost of the best exact solution OMPL's planner found, kNoSolution without one (as BM_Plan).
@@ -161,6 +183,21 @@ const bool plan_benchmarks_registered = [] {
               ->MinTime(1.0);
         }
       }
+    }
+  }
+  const std::pair<const char*, tie::StrategyOptions> steering[] = {
+      {"paper", {{"goal_connection", "off"}, {"refinement", "off"}}},
+      {"refine", {{"goal_connection", "off"}, {"refinement", "on"}}},
+      {"connect", {{"goal_connection", "on"}, {"refinement", "off"}}},
+      {"defaults", {}}};
+  for (const char* p : {"kinopax_trees", "kinopax_house"}) {
+    for (const auto& [label, options] : steering) {
+      const std::string name = std::string("BM_PlanSteering/") + p + "/" + label;
+      benchmark::RegisterBenchmark(name.c_str(), BM_PlanSteering, std::string("benchmarks/") + p,
+                                   options)
+          ->Unit(benchmark::kMillisecond)
+          ->UseRealTime()
+          ->MinTime(1.0);
     }
   }
   // One iteration (a 10 s plan) each; part of the full sweep (no CI job runs tie_bench).
