@@ -134,8 +134,12 @@ def main():
         import matplotlib
         matplotlib.use("Agg")
         import matplotlib.pyplot as plt
-        fig, axes = plt.subplots(1, len(figures), figsize=(5 * len(figures), 3.8), squeeze=False)
-        for ax, (problem, lower, planners, names) in zip(axes[0], figures):
+        cols = min(4, len(figures))
+        rows = (len(figures) + cols - 1) // cols
+        fig, axes = plt.subplots(rows, cols, figsize=(5 * cols, 3.8 * rows), squeeze=False)
+        for ax in axes.flat[len(figures):]:
+            ax.set_visible(False)
+        for ax, (problem, lower, planners, names) in zip(axes.flat, figures):
             grid = np.linspace(0, max(times), 200)
             for name in names:
                 med = [median_inf([r.best_at(t) for r in planners[name]]) / lower for t in grid]
