@@ -20,40 +20,25 @@
 #include <string>
 #include <vector>
 
+#include "cli_files.hpp"
 #include "cli_runner.hpp"
 
 namespace {
 
 namespace fs = std::filesystem;
 using nlohmann::json;
+using tie_test::problemPath;
 using tie_test::startTie;
 using tie_test::waitFor;
+using tie_test::withoutProgress;
 
 constexpr std::size_t kPage = 4096;  // tmpfs hands out whole pages
 
-std::string problemPath(const std::string& name) {
-  return std::string(TIE_SOURCE_DIR) + "/problems/" + name + ".yaml";
-}
-
 fs::path tempFolder(const std::string& name) {
-  const fs::path dir = fs::path(::testing::TempDir()) /
-                       ("tie_test_cli_full_disk_" + std::to_string(::getpid()) + "_" + name);
-  fs::remove_all(dir);
-  fs::create_directories(dir);
-  return dir;
+  return tie_test::freshFolder("cli_full_disk", name);
 }
-
 std::string readFile(const fs::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  return std::string(std::istreambuf_iterator<char>(in), {});
-}
-
-std::string withoutProgress(const std::string& err) {
-  std::istringstream lines(err);
-  std::string kept;
-  for (std::string line; std::getline(lines, line);)
-    if (line.rfind("plan: ", 0) != 0 && line.rfind("study: ", 0) != 0) kept += line + "\n";
-  return kept;
+  return tie_test::fileText(path);
 }
 
 // A tmpfs of `bytes` mounted at a fresh folder for the test's lifetime; `leaveRoom` fills it with

@@ -22,6 +22,7 @@
 #include <utility>
 #include <vector>
 
+#include "cli_files.hpp"
 #include "cli_runner.hpp"
 #include "tie/frontend/json_document.hpp"
 
@@ -29,36 +30,18 @@ namespace {
 
 namespace fs = std::filesystem;
 using nlohmann::json;
+using tie_test::problemPath;
 using tie_test::Result;
 using tie_test::runTie;
 using tie_test::startTie;
 using tie_test::waitFor;
+using tie_test::withoutProgress;
 
-std::string problemPath(const std::string& name) {
-  return std::string(TIE_SOURCE_DIR) + "/problems/" + name + ".yaml";
-}
-
-// A fresh folder in the test's temporary directory, unique per process and name.
 fs::path tempFolder(const std::string& name) {
-  const fs::path dir = fs::path(::testing::TempDir()) /
-                       ("tie_test_cli_outputs_" + std::to_string(::getpid()) + "_" + name);
-  fs::remove_all(dir);
-  fs::create_directories(dir);
-  return dir;
+  return tie_test::freshFolder("cli_outputs", name);
 }
-
 std::string readFile(const fs::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  return std::string(std::istreambuf_iterator<char>(in), {});
-}
-
-// stderr without `tie plan`'s and `tie study`'s progress lines.
-std::string withoutProgress(const std::string& err) {
-  std::istringstream lines(err);
-  std::string kept;
-  for (std::string line; std::getline(lines, line);)
-    if (line.rfind("plan: ", 0) != 0 && line.rfind("study: ", 0) != 0) kept += line + "\n";
-  return kept;
+  return tie_test::fileText(path);
 }
 
 Result runTo(const std::vector<std::string>& args, const std::string& out,
