@@ -23,6 +23,7 @@
 #include <string>
 #include <vector>
 
+#include "cli_files.hpp"
 #include "cli_runner.hpp"
 #include "tie/engine/problem_file.hpp"
 #include "tie/engine/uniform_time_informed_sampler.hpp"
@@ -30,12 +31,9 @@
 namespace {
 
 using nlohmann::json;
+using tie_test::problemPath;
 using tie_test::Result;
 using tie_test::runTie;
-
-std::string problemPath(const std::string& name) {
-  return std::string(TIE_SOURCE_DIR) + "/problems/" + name + ".yaml";
-}
 
 // A file in the test's temporary directory, unique per process and name.
 std::string writeTemp(const std::string& name, const std::string& text) {

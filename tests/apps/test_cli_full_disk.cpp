@@ -28,6 +28,7 @@ namespace {
 namespace fs = std::filesystem;
 using nlohmann::json;
 using tie_test::problemPath;
+using tie_test::readFile;
 using tie_test::startTie;
 using tie_test::waitFor;
 using tie_test::withoutProgress;
@@ -36,9 +37,6 @@ constexpr std::size_t kPage = 4096;  // tmpfs hands out whole pages
 
 fs::path tempFolder(const std::string& name) {
   return tie_test::freshFolder("cli_full_disk", name);
-}
-std::string readFile(const fs::path& path) {
-  return tie_test::fileText(path);
 }
 
 // A tmpfs of `bytes` mounted at a fresh folder for the test's lifetime; `leaveRoom` fills it with

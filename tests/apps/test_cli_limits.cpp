@@ -17,22 +17,16 @@
 #include <string>
 #include <vector>
 
+#include "cli_files.hpp"
 #include "cli_runner.hpp"
 #include "sanitizer_build.hpp"
 
 namespace {
 
+using tie_test::problemPath;
+using tie_test::readFile;
 using tie_test::Result;
 using tie_test::runTie;
-
-std::string problemPath(const std::string& name) {
-  return std::string(TIE_SOURCE_DIR) + "/problems/" + name + ".yaml";
-}
-
-std::string readFile(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  return std::string(std::istreambuf_iterator<char>(in), {});
-}
 
 // A file in the test's temporary directory, unique per process and name.
 std::string writeTemp(const std::string& name, const std::string& text) {

@@ -31,6 +31,7 @@ namespace {
 namespace fs = std::filesystem;
 using nlohmann::json;
 using tie_test::problemPath;
+using tie_test::readFile;
 using tie_test::Result;
 using tie_test::runTie;
 using tie_test::startTie;
@@ -39,9 +40,6 @@ using tie_test::withoutProgress;
 
 fs::path tempFolder(const std::string& name) {
   return tie_test::freshFolder("cli_outputs", name);
-}
-std::string readFile(const fs::path& path) {
-  return tie_test::fileText(path);
 }
 
 Result runTo(const std::vector<std::string>& args, const std::string& out,

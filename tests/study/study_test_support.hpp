@@ -15,6 +15,8 @@
 #include <tuple>
 #include <vector>
 
+#include "cli_files.hpp"
+
 namespace tie_test {
 
 namespace fs = std::filesystem;
@@ -25,13 +27,6 @@ inline fs::path freshDir(const std::string& name) {
       fs::path(::testing::TempDir()) / ("tie_test_study_" + std::to_string(getpid()) + "_" + name);
   fs::remove_all(d);
   return d;
-}
-
-inline std::string readFile(const fs::path& p) {
-  std::ifstream f(p, std::ios::binary);
-  std::ostringstream o;
-  o << f.rdbuf();
-  return o.str();
 }
 
 inline void writeFile(const fs::path& p, const std::string& text) {

@@ -1,6 +1,7 @@
 #pragma once
-// Files and texts around a `tie` child process in the CLI tests: shipped problem paths, a fresh
-// folder per test file, whole-file reads, and stderr without the progress lines.
+// Files and texts around a `tie` child process in the CLI and study tests: shipped problem paths
+// (test_support.hpp's), a fresh folder per test file, whole-file reads, and stderr without the
+// progress lines.
 #include <gtest/gtest.h>
 #include <unistd.h>
 
@@ -9,11 +10,11 @@
 #include <sstream>
 #include <string>
 
+#include "test_support.hpp"
+
 namespace tie_test {
 
-inline std::string problemPath(const std::string& name) {
-  return std::string(TIE_SOURCE_DIR) + "/problems/" + name + ".yaml";
-}
+using tie::test::problemPath;
 
 // A fresh, empty folder in the test's temporary directory, unique per process, test file
 // (`owner`) and name.
@@ -26,7 +27,7 @@ inline std::filesystem::path freshFolder(const std::string& owner, const std::st
   return dir;
 }
 
-inline std::string fileText(const std::filesystem::path& path) {
+inline std::string readFile(const std::filesystem::path& path) {
   std::ifstream in(path, std::ios::binary);
   return std::string(std::istreambuf_iterator<char>(in), {});
 }
