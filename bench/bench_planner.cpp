@@ -24,33 +24,19 @@ namespace {
 
 constexpr std::uint64_t kIterations = 20000;
 
+// Our SST for kIterations from an empty tree: iterations per second, the best cost reached and,
+// with the steering on (tie's defaults), the LP solves it spent, its goal connections and
+// refinements. BM_PlanSteering passes tie's steering options (docs/planner.md, "Steering"):
+// `paper` is the paper's TIE, connection and refinement off.
 void BM_Plan(benchmark::State& state, std::string problem_name, std::string strategy_name,
-             int batch, int threads) {
+             tie::StrategyOptions options, int batch, int threads) {
   tie::PlanSetup setup(
       tie::loadProblem(std::string(TIE_SOURCE_DIR) + "/problems/" + problem_name + ".yaml"));
-  setup.setStrategy(strategy_name);
+  setup.setStrategy(strategy_name, options);
   setup.settings().iterations = kIterations;
   setup.settings().batch = batch;
   setup.settings().threads = threads;
   setup.setup();  // the library and the validity checker, built once and kept by clear()
-  double cost = 0.0;
-  for (auto _ : state) {
-    setup.clear();
-    cost = setup.solve().cost;
-  }
-  state.SetItemsProcessed(state.iterations() * kIterations);
-  state.counters["best_cost"] = cost;
-}
-
-// tie with its steering options (docs/planner.md, "Steering") on and off, on a 6-D public
-// benchmark: iterations per second for the same iteration budget, the LP solves spent and the
-// best cost reached. `paper` is the paper's TIE (connection and refinement off).
-void BM_PlanSteering(benchmark::State& state, std::string problem_name, tie::StrategyOptions o) {
-  tie::PlanSetup setup(
-      tie::loadProblem(std::string(TIE_SOURCE_DIR) + "/problems/" + problem_name + ".yaml"));
-  setup.setStrategy("tie", o);
-  setup.settings().iterations = kIterations;
-  setup.setup();
   tie::PlanResult r;
   for (auto _ : state) {
     setup.clear();
@@ -58,9 +44,11 @@ void BM_PlanSteering(benchmark::State& state, std::string problem_name, tie::Str
   }
   state.SetItemsProcessed(state.iterations() * kIterations);
   state.counters["best_cost"] = r.cost;
-  state.counters["steer_lps"] = double(r.stats.steer_lps);
-  state.counters["goal_connections"] = double(r.stats.goal_connections);
-  state.counters["refinements"] = double(r.stats.refinements);
+  if (r.stats.steer_attempts > 0 || r.stats.steer_lps > 0) {
+    state.counters["steer_lps"] = double(r.stats.steer_lps);
+    state.counters["goal_connections"] = double(r.stats.goal_connections);
+    state.counters["refinements"] = double(r.stats.refinements);
+  }
 }
 
 // The cost of the best exact solution OMPL's planner found, kNoSolution without one (as BM_Plan).
@@ -177,7 +165,8 @@ const bool plan_benchmarks_registered = [] {
           if (batch == 1 && threads == 2) continue;  // a batch of one has nothing to share
           const std::string name = std::string("BM_Plan/") + p + "/" + s + "/B" +
                                    std::to_string(batch) + "/T" + std::to_string(threads);
-          benchmark::RegisterBenchmark(name.c_str(), BM_Plan, p, s, batch, threads)
+          benchmark::RegisterBenchmark(name.c_str(), BM_Plan, p, s, tie::StrategyOptions{}, batch,
+                                       threads)
               ->Unit(benchmark::kMillisecond)
               ->UseRealTime()
               ->MinTime(1.0);
@@ -193,8 +182,8 @@ const bool plan_benchmarks_registered = [] {
   for (const char* p : {"kinopax_trees", "kinopax_house"}) {
     for (const auto& [label, options] : steering) {
       const std::string name = std::string("BM_PlanSteering/") + p + "/" + label;
-      benchmark::RegisterBenchmark(name.c_str(), BM_PlanSteering, std::string("benchmarks/") + p,
-                                   options)
+      benchmark::RegisterBenchmark(name.c_str(), BM_Plan, std::string("benchmarks/") + p, "tie",
+                                   options, 1, 1)
           ->Unit(benchmark::kMillisecond)
           ->UseRealTime()
           ->MinTime(1.0);
