@@ -45,7 +45,8 @@ struct PlannerFeatures {
   // is kept. 1: SST as published.
   int directed_controls = 1;
   // The steering's LP budget: 64 LP solves plus one per this many iterations (a deterministic
-  // unit; a 6-D LP solve costs about as much as 15-30 iterations of SST, docs/performance.md).
+  // unit, so plans do not depend on the machine's speed; docs/planner.md, "Steering", measures
+  // the share of a run it takes).
   int iterations_per_lp = 32;
 };
 
