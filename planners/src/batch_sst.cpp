@@ -452,11 +452,13 @@ PlanStats BatchSST::Impl::stats() const {
   if (steering) {
     s.steer_attempts = steering->attempts();
     s.steer_found = steering->found();
+    s.steer_blocked = steering->blocked();
     s.steer_lps = steering->lpSolves();
     // Also by name, with the strategy's counters: what every front end reports (plan documents,
     // studies, OMPL's properties) without a field of its own; absent when the steering is off.
     for (const auto& [name, value] : {std::pair{"steer_attempts", s.steer_attempts},
                                       {"steer_found", s.steer_found},
+                                      {"steer_blocked", s.steer_blocked},
                                       {"steer_lps", s.steer_lps},
                                       {"goal_connections", s.goal_connections},
                                       {"refinements", s.refinements}})

@@ -103,6 +103,10 @@ struct BatchSST::Impl {
   std::optional<PathSteering> steering;
   BestPath best_path;
   std::uint64_t connections = 0, refinements = 0;
+  // Goal connection's backoff (connectToGoal): failed attempts in a row, and the iteration
+  // before which it does not try again.
+  int connect_failures = 0;
+  std::uint64_t connect_after = 0;
 
   double best = kNoSolution;
   PlanResult result;

@@ -36,7 +36,10 @@ std::optional<SteeredSegment> PathSteering::validated(const Eigen::VectorXd& x,
   // The LP holds each control for hold_ steps: one control per held block.
   for (std::size_t k = 0; k < r.controls.size(); k += std::size_t(hold_))
     segment.controls.push_back(r.controls[k]);
-  if (!resimulate(x, segment.controls, segment.states)) return std::nullopt;
+  if (!resimulate(x, segment.controls, segment.states)) {
+    ++blocked_;
+    return std::nullopt;
+  }
   return segment;
 }
 

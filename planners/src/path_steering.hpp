@@ -55,6 +55,8 @@ class PathSteering {
 
   std::uint64_t attempts() const { return attempts_; }
   std::uint64_t found() const { return found_; }
+  // Attempts whose LP found controls that then left the valid states (an obstacle in the way).
+  std::uint64_t blocked() const { return blocked_; }
   std::uint64_t lpSolves() const { return std::uint64_t(steering_.lpSolves()); }
   // Ends a search between its LPs when it holds (ZohSteering::setInterrupt).
   void setInterrupt(std::function<bool()> interrupt) {
@@ -69,7 +71,7 @@ class PathSteering {
   LinearPropagator propagator_;
   int hold_;
   ZohSteering steering_;
-  std::uint64_t attempts_ = 0, found_ = 0;
+  std::uint64_t attempts_ = 0, found_ = 0, blocked_ = 0;
 };
 
 }  // namespace tie

@@ -17,6 +17,13 @@ constexpr std::uint64_t kBaseLps = 64;
 // Refinement: passes per improvement, and the tail connections tried per pass.
 constexpr int kRefinePasses = 4;
 constexpr std::size_t kTailTries = 8;
+// Goal connection backs off while obstacles block it: after f attempts in a row whose steer
+// crossed an invalid state it skips min(2^f, 2^kMaxConnectWaitLog2) iterations. Among many
+// obstacles most steers into the goal cross a wall (Kino-PAX house: 10 of 977 in 10 s,
+// docs/results.md (h'')), and each costs LPs that path refinement then lacks. A success resets it;
+// an attempt the dynamics alone refuse says nothing about the obstacles and leaves it. Counted
+// in iterations, so the plan stays the same for any thread count.
+constexpr int kMaxConnectWaitLog2 = 12;
 
 std::vector<PlanControl> held(const SteeredSegment& segment) {
   std::vector<PlanControl> out;
@@ -83,6 +90,14 @@ bool BatchSST::Impl::connectToGoal(double seconds) {
     }
   }
   if (pick == kNoVertex || !steeringBudgetLeft()) return false;
+  if (iteration < connect_after) return false;
+  const std::uint64_t blocked_before = steering->blocked();
+  const auto failed = [&] {
+    if (steering->blocked() == blocked_before) return false;
+    connect_failures = std::min(connect_failures + 1, kMaxConnectWaitLog2);
+    connect_after = iteration + (std::uint64_t(1) << connect_failures);
+    return false;
+  };
   const double t = tree.cost(pick);
   // Steps that still improve the best cost, or, before the first solution, the bound's steps
   // and as many again.
@@ -90,12 +105,13 @@ bool BatchSST::Impl::connectToGoal(double seconds) {
   const int max_steps =
       static_cast<int>(std::min<double>(limits::kSteerSteps.max, std::ceil(room - 1e-9) - 1.0));
   const auto segment = steering->toGoal(Eigen::VectorXd(tree.state(pick)), max_steps);
-  if (!segment) return false;
+  if (!segment) return failed();
   const std::vector<PlanControl> tail = held(*segment);
   double cost = t;
   for (const PlanControl& c : tail) cost += c.steps * step;
-  if (!(cost < best)) return false;
+  if (!(cost < best)) return failed();
   ++connections;
+  connect_failures = 0;
   adoptTail(pick, t, tail, {segment->states.begin() + 1, segment->states.end()}, seconds);
   return true;
 }

@@ -230,7 +230,7 @@ Returns `tie plan`'s JSON document as a dict: "problem", "strategy", "seed", "so
 start, then the state after every step), "progress" (P, 2) rows (seconds, best cost), "stats"
 {"iterations", "vertices", "candidates", "rejected_by_inclusion", then the strategy's counters
 (tie: "sampler_calls", "fallbacks" and, with its steering on, "steer_attempts", "steer_found",
-"steer_lps", "goal_connections", "refinements"), "threads", "batch"}.
+"steer_blocked", "steer_lps", "goal_connections", "refinements"), "threads", "batch"}.
 
 The GIL is released while it plans, so Python threads can plan concurrently; Ctrl-C ends it
 within 20 ms plus one round (KeyboardInterrupt).

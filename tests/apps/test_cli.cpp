@@ -404,11 +404,11 @@ TEST(CliPlan, DocumentHasExactlyTheDocumentedKeysAndAReplayablePath) {
                                               "interrupted", "cost", "step", "controls", "states",
                                               "setup_seconds", "progress", "stats"}));
   EXPECT_EQ(d["interrupted"], false);
-  EXPECT_EQ(
-      keysOf(d["stats"]),
-      (std::set<std::string>{"iterations", "vertices", "candidates", "rejected_by_inclusion",
-                             "sampler_calls", "fallbacks", "steer_attempts", "steer_found",
-                             "steer_lps", "goal_connections", "refinements", "threads", "batch"}));
+  EXPECT_EQ(keysOf(d["stats"]),
+            (std::set<std::string>{"iterations", "vertices", "candidates", "rejected_by_inclusion",
+                                   "sampler_calls", "fallbacks", "steer_attempts", "steer_found",
+                                   "steer_blocked", "steer_lps", "goal_connections", "refinements",
+                                   "threads", "batch"}));
   EXPECT_EQ(d["problem"], "toy2d");
   EXPECT_EQ(d["strategy"], "tie");
   EXPECT_EQ(d["seed"], 3);

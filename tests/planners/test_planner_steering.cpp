@@ -127,6 +127,27 @@ TEST(PlannerSteering, IdenticalPlansForOneAndTwoThreads) {
   }
 }
 
+// Among many obstacles most steers into the goal cross a wall. Goal connection backs off while
+// they do (sst_steering.cpp): after f blocked attempts in a row it waits 2^f iterations, at most
+// 2^12, and a success starts the ramp again. Between two successes L iterations apart that allows
+// at most 13 + L / 4096 blocked attempts; without the backoff the connection tries whenever the
+// LP budget lets it (about one attempt per 300 iterations here).
+TEST(PlannerSteering, GoalConnectionBacksOffWhileObstaclesBlockIt) {
+  const ProblemFile f = test::shippedFile("benchmarks/kinopax_house");
+  const std::uint64_t N = tie_test::planBudget(60000, 20000);
+  const StrategyOptions connect_only{{"goal_connection", "on"}, {"refinement", "off"}};
+  const PlanResult a = plan(f, connect_only, N, 1, 1);
+  ASSERT_GT(a.stats.steer_blocked, 0u) << "no steer was blocked: the test shows nothing";
+  EXPECT_LE(a.stats.steer_blocked, 13 * (a.stats.goal_connections + 1) + N / 4096);
+  EXPECT_LE(a.stats.steer_blocked + a.stats.steer_found, a.stats.steer_attempts);
+  test::expectValidPlan(f.problem, f.config.planner, a);
+  // Counted in iterations: the same plan for any thread count.
+  const PlanResult b = plan(f, connect_only, N, 2, 1);
+  test::expectSamePlan(a, b);
+  EXPECT_EQ(a.stats.steer_blocked, b.stats.steer_blocked);
+  EXPECT_EQ(a.stats.steer_lps, b.stats.steer_lps);
+}
+
 TEST(PlannerSteering, UnknownFeatureValueIsRefusedWithItsValues) {
   const ProblemFile f = test::shippedFile("toy2d");
   try {

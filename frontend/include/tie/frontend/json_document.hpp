@@ -35,8 +35,8 @@ std::string costText(double cost, double step);
 //    "setup_seconds", "progress": [[seconds, best_cost], ...],
 //    "stats": {"iterations", "vertices", "candidates", "rejected_by_inclusion", then the
 //              strategy's own counters (tie: "sampler_calls", "fallbacks"; with steering
-//              "steer_attempts", "steer_found", "steer_lps", "goal_connections",
-//              "refinements"), "threads", "batch"},
+//              "steer_attempts", "steer_found", "steer_blocked", "steer_lps",
+//              "goal_connections", "refinements"), "threads", "batch"},
 //    "stopped": why the planner ended the run before its budget (only when it did: the vertex
 //    cap)}
 // Costs (also in "progress") are planCost's.

@@ -54,8 +54,9 @@ struct PlanStats {
   std::uint64_t deactivated_by_inclusion = 0;  // tree vertices refused after an improvement
   std::uint64_t witnesses = 0;
   // Exact steering (PlannerFeatures): goal connections and refinements tried and those that gave
-  // a better path, and the LPs they solved.
-  std::uint64_t steer_attempts = 0, steer_found = 0, steer_lps = 0;
+  // a better path, those an obstacle blocked (the LP's controls left the valid states), and the
+  // LPs they solved.
+  std::uint64_t steer_attempts = 0, steer_found = 0, steer_blocked = 0, steer_lps = 0;
   std::uint64_t goal_connections = 0, refinements = 0;
   int threads = 1;
   int batch = 1;

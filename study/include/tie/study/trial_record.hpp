@@ -41,9 +41,9 @@ struct TrialRecord {
   std::vector<std::pair<std::string, std::string>> settings;  // planner parameters
   std::vector<std::pair<double, double>> improvements;        // (time, best cost)
   // The planner's named counters at the end (PlanStats::counters: the strategy's, and the
-  // steering's steer_attempts, steer_found, steer_lps, goal_connections, refinements when it is
-  // on; the TIE sampler's under OMPL), and the kernels' ISA of the process that ran the trial.
-  // Both empty in records of an earlier tie.
+  // steering's steer_attempts, steer_found, steer_blocked, steer_lps, goal_connections,
+  // refinements when it is on; the TIE sampler's under OMPL), and the kernels' ISA of the process
+  // that ran the trial. Both empty in records of an earlier tie.
   std::vector<std::pair<std::string, std::uint64_t>> counters;
   std::string isa;
   std::vector<Snapshot> snapshots;  // at the budget's record points (Budget::recordPoints)
