@@ -74,8 +74,14 @@ def main(argv):
             f"Run: {context.get('date', '?')}, {context.get('num_cpus', '?')} CPUs at "
             f"{context.get('mhz_per_cpu', '?')} MHz, load average "
             f"{', '.join(f'{x:.2f}' for x in context.get('load_avg', []))}, "
-            f"library build type {context.get('library_build_type', '?')}."
+            f"library build type {context.get('library_build_type', '?')}, kernels "
+            f"{context.get('tie_isa', '?')}, CPUs allowed {context.get('cpus_allowed', '?')}."
         )
+        allowed = context.get("cpus_allowed")
+        if allowed is not None and not str(allowed).startswith("1 "):
+            out.append("")
+            out.append("Not pinned to one CPU: the batched / scalar ratios below may be inflated "
+                       "(docs/performance.md, \"Pin when you measure\").")
         out.append("")
 
     out.append("### Alg. 2, vertex inclusion (vertices decided per second)")
