@@ -38,6 +38,7 @@ void pack(const ReachLibrary& lib, bool forward, int P, double window, PackedSet
   out.halfwidth_soa.assign(std::size_t(n) * Kp, -1.0);
   out.first_soa.assign(std::size_t(n) * (n + 1) / 2 * Kp, 0.0);
   out.inner2.assign(Kp, -1.0);
+  out.first_inner2.assign(Kp, -1.0);
   out.inv_chol_fro.assign(std::size_t(count) * M, 0.0);
   out.max_inv_chol_fro.assign(count, 0.0);
   out.chol_fro.assign(count, 0.0);
@@ -78,6 +79,22 @@ void pack(const ReachLibrary& lib, bool forward, int P, double window, PackedSet
       kappa_max = std::max(kappa_max, inv_fro * e.chol().norm());
     }
     out.max_inv_chol_fro[k] = max_inv_fro;
+    {
+      // With z = L_0^-1 (x - q): d2_m = ||L_m^-1 L_0 z||^2 <= sigma_m^2 ||z||^2, sigma_m the
+      // largest singular value of L_m^-1 L_0. So ||z||^2 <= s2 = 1 / max_m sigma_m^2 puts x in
+      // every member (d2_m <= 1). Kernel and engine each round d2 by less than the window, and
+      // the kernel's d2_0 is at most s2 here, hence the margin 3 window (1 + 1 / s2).
+      const Eigen::MatrixXd& L0 = set.members()[0].chol();
+      double sigma2 = 0.0;
+      for (int m = 0; m < M; ++m) {
+        const Eigen::MatrixXd T = set.members()[m].invChol().triangularView<Eigen::Lower>() * L0;
+        const double sigma = Eigen::JacobiSVD<Eigen::MatrixXd>(T).singularValues()(0);
+        sigma2 = std::max(sigma2, sigma * sigma);
+      }
+      const double s2 = (1.0 - 1e-9) / (sigma2 * (1.0 + 1e-9));
+      const double limit = s2 * (thr - 3.0 * window * (1.0 + 1.0 / s2));
+      if (std::isfinite(limit) && limit > 0.0) out.first_inner2[k] = limit;
+    }
     for (int i = 0, t = 0; i < n; ++i)
       for (int j = 0; j <= i; ++j, ++t)
         out.first_soa[std::size_t(t) * Kp + k] = set.members()[0].invChol()(i, j);

@@ -60,6 +60,8 @@ bool includeOne(const PackedLibrary& lib, const double* x, double t, double T, d
       for (int j = 0; j <= i; ++j, ++e) y = madd(load<W>(first_inv + e * Kp + k0), offsets[j], y);
       d2_first = madd(y, y, d2_first);
     }
+    // Inside member 0 shrunk to fit in every member: inside the set, no member test needed.
+    if (bits<W>(d2_first <= load<W>(backward.first_inner2.data() + k0)) & valid) return true;
     candidates &= ~bits<W>(d2_first > thr_hi);
     // Member 0 undecided (within the exactness window): the full test redoes it.
     const unsigned near_first = bits<W>(d2_first >= thr_lo);

@@ -7,6 +7,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <random>
 #include <string>
 
 #include "sanitizer_build.hpp"
@@ -89,6 +90,54 @@ TEST_P(KernelInclusion, SameVerdictsAsVertexInclusion) {
   // A realistic bound (the benchmarks' T) and one whose horizons reach past the library.
   compare(lib, p, 1.5 * lower, 100000, 11, true);
   compare(lib, p, lib.horizon() + 2.0, 20000, 12, false);
+}
+
+// The inner test of batched Alg. 2 (PackedSets::first_inner2): a state whose member-0 distance
+// is at the bound is in every member of the set by the engine's arithmetic. Checked at the bound
+// itself, along each member's worst direction (the top right singular vector of L_m^-1 L_0, where
+// the shrunk member 0 touches member m) and along random ones, for every backward set of every
+// shipped problem; and the bound is not vacuous (it is positive on most sets).
+TEST(KernelInclusionInnerTest, StatesAtTheBoundAreInEveryMember) {
+  for (const std::string& name : kProblems) {
+    const Problem p = shipped(name);
+    const ReachLibrary lib = ReachLibrary::build(
+        p, ReachOptions::fromParams(
+               loadProblemFile(std::string(TIE_SOURCE_DIR) + "/problems/" + name + ".yaml")
+                   .config.tie));
+    const kernels::PackedLibrary packed(lib);
+    const kernels::PackedSets& S = packed.backward();
+    std::mt19937_64 rng(5);
+    std::normal_distribution<double> normal;
+    int positive = 0;
+    for (int k = 0; k <= lib.lastIndex(); ++k) {
+      const double bound = S.first_inner2[std::size_t(k)];
+      if (!(bound > 0.0)) continue;
+      ++positive;
+      const ReachSet& set = lib.backward(k);
+      const Ellipsoid& first = set.members()[0];
+      std::vector<Eigen::VectorXd> directions;
+      for (const Ellipsoid& e : set.members()) {
+        const Eigen::MatrixXd T = e.invChol().triangularView<Eigen::Lower>() * first.chol();
+        directions.push_back(
+            Eigen::JacobiSVD<Eigen::MatrixXd>(T, Eigen::ComputeFullV).matrixV().col(0));
+      }
+      for (int r = 0; r < 20; ++r) {
+        Eigen::VectorXd z(lib.dimension());
+        for (Eigen::Index i = 0; i < z.size(); ++i) z[i] = normal(rng);
+        directions.push_back(z);
+      }
+      for (const Eigen::VectorXd& z : directions) {
+        for (const double sign : {1.0, -1.0}) {
+          const Eigen::VectorXd x =
+              first.center() + first.chol() * (sign * std::sqrt(bound) / z.norm() * z);
+          ASSERT_TRUE(set.contains(x))
+              << name << " k = " << k << ": a state at the bound (member-0 d2 "
+              << first.normalizedDistance2(x) << ") is outside the set";
+        }
+      }
+    }
+    EXPECT_GT(positive, (lib.lastIndex() + 1) / 2) << name << ": the inner bound is mostly vacuous";
+  }
 }
 
 INSTANTIATE_TEST_SUITE_P(Problems, KernelInclusion,

@@ -16,6 +16,9 @@
 //                                  sqrt(Q_ii) = ||row i of L||: the intersection's bounding box)
 //   first_soa     [n(n+1)/2][Kp]  member 0's L^-1 (row-major lower triangle), lanes = grid points:
 //                                  the first member test for W horizons at once
+//   first_inner2  [Kp]            member 0's d2 (kernel arithmetic) <= first_inner2 => inside every
+//                                  member: member 0 shrunk until it fits in all of them, less
+//                                  the rounding of both sides
 // All arrays are 64-byte aligned; Kp = K + 1 rounded up to 16 (padding never passes a test).
 // This header does not include Eigen, so that the AVX-512 translation units can use it.
 #include <cstdint>
@@ -44,6 +47,7 @@ struct PackedSets {
   AlignedVector<double> center, center_soa, inv_chol, chol, chol_all, outer2, inner2;
   AlignedVector<double> halfwidth_soa;   // [n][Kp] bounding box of the intersection, inflated
   AlignedVector<double> first_soa;       // [n(n+1)/2][Kp] L_0^-1(i, j), j <= i, of member 0
+  AlignedVector<double> first_inner2;    // [Kp] member 0's d2 below it: inside the whole set
   std::vector<double> inv_chol_fro;      // [K+1][M] Frobenius norm of L_m^-1
   std::vector<double> max_inv_chol_fro;  // [K+1]
   std::vector<double> chol_fro;          // [K+1]   Frobenius norm of the sampled member's L
