@@ -92,12 +92,6 @@ bool BatchSST::Impl::connectToGoal(double seconds) {
   if (pick == kNoVertex || !steeringBudgetLeft()) return false;
   if (iteration < connect_after) return false;
   const std::uint64_t blocked_before = steering->blocked();
-  const auto failed = [&] {
-    if (steering->blocked() == blocked_before) return false;
-    connect_failures = std::min(connect_failures + 1, kMaxConnectWaitLog2);
-    connect_after = iteration + (std::uint64_t(1) << connect_failures);
-    return false;
-  };
   const double t = tree.cost(pick);
   // Steps that still improve the best cost, or, before the first solution, the bound's steps
   // and as many again.
@@ -105,11 +99,17 @@ bool BatchSST::Impl::connectToGoal(double seconds) {
   const int max_steps =
       static_cast<int>(std::min<double>(limits::kSteerSteps.max, std::ceil(room - 1e-9) - 1.0));
   const auto segment = steering->toGoal(Eigen::VectorXd(tree.state(pick)), max_steps);
-  if (!segment) return failed();
+  if (!segment) {
+    if (steering->blocked() > blocked_before) {  // an obstacle, not the dynamics: back off
+      connect_failures = std::min(connect_failures + 1, kMaxConnectWaitLog2);
+      connect_after = iteration + (std::uint64_t(1) << connect_failures);
+    }
+    return false;
+  }
   const std::vector<PlanControl> tail = held(*segment);
   double cost = t;
   for (const PlanControl& c : tail) cost += c.steps * step;
-  if (!(cost < best)) return failed();
+  if (!(cost < best)) return false;
   ++connections;
   connect_failures = 0;
   adoptTail(pick, t, tail, {segment->states.begin() + 1, segment->states.end()}, seconds);
