@@ -11,9 +11,9 @@
 #include <string>
 
 #include "sanitizer_build.hpp"
+#include "test_support.hpp"
 #include "tie/bench/isa_sweep.hpp"
 #include "tie/bench/workload.hpp"
-#include "tie/engine/problem_file.hpp"
 #include "tie/engine/reach_library.hpp"
 #include "tie/engine/vertex_inclusion.hpp"
 #include "tie/kernels/batched_inclusion.hpp"
@@ -23,10 +23,6 @@ namespace {
 
 const std::vector<std::string> kProblems = {"toy2d", "eightd", "moonlander", "quadrotor",
                                             "quadrotor_free"};
-
-Problem shipped(const std::string& name) {
-  return loadProblem(std::string(TIE_SOURCE_DIR) + "/problems/" + name + ".yaml");
-}
 
 bool nearBoundary(const ReachLibrary& lib, const Eigen::VectorXd& x, double t, double T) {
   if (t > T) return false;
@@ -80,11 +76,8 @@ void compare(const ReachLibrary& lib, const Problem& p, double T, std::size_t fu
 }
 
 TEST_P(KernelInclusion, SameVerdictsAsVertexInclusion) {
-  const Problem p = shipped(std::get<0>(GetParam()));
-  const ReachLibrary lib = ReachLibrary::build(
-      p, ReachOptions::fromParams(loadProblemFile(std::string(TIE_SOURCE_DIR) + "/problems/" +
-                                                  std::get<0>(GetParam()) + ".yaml")
-                                      .config.tie));
+  const Problem p = test::shippedProblem(std::get<0>(GetParam()));
+  const ReachLibrary lib = test::shippedLibrary(std::get<0>(GetParam()));
   const double lower = lib.lowerBound(p.start);
   ASSERT_GT(lower, 0.0);
   // A realistic bound (the benchmarks' T) and one whose horizons reach past the library.
@@ -99,11 +92,7 @@ TEST_P(KernelInclusion, SameVerdictsAsVertexInclusion) {
 // shipped problem; and the bound is not vacuous (it is positive on most sets).
 TEST(KernelInclusionInnerTest, StatesAtTheBoundAreInEveryMember) {
   for (const std::string& name : kProblems) {
-    const Problem p = shipped(name);
-    const ReachLibrary lib = ReachLibrary::build(
-        p, ReachOptions::fromParams(
-               loadProblemFile(std::string(TIE_SOURCE_DIR) + "/problems/" + name + ".yaml")
-                   .config.tie));
+    const ReachLibrary lib = test::shippedLibrary(name);
     const kernels::PackedLibrary packed(lib);
     const kernels::PackedSets& S = packed.backward();
     std::mt19937_64 rng(5);
