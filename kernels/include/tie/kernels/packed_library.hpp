@@ -18,7 +18,7 @@
 //                                  the first member test for W horizons at once
 //   first_inner2  [Kp]            member 0's d2 (kernel arithmetic) <= first_inner2 => inside every
 //                                  member: member 0 shrunk until it fits in all of them, less
-//                                  the rounding of both sides
+//                                  the rounding of both sides (backward sets; -1 in the forward)
 // All arrays are 64-byte aligned; Kp = K + 1 rounded up to 16 (padding never passes a test).
 // This header does not include Eigen, so that the AVX-512 translation units can use it.
 #include <cstdint>
