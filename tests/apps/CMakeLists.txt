@@ -47,6 +47,13 @@ add_test(NAME docs_architecture
 add_test(NAME docs_api_snippets
          COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/tools/checks/check_api_doc.py
                  ${PROJECT_SOURCE_DIR}/docs/api.md)
+# The measurement patches under tools/perf/ (docs/performance.md quotes their output) still apply.
+find_program(TIE_GIT git)
+if(TIE_GIT)
+  file(GLOB _tie_perf_patches ${PROJECT_SOURCE_DIR}/tools/perf/*.patch)
+  add_test(NAME perf_patches_apply COMMAND ${TIE_GIT} apply --check ${_tie_perf_patches}
+           WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+endif()
 # One table of limits: no front end writes a limit of its own (tools/checks/check_limits.py).
 add_test(NAME limits_table COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/tools/checks/check_limits.py)
 # docs/cli.md and `tie --help` agree: every option of every subcommand is documented under its
