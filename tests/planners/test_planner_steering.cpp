@@ -131,10 +131,11 @@ TEST(PlannerSteering, IdenticalPlansForOneAndTwoThreads) {
 // they do (sst_steering.cpp): after f blocked attempts in a row it waits 2^f iterations, at most
 // 2^12, and a success starts the ramp again. Between two successes L iterations apart that allows
 // at most 13 + L / 4096 blocked attempts; without the backoff the connection tries whenever the
-// LP budget lets it (about one attempt per 300 iterations here).
+// LP budget lets it (about one attempt per 300 iterations here). The plan must solve (seed 1
+// first does between 20000 and 25000 iterations): 40000 under a sanitizer.
 TEST(PlannerSteering, GoalConnectionBacksOffWhileObstaclesBlockIt) {
   const ProblemFile f = test::shippedFile("benchmarks/kinopax_house");
-  const std::uint64_t N = tie_test::planBudget(60000, 20000);
+  const std::uint64_t N = tie_test::planBudget(60000, 40000);
   const StrategyOptions connect_only{{"goal_connection", "on"}, {"refinement", "off"}};
   const PlanResult a = plan(f, connect_only, N, 1, 1);
   ASSERT_GT(a.stats.steer_blocked, 0u) << "no steer was blocked: the test shows nothing";

@@ -22,6 +22,7 @@
 #include <vector>
 
 #include "cli_runner.hpp"
+#include "sanitizer_build.hpp"
 #include "study_test_support.hpp"
 
 namespace {
@@ -41,10 +42,21 @@ std::vector<std::string> studyArgs(const fs::path& out, const std::string& plann
           "--out",  out.string()};
 }
 
+// The quick study's budget in the test below: --quick's 1 s, or 3 s in a sanitizer build. There a
+// single steering search of a few hundred LPs (toy2d's first goal connection, before any budget
+// has accrued) lasts over 0.5 CPU-s at -O1, so a 1 s trial can record no round between its two
+// times; the Release job checks the 1 s study itself.
+constexpr int kQuickHalfSeconds = tie_test::kSanitized ? 6 : 2;
+
 TEST(Study, QuickStudyRecordsEveryTrialAndItsLogConvertsForPlannerArena) {
   const fs::path out = freshDir("quick");
   const std::string planners = "uniform,ip,tie,ompl-sst,ompl-sst+tie-sampler";
-  const Result r = runTie(studyArgs(out, planners, 2, 2));
+  std::vector<std::string> args = studyArgs(out, planners, 2, 2);
+  if (kQuickHalfSeconds != 2) {
+    args.push_back("--time");
+    args.push_back(std::to_string(kQuickHalfSeconds / 2.0));
+  }
+  const Result r = runTie(args);
   ASSERT_EQ(r.status, 0) << r.err;
   const json summary = json::parse(r.out);
   EXPECT_EQ(summary["trials"], 10);
@@ -52,7 +64,7 @@ TEST(Study, QuickStudyRecordsEveryTrialAndItsLogConvertsForPlannerArena) {
   EXPECT_EQ(summary["failed"], 0);
   EXPECT_NE(r.err.find("study: 10/10 trials done"), std::string::npos) << r.err;
 
-  // CSV: exactly the documented header; every planner x trial at t = 0.5 and 1.0 (the end).
+  // CSV: exactly the documented header; every planner x trial at t = 0.5, 1.0, ... up to the end.
   const Csv csv = readCsv(out / "results.csv");
   EXPECT_EQ(csv.header, kHeader);
   std::map<std::pair<std::string, std::string>, std::vector<std::vector<std::string>>> runs;
@@ -64,20 +76,28 @@ TEST(Study, QuickStudyRecordsEveryTrialAndItsLogConvertsForPlannerArena) {
   ASSERT_EQ(runs.size(), 10u);
   for (const auto& [key, rows] : runs) {
     SCOPED_TRACE(key.first + " trial " + key.second);
-    ASSERT_EQ(rows.size(), 2u);
-    EXPECT_EQ(rows[0][4], "0.5");
-    EXPECT_EQ(rows[1][4], "1");
-    EXPECT_EQ(rows[0][3], key.second);  // seed = 1 + trial - 1
-    // Best cost never increases; iterations grow; empty best cost only before a solution.
-    const double b0 = rows[0][5].empty() ? INFINITY : std::stod(rows[0][5]);
-    const double b1 = rows[1][5].empty() ? INFINITY : std::stod(rows[1][5]);
-    EXPECT_LE(b1, b0);
-    EXPECT_LT(std::stoull(rows[0][6]), std::stoull(rows[1][6]));
+    ASSERT_EQ(rows.size(), std::size_t(kQuickHalfSeconds));
+    // Best cost never increases; iterations never decrease, and grow from the first time to
+    // the end; empty best cost only before a solution.
+    auto cost = [](const std::vector<std::string>& row) {
+      return row[5].empty() ? INFINITY : std::stod(row[5]);
+    };
+    for (std::size_t k = 0; k < rows.size(); ++k) {
+      std::ostringstream t;
+      t << 0.5 * double(k + 1);
+      EXPECT_EQ(rows[k][4], t.str());
+      EXPECT_EQ(rows[k][3], key.second);  // seed = 1 + trial - 1
+      if (k == 0) continue;
+      EXPECT_LE(cost(rows[k]), cost(rows[k - 1]));
+      EXPECT_LE(std::stoull(rows[k - 1][6]), std::stoull(rows[k][6]));
+    }
+    const std::vector<std::string>& end = rows.back();
+    EXPECT_LT(std::stoull(rows[0][6]), std::stoull(end[6]));
     const bool ompl = key.first.rfind("ompl-", 0) == 0;
-    EXPECT_EQ(rows[1][8].empty(), ompl);  // OMPL's SST reports no candidate vertices
+    EXPECT_EQ(end[8].empty(), ompl);  // OMPL's SST reports no candidate vertices
     if (key.first == "tie" || key.first == "ompl-sst+tie-sampler") {
-      ASSERT_FALSE(rows[1][10].empty());
-      EXPECT_LE(std::stoull(rows[1][11]), std::stoull(rows[1][10]));
+      ASSERT_FALSE(end[10].empty());
+      EXPECT_LE(std::stoull(end[11]), std::stoull(end[10]));
     }
   }
 
@@ -113,7 +133,7 @@ TEST(Study, QuickStudyRecordsEveryTrialAndItsLogConvertsForPlannerArena) {
     EXPECT_TRUE(cols.count(c)) << c;
   }
   EXPECT_TRUE(prog.count("time") && prog.count("best_cost"));
-  EXPECT_EQ(a["progress"], 20);  // 10 runs x 2 time points
+  EXPECT_EQ(a["progress"], 10 * kQuickHalfSeconds);  // 10 runs x every time point
 }
 
 TEST(Study, KilledStudyResumesWithoutLossOrDuplicates) {
