@@ -11,7 +11,9 @@ optimum where the obstacles do not bind (quadrotor_free, Kino-PAX's empty set). 
 per planner, the median best cost and its ratio to the bound at each time, the solved count at the
 last time, the median time to the first solution, the median iterations run by the last time,
 and the two-sided Mann-Whitney p-value of the last column against the first planner of the
-problem (unsolved trials count as +infinity).
+problem (unsolved trials count as +infinity). With --against T, also each planner's median at T
+over the best median by the last time, and the same rank test at T of every tie variant against
+every planner that is not one (uniform, OMPL's SST).
 
 STUDY_DIR may also be a copy of a study's results.csv alone (docs/results/data/gap/): a problem
 whose file study.json does not name (or that no longer exists there) is looked up by name under
@@ -91,6 +93,39 @@ def against(figures, t, last):
     print()
 
 
+def p_text(p):
+    return "< 0.001" if p < 0.001 else f"{p:.3f}"
+
+
+def rank_tests(figures, t):
+    """Per problem: each tie variant's two-sided Mann-Whitney p-value at `t` against each
+    planner that is not a tie variant (uniform, OMPL's SST), with both trial counts."""
+    rows = []
+    for problem, _, planners, order in figures:
+        base = [n for n in order if not n.startswith("tie")]
+        ours = [n for n in order if n.startswith("tie")]
+        if not base or not ours:
+            continue
+        at = {n: [r.best_at(t) for r in planners[n]] for n in order}
+        for n in ours:
+            cells = [f"{p_text(rank_sum_p(at[b], at[n]))} ({len(at[n])} vs {len(at[b])})"
+                     for b in base]
+            rows.append((problem, n, base, cells))
+    if not rows:
+        return
+    print(f"### Rank tests at {t:g} s: two-sided Mann-Whitney p of each tie variant against "
+          "each other planner (trials)\n")
+    base = rows[0][2]
+    print("| problem | planner | " + " | ".join(f"p vs {b}" for b in base) + " |")
+    print("|---|---|" + "---|" * len(base))
+    for problem, n, b, cells in rows:
+        if b != base:  # another set of baselines: a header of its own
+            base = b
+            print("| problem | planner | " + " | ".join(f"p vs {x}" for x in base) + " |")
+        print(f"| {problem} | {n} | " + " | ".join(cells) + " |")
+    print()
+
+
 def main():
     ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
     ap.add_argument("study")
@@ -98,8 +133,9 @@ def main():
     ap.add_argument("--times", default="1,2,5,10")
     ap.add_argument("--plot")
     ap.add_argument("--against", type=float,
-                    help="also a table: each planner's median best cost at this time divided by "
-                         "the best median any planner of the study reaches by the last time")
+                    help="also two tables: each planner's median best cost at this time divided "
+                         "by the best median any planner of the study reaches by the last time, "
+                         "and the rank tests at this time of each tie variant against the others")
     args = ap.parse_args()
     times = [float(t) for t in args.times.split(",")]
     runs = study_data.load(args.study)
@@ -123,13 +159,14 @@ def main():
             first = median_inf([first_solution(r) for r in planners[name]])
             its = float(np.median([r.iterations[np.searchsorted(r.times, times[-1] + 1e-9) - 1]
                                    for r in planners[name]]))
-            p = "" if name == names[0] else f"{rank_sum_p(last[names[0]], last[name]):.3f}"
+            p = "" if name == names[0] else p_text(rank_sum_p(last[names[0]], last[name]))
             print(f"| {name} | " + " | ".join(cells)
                   + f" | {solved}/{len(planners[name])} | {fmt(first)} | {its / 1e3:.0f}k | {p} |")
         print()
         figures.append((problem, lower, planners, names))
     if args.against is not None:
         against(figures, args.against, times[-1])
+        rank_tests(figures, args.against)
     if args.plot:
         import matplotlib
         matplotlib.use("Agg")
