@@ -12,6 +12,7 @@
 #include <string>
 #include <vector>
 
+#include "sanitizer_build.hpp"
 #include "test_support.hpp"
 #include "tie/planners/batch_sst.hpp"
 #include "tie/planners/plan_setup.hpp"
@@ -160,7 +161,10 @@ inline void expectSamePlan(const PlanResult& a, const PlanResult& b) {
 }
 
 inline void expectValidPlan(const Problem& p, const PlannerParams& planner, const PlanResult& r) {
-  ASSERT_TRUE(r.solved) << p.name;
+  // The budget in the message: a sanitizer build's smaller budget (tie_test::planBudget) that no
+  // longer solves reads differently from a planner that does not.
+  ASSERT_TRUE(r.solved) << p.name << ": unsolved after " << r.stats.iterations << " iterations"
+                        << (tie_test::kSanitized ? " (a sanitizer build's budget)" : "");
   const ZeroOrderHold zoh(p.system, r.step);
   Eigen::VectorXd x = p.start;
   double duration = 0.0;
