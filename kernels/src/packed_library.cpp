@@ -104,16 +104,16 @@ void pack(const ReachLibrary& lib, bool forward, int P, double window, PackedSet
   }
 }
 
-// PackedSets::first_inner2 of the packed sets `out` (the final packing only: the first pass,
-// which finds kappa, never tests a point). With z = L_0^-1 (x - q): d2_m = ||L_m^-1 L_0 z||^2 <=
-// sigma_m^2 ||z||^2, sigma_m^2 the largest eigenvalue of (L_m^-1 L_0)^T (L_m^-1 L_0) (1 for m =
-// 0). So ||z||^2 <= s2 = 1 / max_m sigma_m^2 puts x in every member (d2_m <= 1). Kernel and engine
-// each round d2 by less than the window, and the kernel's d2_0 is at most s2 here, hence the
-// margin 3 window (1 + 1 / s2).
-void packFirstInner(const ReachLibrary& lib, bool forward, double window, PackedSets& out) {
+// PackedSets::first_inner2 of the packed backward sets, the only ones Alg. 2 reads (the final
+// packing only: the first pass, which finds kappa, never tests a point). With z = L_0^-1 (x - q):
+// d2_m = ||L_m^-1 L_0 z||^2 <= sigma_m^2 ||z||^2, sigma_m^2 the largest eigenvalue of (L_m^-1
+// L_0)^T (L_m^-1 L_0) (1 for m = 0). So ||z||^2 <= s2 = 1 / max_m sigma_m^2 puts x in every member
+// (d2_m <= 1). Kernel and engine each round d2 by less than the window, and the kernel's d2_0 is at
+// most s2 here, hence the margin 3 window (1 + 1 / s2).
+void packFirstInner(const ReachLibrary& lib, double window, PackedSets& backward) {
   const double thr = 1.0 + kSlack;
-  for (int k = 0; k < out.count; ++k) {
-    const ReachSet& set = forward ? lib.forward(k) : lib.backward(k);
+  for (int k = 0; k < backward.count; ++k) {
+    const ReachSet& set = lib.backward(k);
     const Eigen::MatrixXd& L0 = set.members()[0].chol();
     double sigma2 = 1.0;
     for (std::size_t m = 1; m < set.members().size(); ++m) {
@@ -124,7 +124,7 @@ void packFirstInner(const ReachLibrary& lib, bool forward, double window, Packed
     }
     const double s2 = (1.0 - 1e-9) / (sigma2 * (1.0 + 1e-9));
     const double limit = s2 * (thr - 3.0 * window * (1.0 + 1.0 / s2));
-    if (std::isfinite(limit) && limit > 0.0) out.first_inner2[std::size_t(k)] = limit;
+    if (std::isfinite(limit) && limit > 0.0) backward.first_inner2[std::size_t(k)] = limit;
   }
 }
 
@@ -149,7 +149,7 @@ PackedLibrary::PackedLibrary(const ReachLibrary& library)
   pack(library, true, P_, window_, forward_, kappa);
   pack(library, false, P_, window_, backward_, kappa);
   // Only Alg. 2 uses it, on the backward sets; the forward sets' stays -1 (never passes).
-  packFirstInner(library, false, window_, backward_);
+  packFirstInner(library, window_, backward_);
   // Every kernel needs a library: an unusable TIE_ISA is reported here, before the first call.
   detail::activeKernels();
 }
