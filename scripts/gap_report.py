@@ -99,31 +99,26 @@ def p_text(p):
 
 def rank_tests(figures, t):
     """Per problem: each tie variant's two-sided Mann-Whitney p-value at `t` against each
-    planner that is not a tie variant (uniform, OMPL's SST), with both trial counts."""
+    planner that is not a tie variant (uniform, OMPL's SST), with both trial counts; one column
+    per such planner of the study, empty where a problem lacks it."""
+    base = []
+    for _, _, _, order in figures:
+        base += [n for n in order if not n.startswith("tie") and n not in base]
     rows = []
     for problem, _, planners, order in figures:
-        base = [n for n in order if not n.startswith("tie")]
-        ours = [n for n in order if n.startswith("tie")]
-        if not base or not ours:
-            continue
         at = {n: [r.best_at(t) for r in planners[n]] for n in order}
-        for n in ours:
-            cells = [f"{p_text(rank_sum_p(at[b], at[n]))} ({len(at[n])} vs {len(at[b])})"
+        for n in (n for n in order if n.startswith("tie")):
+            cells = ["" if b not in at else
+                     f"{p_text(rank_sum_p(at[b], at[n]))} ({len(at[n])} vs {len(at[b])})"
                      for b in base]
-            rows.append((problem, n, base, cells))
-    if not rows:
+            rows.append(f"| {problem} | {n} | " + " | ".join(cells) + " |")
+    if not base or not rows:
         return
     print(f"### Rank tests at {t:g} s: two-sided Mann-Whitney p of each tie variant against "
           "each other planner (trials)\n")
-    base = rows[0][2]
     print("| problem | planner | " + " | ".join(f"p vs {b}" for b in base) + " |")
     print("|---|---|" + "---|" * len(base))
-    for problem, n, b, cells in rows:
-        if b != base:  # another set of baselines: a header of its own
-            base = b
-            print("| problem | planner | " + " | ".join(f"p vs {x}" for x in base) + " |")
-        print(f"| {problem} | {n} | " + " | ".join(cells) + " |")
-    print()
+    print("\n".join(rows) + "\n")
 
 
 def main():
