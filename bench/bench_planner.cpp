@@ -174,6 +174,17 @@ const bool plan_benchmarks_registered = [] {
       }
     }
   }
+  // The paper's TIE (no steering) at B = 64: the planner's thread scaling without the serial LPs
+  // of tie's defaults (docs/performance.md, "Ratios per ISA").
+  for (int threads : {1, 2}) {
+    const std::string name = "BM_Plan/quadrotor/tie-paper/B64/T" + std::to_string(threads);
+    benchmark::RegisterBenchmark(
+        name.c_str(), BM_Plan, "quadrotor", "tie",
+        tie::StrategyOptions{{"goal_connection", "off"}, {"refinement", "off"}}, 64, threads)
+        ->Unit(benchmark::kMillisecond)
+        ->UseRealTime()
+        ->MinTime(1.0);
+  }
   const std::pair<const char*, tie::StrategyOptions> steering[] = {
       {"paper", {{"goal_connection", "off"}, {"refinement", "off"}}},
       {"refine", {{"goal_connection", "off"}, {"refinement", "on"}}},

@@ -3,6 +3,7 @@
 #include <optional>
 
 #include "tie/engine/input_error.hpp"
+#include "tie/planners/kernel_library.hpp"
 #include "tie/planners/problem_preflight.hpp"
 #include "tie/planners/problem_validity_checker.hpp"
 
@@ -48,8 +49,10 @@ struct PlanSetup::Impl {
   // The caller's checker, or the problem's own (built at setup, dropped with the problem).
   std::shared_ptr<const StateValidityChecker> user_validity, own_validity;
 
-  // The library and what it was built from.
+  // The library and what it was built from, and the library packed for the kernels (kept
+  // across runs with it: clear() and a new strategy do not repack it).
   std::shared_ptr<const ReachLibrary> library;
+  std::shared_ptr<const KernelLibrary> kernel_library;
   Problem library_problem;
   ReachOptions library_options;
 
@@ -67,6 +70,7 @@ struct PlanSetup::Impl {
     const ReachOptions options = reachOptions();
     if (library && sameLibraryInputs(problem, options, library_problem, library_options))
       return library;
+    kernel_library.reset();  // it refers to the library
     library.reset();
     library = std::make_shared<const ReachLibrary>(ReachLibrary::build(problem, options));
     library_problem = problem;
@@ -96,7 +100,9 @@ struct PlanSetup::Impl {
     checkProblemUpFront(problem, checker,
                         strategy_info.uses_library ? std::optional(reachOptions()) : std::nullopt);
     const ReachLibrary* lib = strategy_info.uses_library ? ensureLibrary().get() : nullptr;
-    auto s = makeStrategy(strategy_info, StrategyContext{problem, config, lib}, strategy_options);
+    if (lib && !kernel_library) kernel_library = std::make_shared<const KernelLibrary>(*lib);
+    auto s = makeStrategy(strategy_info, StrategyContext{problem, config, lib, kernel_library},
+                          strategy_options);
     sst = std::make_unique<BatchSST>(problem, checker, *s, run_settings);
     strategy = std::move(s);
   }

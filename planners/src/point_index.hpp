@@ -109,15 +109,20 @@ class PointIndex {
     const Accept* accept;
     Id best = kNone;
     double best_d2 = kInfinity;
+    // Points at exactly the best distance still come in, for the tie-break by id: the bound is
+    // the next double above best_d2. nanoflann asks for it at every node it visits, so it is
+    // kept here and recomputed only when the best changes (a libm call each time was 4% of a
+    // uniform plan on quadrotor).
+    double bound = kInfinity;
     std::size_t size() const { return best == kNone ? 0 : 1; }
     bool full() const { return best != kNone; }
-    // Points at exactly the best distance still come in, for the tie-break by id.
-    double worstDist() const { return std::nextafter(best_d2, kInfinity); }
+    double worstDist() const { return bound; }
     bool addPoint(double d2, std::uint32_t slot) {
       const Id id = self->slot_id_[slot];
       if ((d2 < best_d2 || (d2 == best_d2 && id < best)) && (*accept)(id)) {
         best = id;
         best_d2 = d2;
+        bound = std::nextafter(d2, kInfinity);
       }
       return true;
     }

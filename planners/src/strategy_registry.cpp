@@ -7,6 +7,7 @@
 #include "tie/engine/input_error.hpp"
 #include "tie/engine/input_reporter.hpp"
 #include "tie/planners/composed_strategy.hpp"
+#include "tie/planners/kernel_library.hpp"
 #include "tie/planners/time_informed_inclusion.hpp"
 #include "tie/planners/time_informed_sampling.hpp"
 
@@ -77,7 +78,9 @@ PlannerFeatures tieFeatures(const StrategyOptions& o) {
 
 // TIE's parts from its options: Alg. 1 and Alg. 2 share one packing of the library.
 std::unique_ptr<ExplorationStrategy> makeTie(const StrategyContext& c, const StrategyOptions& o) {
-  const auto packed = std::make_shared<const KernelLibrary>(*c.library);
+  const auto packed = c.kernel_library && &c.kernel_library->library() == c.library
+                          ? c.kernel_library
+                          : std::make_shared<const KernelLibrary>(*c.library);
   return std::make_unique<ComposedStrategy>(
       std::make_unique<TimeInformedSampling>(c.problem, packed,
                                              timeInformedSamplerOptions(o, c.config.tie.n_s)),
@@ -231,9 +234,9 @@ std::unique_ptr<ExplorationStrategy> makeStrategy(const StrategyInfo& strategy,
   if (strategy.uses_library && !context.library)
     throw InputError("strategy '" + strategy.name + "' needs a reachability library");
   strategy.checkOptions(options);
-  return strategy.make(StrategyContext{context.problem, context.config,
-                                       strategy.uses_library ? context.library : nullptr},
-                       options);
+  if (!strategy.uses_library)
+    return strategy.make(StrategyContext{context.problem, context.config, nullptr}, options);
+  return strategy.make(context, options);
 }
 
 }  // namespace tie

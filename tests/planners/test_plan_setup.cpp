@@ -4,6 +4,7 @@
 
 #include "planner_support.hpp"
 #include "tie/engine/input_error.hpp"
+#include "tie/planners/kernel_library.hpp"
 #include "tie/planners/problem_validity_checker.hpp"
 #include "tie/planners/strategy_registry.hpp"
 
@@ -149,6 +150,43 @@ TEST(PlanSetup, TheLibraryIsRebuiltExactlyWhenItsInputsChange) {
   setup.setReachOptions(o);
   EXPECT_NE(setup.library(), other);
   EXPECT_EQ(setup.library()->options().directions, 2);
+}
+
+// PlanSetup keeps the library packed for the kernels across runs; a run after the library
+// changed must plan with the new one, packed anew, and a strategy given a packing of another
+// library packs its own.
+TEST(PlanSetup, TheKernelsPackingIsKeptOnlyWhileTheLibraryIs) {
+  auto [p, config] = test::shippedFile("toy2d");
+  PlanSetup setup(p, config);
+  setup.setStrategy("tie");
+  setup.settings().iterations = 3000;
+  setup.settings().batch = 16;
+  setup.settings().seed = 7;
+  const PlanResult before = setup.solve();
+  SCOPED_TRACE("before");
+  expectSamePlan(before, handWired(p, config, "tie", {}, 3000, 16));
+  setup.setParameter("directions", 3);  // read when the next run starts
+  setup.setParameter("horizon", 4);
+  setup.clear();
+  PlanConfig changed = config;
+  changed.tie.directions = 3;
+  changed.tie.horizon = 4;
+  const PlanResult after = setup.solve();
+  SCOPED_TRACE("after");
+  expectSamePlan(after, handWired(p, changed, "tie", {}, 3000, 16));
+  EXPECT_NE(after.stats.counters, before.stats.counters) << "the change did not reach the plan";
+
+  const ReachLibrary a = ReachLibrary::build(p, ReachOptions::fromParams(config.tie));
+  const ReachLibrary b = ReachLibrary::build(p, ReachOptions::fromParams(changed.tie));
+  const auto packed_a = std::make_shared<const KernelLibrary>(a);
+  auto mismatched = makeStrategy(findStrategy("tie"), StrategyContext{p, changed, &b, packed_a});
+  const ProblemValidityChecker validity(p);
+  SstSettings settings;
+  settings.planner = changed.planner;
+  settings.iterations = 3000;
+  settings.batch = 16;
+  settings.seed = 7;
+  expectSamePlan(BatchSST(p, validity, *mismatched, settings).solve(), after);
 }
 
 TEST(PlanSetup, BuildsNoLibraryForAStrategyThatNeedsNone) {

@@ -22,11 +22,17 @@
 
 namespace tie {
 
+class KernelLibrary;
+
 // What a strategy is made from.
 struct StrategyContext {
   const Problem& problem;
   const PlanConfig& config;
   const ReachLibrary* library;  // non-null iff the strategy uses one; outlives the strategy
+  // `library` packed for the kernels, when the caller keeps one across runs (PlanSetup does: the
+  // packing is a serial pass over every set, about a tenth of a 20000-iteration plan on
+  // quadrotor); else, or when it was packed from another library, the strategy packs its own.
+  std::shared_ptr<const KernelLibrary> kernel_library = nullptr;
 };
 
 struct StrategyInfo {
