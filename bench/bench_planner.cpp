@@ -119,10 +119,10 @@ constexpr double kLongSeconds = 10.0;
 // (first_over_last: 1 if the rate holds as the tree grows); best_cost and the tree's vertices at
 // the end.
 void BM_PlanLong(benchmark::State& state, std::string problem_name, std::string strategy_name,
-                 int batch, int threads) {
+                 tie::StrategyOptions options, int batch, int threads) {
   tie::PlanSetup setup(
       tie::loadProblem(std::string(TIE_SOURCE_DIR) + "/problems/" + problem_name + ".yaml"));
-  setup.setStrategy(strategy_name);
+  setup.setStrategy(strategy_name, options);
   setup.settings().iterations.reset();
   setup.settings().time_limit = kLongSeconds;
   setup.settings().batch = batch;
@@ -200,12 +200,17 @@ const bool plan_benchmarks_registered = [] {
           ->MinTime(1.0);
     }
   }
-  // One iteration (a 10 s plan) each; part of the full sweep (no CI job runs tie_bench).
-  benchmark::RegisterBenchmark("BM_PlanLong/quadrotor/tie/B1/T1", BM_PlanLong, "quadrotor", "tie",
-                               1, 1)
-      ->Unit(benchmark::kSecond)
-      ->UseRealTime()
-      ->Iterations(1);
+  // One iteration (a 10 s plan) each; part of the full sweep (no CI job runs tie_bench). tie is
+  // its defaults (steering on); tie-paper the paper's TIE, whose rate is all tree growth.
+  for (const auto& [label, options] :
+       {std::pair<const char*, tie::StrategyOptions>{"tie", {}},
+        {"tie-paper", {{"goal_connection", "off"}, {"refinement", "off"}}}}) {
+    benchmark::RegisterBenchmark((std::string("BM_PlanLong/quadrotor/") + label + "/B1/T1").c_str(),
+                                 BM_PlanLong, "quadrotor", "tie", options, 1, 1)
+        ->Unit(benchmark::kSecond)
+        ->UseRealTime()
+        ->Iterations(1);
+  }
   return true;
 }();
 

@@ -150,16 +150,18 @@ void BatchSST::Impl::applyNearestNeighbourUpdates() {
 VertexId BatchSST::Impl::select(int i) const {
   const double* query = samples.col(i).data();
   VertexId best_v = kNoVertex;
-  active_nn.within(query, settings.planner.selection_radius, [&](VertexId v, double) {
-    if (!selectable(v)) return;
-    if (best_v == kNoVertex || tree.cost(v) < tree.cost(best_v) ||
-        (tree.cost(v) == tree.cost(best_v) && v < best_v))
-      best_v = v;
-  });
+  // Within the radius, else the nearest selectable vertex (there is one: the root never leaves),
+  // in one traversal of the index.
+  const VertexId nearest = active_nn.withinElseNearest(
+      query, settings.planner.selection_radius,
+      [&](VertexId v, double) {
+        if (best_v == kNoVertex || tree.cost(v) < tree.cost(best_v) ||
+            (tree.cost(v) == tree.cost(best_v) && v < best_v))
+          best_v = v;
+      },
+      [&](VertexId u) { return selectable(u); });
   if (best_v != kNoVertex) return best_v;
-  // The nearest selectable vertex (there is one: the root never leaves).
-  const VertexId v = active_nn.nearest(query, [&](VertexId u) { return selectable(u); });
-  return v == kNoVertex ? 0 : v;
+  return nearest == kNoVertex ? 0 : nearest;
 }
 
 // Selection, controls, durations, propagation and validity for slot i (runs in parallel). With
@@ -217,12 +219,7 @@ void BatchSST::Impl::extend(int i, std::uint64_t index, Scratch& sc) {
   costs[i] = t + steps[i] * pp.step;
   // The witness query against the set as it was before this round (read-only here); commit
   // adds the witnesses created earlier in the same round.
-  if (witness_rep.empty()) {
-    pre_witness[i] = kNoVertex;
-  } else {
-    pre_witness[i] = witness_nn.nearest(ends.col(i).data(), [](VertexId) { return true; });
-    pre_witness_distance[i] = (witnessPoint(pre_witness[i]) - ends.col(i)).norm();
-  }
+  preWitness(ends.col(i), pre_witness[i], pre_witness_distance[i]);
 }
 
 void BatchSST::Impl::recordPath(VertexId last, const std::vector<PlanControl>& tail, double cost,
@@ -259,6 +256,20 @@ void BatchSST::Impl::recordPath(VertexId last, const std::vector<PlanControl>& t
   result.cost = best;
   result.progress.emplace_back(seconds, best);
   if (on_improvement) on_improvement(result);
+}
+
+// The nearest witness of x among those indexed (before this round), if it lies within the
+// pruning radius: no other can represent x (insert makes a new witness when none is that close),
+// so the query need not look farther. In 12-D, where most new states have no witness that near,
+// the unbounded query was a quarter of a long quadrotor plan.
+void BatchSST::Impl::preWitness(const Eigen::Ref<const Eigen::VectorXd>& x, VertexId& w,
+                                double& d) const {
+  w = kNoVertex;
+  d = kNoSolution;
+  if (witness_nn.size() == 0) return;
+  w = witness_nn.nearestWithin(x.data(), settings.planner.pruning_radius,
+                               [](VertexId) { return true; });
+  if (w != kNoVertex) d = (witnessPoint(w) - x).norm();
 }
 
 VertexId BatchSST::Impl::insert(VertexId parent, const Eigen::Ref<const Eigen::VectorXd>& x,
@@ -300,10 +311,7 @@ VertexId BatchSST::Impl::insert(VertexId parent, const Eigen::Ref<const Eigen::V
                                 const Eigen::Ref<const Eigen::VectorXd>& u, int k, double cost) {
   VertexId pre_w = kNoVertex;
   double pre_d = kNoSolution;
-  if (witness_nn.size() > 0) {
-    pre_w = witness_nn.nearest(x.data(), [](VertexId) { return true; });
-    pre_d = (witnessPoint(pre_w) - x).norm();
-  }
+  preWitness(x, pre_w, pre_d);
   return insert(parent, x, u, k, cost, pre_w, pre_d);
 }
 

@@ -131,8 +131,12 @@ struct BatchSST::Impl {
   VertexId select(int i) const;
   void extend(int i, std::uint64_t index, Scratch& s);
   int extendRound(int planned);
+  // The nearest witness of the previous rounds within the pruning radius of x and its distance,
+  // or (kNoVertex, kNoSolution).
+  void preWitness(const Eigen::Ref<const Eigen::VectorXd>& x, VertexId& w, double& d) const;
   // SST's witness logic for a candidate whose nearest witness of the previous rounds is
-  // (pre_w, pre_d): the new vertex, or kNoVertex when an existing representative dominates it.
+  // (pre_w, pre_d) (preWitness): the new vertex, or kNoVertex when an existing representative
+  // dominates it.
   VertexId insert(VertexId parent, const Eigen::Ref<const Eigen::VectorXd>& x,
                   const Eigen::Ref<const Eigen::VectorXd>& u, int steps, double cost,
                   VertexId pre_w, double pre_d);

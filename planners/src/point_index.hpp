@@ -15,6 +15,7 @@
 // `Points` provides `int dimension() const` and `const double* point(std::int32_t id) const`.
 #include <nanoflann.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <limits>
@@ -71,6 +72,31 @@ class PointIndex {
     NearestSet<Accept> result{this, &accept};
     tree_->findNeighbors(result, q, nanoflann::SearchParams());
     return result.best;
+  }
+
+  // nearest(q, accept) among the ids within `radius` of q, or kNone: the same answer whenever
+  // the nearest is that close, found without visiting the far parts of the tree. The search
+  // bound is radius^2 (1 + 1e-9), a hair wide, so that a caller that decides "within radius"
+  // with its own arithmetic (another summation order) is offered every id it would accept.
+  template <class Accept>
+  Id nearestWithin(const double* q, double radius, const Accept& accept) const {
+    NearestSet<Accept> result{this, &accept};
+    result.bound = radius * radius * (1.0 + 1e-9);
+    tree_->findNeighbors(result, q, nanoflann::SearchParams());
+    return result.best;
+  }
+
+  // within(q, radius, visit) over the ids accept(id) holds for, in one traversal with
+  // nearest(q, accept): visit is called for every accepted id within radius and kNone returned,
+  // or, when none is that close, the nearest accepted id is returned (ties: the lower id). One
+  // traversal where within-then-nearest took two whenever the ball was empty.
+  template <class Visit, class Accept>
+  Id withinElseNearest(const double* q, double radius, const Visit& visit,
+                       const Accept& accept) const {
+    WithinElseNearestSet<Visit, Accept> result{this, &visit, &accept,
+                                               std::nextafter(radius * radius, kInfinity)};
+    tree_->findNeighbors(result, q, nanoflann::SearchParams());
+    return result.any ? kNone : result.best;
   }
 
   // visit(id, squared distance) for every id with ||point(id) - q|| <= radius, in no fixed order.
@@ -140,6 +166,37 @@ class PointIndex {
     double worstDist() const { return bound; }
     bool addPoint(double d2, std::uint32_t slot) {
       (*visit)(self->slot_id_[slot], d2);
+      return true;
+    }
+  };
+
+  template <class Visit, class Accept>
+  struct WithinElseNearestSet {
+    using DistanceType = double;
+    using IndexType = std::uint32_t;
+    const PointIndex* self;
+    const Visit* visit;
+    const Accept* accept;
+    double ball;       // just above radius^2, as WithinSet's bound
+    bool any = false;  // an accepted id within the ball was visited
+    Id best = kNone;   // else the nearest accepted id so far
+    double best_d2 = kInfinity;
+    double bound = kInfinity;  // max(ball, just above best_d2) until `any`, then ball
+    std::size_t size() const { return 0; }
+    bool full() const { return true; }
+    double worstDist() const { return bound; }
+    bool addPoint(double d2, std::uint32_t slot) {
+      const Id id = self->slot_id_[slot];
+      if (!(*accept)(id)) return true;
+      if (d2 < ball) {
+        (*visit)(id, d2);
+        any = true;
+        bound = ball;
+      } else if (!any && (d2 < best_d2 || (d2 == best_d2 && id < best))) {
+        best = id;
+        best_d2 = d2;
+        bound = std::max(ball, std::nextafter(d2, kInfinity));
+      }
       return true;
     }
   };

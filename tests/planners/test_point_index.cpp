@@ -1,6 +1,7 @@
 // The planner's neighbour index (planners/src/point_index.hpp) against brute force: exact
-// nearest (ties to the lower id) and radius sets, under additions, lazy removals and rebuilds,
-// with many points at equal distances; and the same answers when two threads query at once.
+// nearest (ties to the lower id), radius sets, the nearest within a radius and the radius set
+// else the nearest, under additions, lazy removals and rebuilds, with many points at equal
+// distances; and the same answers when two threads query at once.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -85,6 +86,20 @@ TEST(PointIndex, ExactNearestAndRadiusSetsUnderAdditionsRemovalsAndRebuilds) {
           for (const std::int32_t id : live)
             if (points.d2(id, q.data()) <= radius * radius) want.insert(id);
           ASSERT_EQ(got, want);
+          // The nearest within the radius: the nearest when it is that close, else none.
+          const std::int32_t nearest = bruteNearest(points, live, q.data(), even);
+          const bool close = nearest >= 0 && points.d2(nearest, q.data()) <= radius * radius;
+          ASSERT_EQ(index.nearestWithin(q.data(), radius, even), close ? nearest : -1);
+          // Within, else the nearest: the accepted ids within the radius, or the nearest.
+          std::set<std::int32_t> got_even, want_even;
+          for (const std::int32_t id : want)
+            if (even(id)) want_even.insert(id);
+          const std::int32_t fallback = index.withinElseNearest(
+              q.data(), radius,
+              [&](std::int32_t id, double) { EXPECT_TRUE(got_even.insert(id).second) << id; },
+              even);
+          ASSERT_EQ(got_even, want_even);
+          ASSERT_EQ(fallback, want_even.empty() ? nearest : -1);
         }
       }
     }
