@@ -174,13 +174,14 @@ const bool plan_benchmarks_registered = [] {
       }
     }
   }
-  // The paper's TIE (no steering) at B = 64: the planner's thread scaling without the serial LPs
-  // of tie's defaults (docs/performance.md, "Ratios per ISA").
-  for (int threads : {1, 2}) {
-    const std::string name = "BM_Plan/quadrotor/tie-paper/B64/T" + std::to_string(threads);
+  // The paper's TIE (no steering): the planner's rate and thread scaling without the serial LPs
+  // of tie's defaults, against OMPL's SST at B = 1 (docs/performance.md, "Ratios per ISA").
+  for (const auto& [batch, threads] : {std::pair{1, 1}, {64, 1}, {64, 2}}) {
+    const std::string name =
+        "BM_Plan/quadrotor/tie-paper/B" + std::to_string(batch) + "/T" + std::to_string(threads);
     benchmark::RegisterBenchmark(
         name.c_str(), BM_Plan, "quadrotor", "tie",
-        tie::StrategyOptions{{"goal_connection", "off"}, {"refinement", "off"}}, 64, threads)
+        tie::StrategyOptions{{"goal_connection", "off"}, {"refinement", "off"}}, batch, threads)
         ->Unit(benchmark::kMillisecond)
         ->UseRealTime()
         ->MinTime(1.0);
