@@ -76,12 +76,13 @@ class PointIndex {
 
   // nearest(q, accept) among the ids within `radius` of q, or kNone: the same answer whenever
   // the nearest is that close, found without visiting the far parts of the tree. The search
-  // bound is radius^2 (1 + 1e-9), a hair wide, so that a caller that decides "within radius"
-  // with its own arithmetic (another summation order) is offered every id it would accept.
+  // bound is just above radius^2 (1 + 1e-9), a hair wide, so that a caller that decides "within
+  // radius" with its own arithmetic (another summation order) is offered every id it would
+  // accept, and a radius of 0 still finds a point at q itself.
   template <class Accept>
   Id nearestWithin(const double* q, double radius, const Accept& accept) const {
     NearestSet<Accept> result{this, &accept};
-    result.bound = radius * radius * (1.0 + 1e-9);
+    result.bound = std::nextafter(radius * radius * (1.0 + 1e-9), kInfinity);
     tree_->findNeighbors(result, q, nanoflann::SearchParams());
     return result.best;
   }

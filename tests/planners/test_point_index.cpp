@@ -106,6 +106,26 @@ TEST(PointIndex, ExactNearestAndRadiusSetsUnderAdditionsRemovalsAndRebuilds) {
   }
 }
 
+// A radius of 0 is a query for q itself: a point there is found by both radius queries.
+TEST(PointIndex, ARadiusOfZeroFindsAPointAtTheQuery) {
+  const FlatPoints points{{0.0, 0.0, 1.0, 2.0, 1.0, 2.0, 3.0, 3.0}, 2};
+  PointIndex<FlatPoints> index(points);
+  index.add(std::vector<std::int32_t>{0, 1, 2, 3});
+  const auto all = [](std::int32_t) { return true; };
+  const double at[] = {1.0, 2.0}, off[] = {1.0, 2.5};
+  EXPECT_EQ(index.nearestWithin(at, 0.0, all), 1);  // ids 1 and 2 coincide: the lower id
+  EXPECT_EQ(index.nearestWithin(off, 0.0, all), -1);
+  std::vector<std::int32_t> visited;
+  EXPECT_EQ(index.withinElseNearest(
+                at, 0.0, [&](std::int32_t id, double) { visited.push_back(id); }, all),
+            -1);
+  std::sort(visited.begin(), visited.end());
+  EXPECT_EQ(visited, (std::vector<std::int32_t>{1, 2}));
+  EXPECT_EQ(index.withinElseNearest(
+                off, 0.0, [](std::int32_t, double) { FAIL(); }, all),
+            1);
+}
+
 TEST(PointIndex, ConcurrentQueriesGiveTheSerialAnswers) {
   std::mt19937_64 rng(9);
   const FlatPoints points = makePoints(6, 20000, false, rng);
