@@ -15,7 +15,6 @@
 // `Points` provides `int dimension() const` and `const double* point(std::int32_t id) const`.
 #include <nanoflann.hpp>
 
-#include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <limits>
@@ -69,9 +68,7 @@ class PointIndex {
   // The id nearest to q among those accept(id) is true for (ties: the lower id), or kNone.
   template <class Accept>
   Id nearest(const double* q, const Accept& accept) const {
-    NearestSet<Accept> result{this, &accept};
-    tree_->findNeighbors(result, q, nanoflann::SearchParams());
-    return result.best;
+    return nearestBelow(q, kInfinity, accept);
   }
 
   // nearest(q, accept) among the ids within `radius` of q, or kNone: the same answer whenever
@@ -81,10 +78,7 @@ class PointIndex {
   // accept, and a radius of 0 still finds a point at q itself.
   template <class Accept>
   Id nearestWithin(const double* q, double radius, const Accept& accept) const {
-    NearestSet<Accept> result{this, &accept};
-    result.bound = std::nextafter(radius * radius * (1.0 + 1e-9), kInfinity);
-    tree_->findNeighbors(result, q, nanoflann::SearchParams());
-    return result.best;
+    return nearestBelow(q, justAbove(radius * radius * (1.0 + 1e-9)), accept);
   }
 
   // within(q, radius, visit) over the ids accept(id) holds for, in one traversal with
@@ -94,8 +88,7 @@ class PointIndex {
   template <class Visit, class Accept>
   Id withinElseNearest(const double* q, double radius, const Visit& visit,
                        const Accept& accept) const {
-    WithinElseNearestSet<Visit, Accept> result{this, &visit, &accept,
-                                               std::nextafter(radius * radius, kInfinity)};
+    WithinElseNearestSet<Visit, Accept> result{this, &visit, &accept, justAbove(radius * radius)};
     tree_->findNeighbors(result, q, nanoflann::SearchParams());
     return result.any ? kNone : result.best;
   }
@@ -103,13 +96,26 @@ class PointIndex {
   // visit(id, squared distance) for every id with ||point(id) - q|| <= radius, in no fixed order.
   template <class Visit>
   void within(const double* q, double radius, const Visit& visit) const {
-    WithinSet<Visit> result{this, &visit, std::nextafter(radius * radius, kInfinity)};
+    WithinSet<Visit> result{this, &visit, justAbove(radius * radius)};
     tree_->findNeighbors(result, q, nanoflann::SearchParams());
   }
 
  private:
   static constexpr std::int64_t kNoSlot = -1;
   static constexpr double kInfinity = std::numeric_limits<double>::infinity();
+
+  // The next double above x: the bound nanoflann compares with `<`, so that points at exactly x
+  // still come in.
+  static double justAbove(double x) { return std::nextafter(x, kInfinity); }
+
+  // The nearest accepted id among those with squared distance below `bound` (ties: the lower id),
+  // or kNone.
+  template <class Accept>
+  Id nearestBelow(const double* q, double bound, const Accept& accept) const {
+    NearestSet<Accept> result{this, &accept, kNone, kInfinity, bound};
+    tree_->findNeighbors(result, q, nanoflann::SearchParams());
+    return result.best;
+  }
 
   // nanoflann's view of the points: slot s is point(slot_id_[s]).
   struct Dataset {
@@ -136,10 +142,10 @@ class PointIndex {
     const Accept* accept;
     Id best = kNone;
     double best_d2 = kInfinity;
-    // Points at exactly the best distance still come in, for the tie-break by id: the bound is
-    // the next double above best_d2. nanoflann asks for it at every node it visits, so it is
-    // kept here and recomputed only when the best changes (a libm call each time was 4% of a
-    // uniform plan on quadrotor).
+    // The caller's bound until a point comes in, then the next double above best_d2 (points at
+    // exactly the best distance still come in, for the tie-break by id). nanoflann asks for it
+    // at every node it visits, so it is kept here and recomputed only when the best changes (a
+    // libm call each time was 4% of a uniform plan on quadrotor).
     double bound = kInfinity;
     std::size_t size() const { return best == kNone ? 0 : 1; }
     bool full() const { return best != kNone; }
@@ -149,7 +155,7 @@ class PointIndex {
       if ((d2 < best_d2 || (d2 == best_d2 && id < best)) && (*accept)(id)) {
         best = id;
         best_d2 = d2;
-        bound = std::nextafter(d2, kInfinity);
+        bound = justAbove(d2);
       }
       return true;
     }
@@ -182,7 +188,7 @@ class PointIndex {
     bool any = false;  // an accepted id within the ball was visited
     Id best = kNone;   // else the nearest accepted id so far
     double best_d2 = kInfinity;
-    double bound = kInfinity;  // max(ball, just above best_d2) until `any`, then ball
+    double bound = kInfinity;  // just above best_d2 until `any` (best_d2 >= ball), then ball
     std::size_t size() const { return 0; }
     bool full() const { return true; }
     double worstDist() const { return bound; }
@@ -196,7 +202,7 @@ class PointIndex {
       } else if (!any && (d2 < best_d2 || (d2 == best_d2 && id < best))) {
         best = id;
         best_d2 = d2;
-        bound = std::max(ball, std::nextafter(d2, kInfinity));
+        bound = justAbove(d2);  // d2 >= ball here
       }
       return true;
     }
