@@ -24,6 +24,12 @@ namespace {
 
 constexpr std::uint64_t kIterations = 20000;
 
+// tie's options for the paper's TIE: goal connection and refinement off (tie's defaults have
+// both on).
+tie::StrategyOptions paperTie() {
+  return {{"goal_connection", "off"}, {"refinement", "off"}};
+}
+
 // Our SST for kIterations from an empty tree: iterations per second, the best cost reached and,
 // with the steering on (tie's defaults), the LP solves it spent, its goal connections and
 // refinements. BM_PlanSteering passes tie's steering options (docs/planner.md, "Steering"):
@@ -179,15 +185,14 @@ const bool plan_benchmarks_registered = [] {
   for (const auto& [batch, threads] : {std::pair{1, 1}, {64, 1}, {64, 2}}) {
     const std::string name =
         "BM_Plan/quadrotor/tie-paper/B" + std::to_string(batch) + "/T" + std::to_string(threads);
-    benchmark::RegisterBenchmark(
-        name.c_str(), BM_Plan, "quadrotor", "tie",
-        tie::StrategyOptions{{"goal_connection", "off"}, {"refinement", "off"}}, batch, threads)
+    benchmark::RegisterBenchmark(name.c_str(), BM_Plan, "quadrotor", "tie", paperTie(), batch,
+                                 threads)
         ->Unit(benchmark::kMillisecond)
         ->UseRealTime()
         ->MinTime(1.0);
   }
   const std::pair<const char*, tie::StrategyOptions> steering[] = {
-      {"paper", {{"goal_connection", "off"}, {"refinement", "off"}}},
+      {"paper", paperTie()},
       {"refine", {{"goal_connection", "off"}, {"refinement", "on"}}},
       {"connect", {{"goal_connection", "on"}, {"refinement", "off"}}},
       {"defaults", {}}};
@@ -204,8 +209,7 @@ const bool plan_benchmarks_registered = [] {
   // One iteration (a 10 s plan) each; part of the full sweep (no CI job runs tie_bench). tie is
   // its defaults (steering on); tie-paper the paper's TIE, whose rate is all tree growth.
   for (const auto& [label, options] :
-       {std::pair<const char*, tie::StrategyOptions>{"tie", {}},
-        {"tie-paper", {{"goal_connection", "off"}, {"refinement", "off"}}}}) {
+       {std::pair<const char*, tie::StrategyOptions>{"tie", {}}, {"tie-paper", paperTie()}}) {
     benchmark::RegisterBenchmark((std::string("BM_PlanLong/quadrotor/") + label + "/B1/T1").c_str(),
                                  BM_PlanLong, "quadrotor", "tie", options, 1, 1)
         ->Unit(benchmark::kSecond)
