@@ -152,10 +152,11 @@ TEST(PlanSetup, TheLibraryIsRebuiltExactlyWhenItsInputsChange) {
   EXPECT_EQ(setup.library()->options().directions, 2);
 }
 
-// PlanSetup keeps the library packed for the kernels across runs; a run after the library
-// changed must plan with the new one, packed anew, and a strategy given a packing of another
-// library packs its own.
-TEST(PlanSetup, TheKernelsPackingIsKeptOnlyWhileTheLibraryIs) {
+// PlanSetup keeps the library packed for the kernels across runs (which no plan shows: BM_Plan
+// measures it). What a plan shows is that a packing never outlives its library: a run after the
+// library changed plans with the new one, and a strategy given a packing of another library
+// packs its own.
+TEST(PlanSetup, APackingOfAnotherLibraryIsNeverUsed) {
   auto [p, config] = test::shippedFile("toy2d");
   PlanSetup setup(p, config);
   setup.setStrategy("tie");
